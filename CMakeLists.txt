@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(WireCal VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Base calibration of industrial robots against each other with a draw-wire sensor")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(WIRECAL_BUILD_TESTS "Build the tests" ON)
+option(WIRECAL_WERROR "Treat warnings as errors" OFF)
+option(WIRECAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# One INTERFACE target carries the language level, warnings and sanitizer flags; every target links it.
+add_library(wirecal_flags INTERFACE)
+add_library(WireCal::flags ALIAS wirecal_flags)
+target_compile_options(wirecal_flags INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
+  -Wnull-dereference -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+if(WIRECAL_WERROR)
+  target_compile_options(wirecal_flags INTERFACE -Werror)
+endif()
+if(WIRECAL_SANITIZE)
+  target_compile_options(wirecal_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                 -fno-sanitize-recover=undefined)
+  target_link_options(wirecal_flags INTERFACE -fsanitize=address,undefined)
+endif()
+target_compile_definitions(wirecal_flags INTERFACE
+  WIRECAL_VERSION="${PROJECT_VERSION}"
+  QT_NO_CAST_FROM_ASCII QT_NO_CAST_TO_ASCII QT_NO_CONTEXTLESS_CONNECT QT_NO_KEYWORDS)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
+if(TARGET Qt5::Core)
+  message(FATAL_ERROR "Qt 5 was pulled into the build; WireCal is Qt 6 only")
+endif()
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(WIRECAL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,4 @@
+# One library target per layer. geometry and calib are plain C++ on Eigen: no Qt.
+add_subdirectory(geometry)
+add_subdirectory(calib)
+add_subdirectory(session)

@@ -1,0 +1,12 @@
+add_library(wirecal_calib STATIC
+  Statistics.cpp
+  Multilateration.cpp
+  ToolFrame.cpp
+  Registration.cpp
+  JointSolver.cpp
+  Checks.cpp
+  Calibration.cpp)
+add_library(WireCal::calib ALIAS wirecal_calib)
+target_include_directories(wirecal_calib PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(wirecal_calib PUBLIC WireCal::geometry Eigen3::Eigen
+                                    PRIVATE PkgConfig::NLOPT WireCal::flags)

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages WireCal needs to build, run and test (see docs in README.md).
+# Does nothing when every package is already present; runs `apt-get update` only when it must install.
+set -euo pipefail
+
+packages=(
+  build-essential cmake make pkg-config
+  qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-serialport-dev libqt6sql6-sqlite
+  qt6-l10n-tools qt6-tools-dev
+  libeigen3-dev libnlopt-cxx-dev libmodbus-dev libvtk9-dev catch2
+  xvfb xauth mbpoll socat poppler-utils clang libclang-rt-14-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}" >&2
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  sudo="sudo"
+fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -q
+$sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
