@@ -1,0 +1,527 @@
+#include "calib/Calibration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <Eigen/LU>
+
+#include "calib/Checks.h"
+#include "calib/JointSolver.h"
+#include "calib/Registration.h"
+#include "calib/ToolFrame.h"
+
+namespace wirecal::calib {
+
+using geometry::Iso3;
+using geometry::Mat3;
+
+namespace {
+
+std::string fmt(double v, int prec = 2) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(prec);
+  s << v;
+  return s.str();
+}
+
+std::string joinInts(const std::vector<int>& v) {
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+  return s;
+}
+
+Mat4 toMat(const Iso3& T) { return T.matrix(); }
+Iso3 toIso(const Mat4& M) {
+  Iso3 T = Iso3::Identity();
+  T.linear() = M.block<3, 3>(0, 0);
+  T.translation() = M.block<3, 1>(0, 3);
+  return T;
+}
+
+struct Candidate {
+  int robot;
+  int point;
+};
+
+// Picks, for every ambiguous (robot, point), the candidate that the other evidence supports.
+void resolveMirrors(const Problem& pb, std::vector<std::vector<PointFitCandidates>>& fits,
+                    std::vector<RobotResult>& robots, std::vector<std::string>& warnings) {
+  std::vector<Candidate> amb;
+  for (size_t r = 0; r < fits.size(); ++r)
+    for (size_t k = 0; k < fits[r].size(); ++k)
+      if (fits[r][k].ambiguous()) amb.push_back({static_cast<int>(r), static_cast<int>(k)});
+  if (amb.empty()) return;
+
+  // Evidence: frame-invariant inter-point distances must agree between robots and with the nominal
+  // tool geometry when it is known.
+  std::map<int, Vec3> nominal(pb.nominal_points_G_mm.begin(), pb.nominal_points_G_mm.end());
+  auto position = [&](int r, int k, const std::vector<int>& choice) -> Vec3 {
+    for (size_t a = 0; a < amb.size(); ++a)
+      if (amb[a].robot == r && amb[a].point == k)
+        return fits[static_cast<size_t>(r)][static_cast<size_t>(k)].candidates[static_cast<size_t>(choice[a])].position_mm;
+    return fits[static_cast<size_t>(r)][static_cast<size_t>(k)].candidates[0].position_mm;
+  };
+  auto score = [&](const std::vector<int>& choice, int& terms) {
+    double s = 0;
+    terms = 0;
+    std::set<int> ids;
+    for (const auto& rd : pb.robots)
+      for (const auto& p : rd.points) ids.insert(p.point);
+    std::vector<int> idv(ids.begin(), ids.end());
+    for (size_t a = 0; a < idv.size(); ++a)
+      for (size_t b = a + 1; b < idv.size(); ++b) {
+        std::vector<double> d;
+        for (size_t r = 0; r < pb.robots.size(); ++r) {
+          int ka = -1, kb = -1;
+          for (size_t k = 0; k < pb.robots[r].points.size(); ++k) {
+            if (pb.robots[r].points[k].point == idv[a]) ka = static_cast<int>(k);
+            if (pb.robots[r].points[k].point == idv[b]) kb = static_cast<int>(k);
+          }
+          if (ka < 0 || kb < 0) continue;
+          d.push_back((position(static_cast<int>(r), ka, choice) - position(static_cast<int>(r), kb, choice)).norm());
+        }
+        if (nominal.count(idv[a]) && nominal.count(idv[b])) d.push_back((nominal[idv[a]] - nominal[idv[b]]).norm());
+        if (d.size() < 2) continue;
+        double mean = 0;
+        for (double x : d) mean += x;
+        mean /= static_cast<double>(d.size());
+        for (double x : d) s += (x - mean) * (x - mean);
+        ++terms;
+      }
+    return s;
+  };
+  const size_t combos = amb.size() <= 12 ? (size_t{1} << amb.size()) : 0;
+  std::vector<int> best_choice(amb.size(), 0);
+  double best = 1e300, second = 1e300;
+  int terms = 0;
+  for (size_t mask = 0; mask < combos; ++mask) {
+    std::vector<int> choice(amb.size());
+    for (size_t a = 0; a < amb.size(); ++a) choice[a] = static_cast<int>((mask >> a) & 1U);
+    int t = 0;
+    const double s = score(choice, t);
+    terms = std::max(terms, t);
+    if (s < best) {
+      second = best;
+      best = s;
+      best_choice = choice;
+    } else if (s < second) {
+      second = s;
+    }
+  }
+  const bool have_evidence = terms > 0 && combos > 0;
+  for (size_t a = 0; a < amb.size(); ++a) {
+    const auto& c = fits[static_cast<size_t>(amb[a].robot)][static_cast<size_t>(amb[a].point)];
+    const auto& name = pb.robots[static_cast<size_t>(amb[a].robot)].name;
+    const int point = c.candidates[0].point;
+    int pick = 0;
+    std::string how;
+    if (have_evidence) {
+      pick = best_choice[a];
+      // Evidence is decisive when the best combination's distance disagreement is far below the next.
+      const bool decisive = second > 4.0 * best + 1.0;
+      how = "resolved by the agreement of inter-point distances" +
+            std::string(nominal.empty() ? " between robots" : " with the nominal tool geometry") +
+            (decisive ? "" : " (weak evidence: confirm with off-plane teach poses)");
+      if (!decisive)
+        warnings.push_back(name + " point " + std::to_string(point) +
+                           ": the mirror solution could not be ruled out with confidence; teach poses at "
+                           "different distances from the teach plane");
+    } else {
+      // Layout prior: teach poses are taken between the robot and the tool, so the cable exit lies on
+      // the far side of the teach plane from the robot's base origin.
+      const double d0 = c.candidates[0].position_mm.norm();
+      const double d1 = c.candidates[1].position_mm.norm();
+      pick = d1 > d0 ? 1 : 0;
+      how = "resolved by the layout prior (the cable exit lies beyond the teach poses, seen from the robot base); "
+            "no other robot or nominal tool geometry to confirm it";
+      warnings.push_back(name + " point " + std::to_string(point) + ": mirror solution " +
+                         "resolved only by the layout prior; teach poses at different distances from the "
+                         "teach plane, or give the nominal tool geometry");
+    }
+    PointResult& pr = robots[static_cast<size_t>(amb[a].robot)].points[static_cast<size_t>(amb[a].point)];
+    pr.fit = c.candidates[static_cast<size_t>(pick)];
+    pr.ambiguous = true;
+    pr.mirror_mm = c.candidates[static_cast<size_t>(1 - pick)].position_mm;
+    pr.resolution = how;
+  }
+}
+
+// Pose (t, rotation vector of R * R0^T) of a transform, for numerical propagation.
+Eigen::Matrix<double, 6, 1> poseVector(const Mat4& T, const Mat3& R0) {
+  Eigen::Matrix<double, 6, 1> v;
+  v.head<3>() = T.block<3, 1>(0, 3);
+  v.tail<3>() = geometry::logSO3(geometry::nearestRotation(T.block<3, 3>(0, 0) * R0.transpose()));
+  return v;
+}
+
+void setUncertainty(RobotResult& r, const Eigen::Matrix<double, 6, 6>& cov) {
+  r.covariance = cov;
+  r.has_uncertainty = true;
+  for (int i = 0; i < 3; ++i) {
+    r.sd_translation_mm[i] = std::sqrt(std::max(0.0, cov(i, i)));
+    r.sd_rotation_deg[i] = geometry::rad2deg(std::sqrt(std::max(0.0, cov(3 + i, 3 + i))));
+  }
+}
+
+// First-order propagation of the point covariances through a pose function of all point positions.
+void propagate(std::vector<RobotResult>& robots, int target,
+               const std::function<std::optional<Mat4>(const std::vector<RobotResult>&)>& f) {
+  auto base = f(robots);
+  if (!base) return;
+  const Mat3 R0 = base->block<3, 3>(0, 0);
+  const auto v0 = poseVector(*base, R0);
+  Eigen::Matrix<double, 6, 6> cov = Eigen::Matrix<double, 6, 6>::Zero();
+  std::vector<RobotResult> work = robots;
+  constexpr double h = 1e-4;
+  for (size_t r = 0; r < work.size(); ++r)
+    for (size_t k = 0; k < work[r].points.size(); ++k) {
+      Eigen::Matrix<double, 6, 3> J;
+      for (int a = 0; a < 3; ++a) {
+        work[r].points[k].fit.position_mm[a] += h;
+        auto T = f(work);
+        work[r].points[k].fit.position_mm[a] -= h;
+        if (!T) return;
+        J.col(a) = (poseVector(*T, R0) - v0) / h;
+      }
+      cov += J * work[r].points[k].fit.covariance_mm2 * J.transpose();
+    }
+  setUncertainty(robots[static_cast<size_t>(target)], cov);
+}
+
+std::optional<Mat4> toolFrameOf(const RobotResult& r, bool paper, std::string* why = nullptr) {
+  const PointResult* p[3] = {r.findPoint(1), r.findPoint(2), r.findPoint(3)};
+  if (!p[0] || !p[1] || !p[2]) {
+    if (why) {
+      std::vector<int> have;
+      for (const auto& q : r.points) have.push_back(q.fit.point);
+      *why = "no tool frame: it needs calibration points 1, 2 (on the tool's Z axis) and 3 (on its X axis); " +
+             r.name + " measured point" + (have.size() == 1 ? " " : "s ") + joinInts(have);
+    }
+    return std::nullopt;
+  }
+  const auto f = paper ? paperToolFrame(p[0]->fit.position_mm, p[1]->fit.position_mm, p[2]->fit.position_mm)
+                       : toolFrameFromPoints(p[0]->fit.position_mm, p[1]->fit.position_mm, p[2]->fit.position_mm);
+  if (!f.ok) {
+    if (why) *why = "no tool frame: " + f.error;
+    return std::nullopt;
+  }
+  return f.T_robot_G;
+}
+
+}  // namespace
+
+std::optional<FrameMethod> frameMethodFromString(std::string_view name) {
+  if (name == "joint") return FrameMethod::Joint;
+  if (name == "register") return FrameMethod::Register;
+  if (name == "points") return FrameMethod::Points;
+  if (name == "paper") return FrameMethod::Paper;
+  return std::nullopt;
+}
+
+const char* frameMethodName(FrameMethod m) {
+  switch (m) {
+    case FrameMethod::Joint: return "joint";
+    case FrameMethod::Register: return "register";
+    case FrameMethod::Points: return "points";
+    case FrameMethod::Paper: return "paper";
+  }
+  return "?";
+}
+
+bool CalibrationOptions::isValid(std::string* error) const {
+  if (!point.isValid(error)) return false;
+  if (estimate_offset && frame_method != FrameMethod::Joint) {
+    if (error) *error = "the wire offset can only be estimated with the joint frame method";
+    return false;
+  }
+  return true;
+}
+
+const PointResult* RobotResult::findPoint(int point) const {
+  for (const auto& p : points)
+    if (p.fit.point == point) return &p;
+  return nullptr;
+}
+
+const RobotResult* CalibrationResult::findRobot(const std::string& name) const {
+  for (const auto& r : robots)
+    if (r.name == name) return &r;
+  return nullptr;
+}
+
+Vec3 paperEulerDeg(const Mat4& H) {
+  return Vec3(geometry::rad2deg(std::atan2(H(1, 0), H(0, 0))),
+              geometry::rad2deg(std::asin(std::clamp(-H(2, 0), -1.0, 1.0))),
+              geometry::rad2deg(std::atan2(H(2, 1), H(2, 2))));
+}
+
+std::string validateProblem(const Problem& pb) {
+  if (pb.robots.empty()) return "no samples: the input holds no robot";
+  if (pb.reference < 0 || pb.reference >= static_cast<int>(pb.robots.size())) return "the reference robot is not in the input";
+  std::set<std::string> names;
+  for (const auto& r : pb.robots) {
+    if (!names.insert(r.name).second) return "robot '" + r.name + "' appears twice";
+    if (r.points.empty()) return "robot '" + r.name + "' has no samples";
+    for (const auto& p : r.points) {
+      int usable = 0;
+      for (const auto& s : p.samples) {
+        if (!s.tcp_mm.allFinite() || !std::isfinite(s.wire_length_mm))
+          return "robot '" + r.name + "' point " + std::to_string(p.point) + " sample " + std::to_string(s.sample) +
+                 ": non-finite value";
+        if (s.enabled && !s.validation) ++usable;
+      }
+      if (usable < 4)
+        return "robot '" + r.name + "' point " + std::to_string(p.point) + " has " + std::to_string(usable) +
+               " enabled samples; at least 4 are needed (10 or more recommended): teach more poses";
+    }
+  }
+  return {};
+}
+
+CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& options) {
+  CalibrationResult res;
+  res.frame_method = options.frame_method;
+  res.reference = pb.reference;
+  std::string err;
+  if (!options.isValid(&err)) {
+    res.message = "invalid options: " + err;
+    return res;
+  }
+  if (err = validateProblem(pb); !err.empty()) {
+    res.message = err;
+    return res;
+  }
+  const bool paper = options.frame_method == FrameMethod::Paper;
+  MultilaterationOptions po = options.point;
+  if (paper) {
+    po.robust = false;
+    po.detect_stale = false;
+  }
+  const size_t N = pb.robots.size();
+  const size_t ref = static_cast<size_t>(pb.reference);
+
+  // 1. Per-point fits.
+  std::vector<std::vector<PointFitCandidates>> fits(N);
+  res.robots.resize(N);
+  for (size_t r = 0; r < N; ++r) {
+    auto& rr = res.robots[r];
+    rr.name = pb.robots[r].name;
+    rr.is_reference = r == ref;
+    for (const auto& pd : pb.robots[r].points) {
+      fits[r].push_back(fitPoint(pd, po));
+      const PointFit& f = fits[r].back().candidates[0];
+      if (!f.ok) {
+        res.message = rr.name + " " + f.error;
+        return res;
+      }
+      PointResult pr;
+      pr.fit = f;
+      rr.points.push_back(pr);
+    }
+  }
+  // 2. Mirror solutions.
+  resolveMirrors(pb, fits, res.robots, res.warnings);
+
+  // 3. Tool frames.
+  for (auto& rr : res.robots) {
+    std::string why;
+    if (auto T = toolFrameOf(rr, paper, &why)) {
+      rr.has_tool_frame = true;
+      rr.T_robot_G = *T;
+    } else {
+      rr.tool_frame_note = why;
+    }
+  }
+  res.robots[ref].has_pose = true;
+  res.robots[ref].T_reference_robot.setIdentity();
+
+  // 4. Robot poses.
+  auto registerRobot = [&](const std::vector<RobotResult>& rs, size_t r) -> std::optional<Mat4> {
+    std::vector<Vec3> src, dst;
+    std::vector<double> w;
+    for (const auto& p : rs[r].points) {
+      const PointResult* q = rs[ref].findPoint(p.fit.point);
+      if (!q) continue;
+      src.push_back(p.fit.position_mm);
+      dst.push_back(q->fit.position_mm);
+      w.push_back(1.0 / std::max(1e-12, p.fit.covariance_mm2.trace() + q->fit.covariance_mm2.trace()));
+    }
+    const auto reg = registerPoints(src, dst, w);
+    if (!reg.ok) return std::nullopt;
+    return toMat(reg.T_target_source);
+  };
+  auto pointsMethod = [&](const std::vector<RobotResult>& rs, size_t r) -> std::optional<Mat4> {
+    auto a = toolFrameOf(rs[ref], paper);
+    auto b = toolFrameOf(rs[r], paper);
+    if (!a || !b) return std::nullopt;
+    return Mat4(*a * b->inverse());
+  };
+  for (size_t r = 0; r < N; ++r) {
+    if (r == ref) continue;
+    auto& rr = res.robots[r];
+    std::optional<Mat4> T;
+    if (options.frame_method == FrameMethod::Points || paper) {
+      T = pointsMethod(res.robots, r);
+      if (!T) {
+        res.message = "cannot relate " + rr.name + " to " + res.robots[ref].name + ": " +
+                      (res.robots[ref].has_tool_frame ? rr.tool_frame_note : res.robots[ref].tool_frame_note);
+        return res;
+      }
+      if (!paper) propagate(res.robots, static_cast<int>(r), [&](const std::vector<RobotResult>& rs) { return pointsMethod(rs, r); });
+    } else {
+      std::vector<Vec3> src, dst;
+      std::vector<double> w;
+      for (const auto& p : rr.points)
+        if (const PointResult* q = res.robots[ref].findPoint(p.fit.point)) {
+          src.push_back(p.fit.position_mm);
+          dst.push_back(q->fit.position_mm);
+          w.push_back(1.0);
+        }
+      const auto reg = registerPoints(src, dst, w);
+      if (!reg.ok) {
+        res.message = "cannot relate " + rr.name + " to " + res.robots[ref].name + ": " + reg.error;
+        return res;
+      }
+      T = registerRobot(res.robots, r);
+      if (!T) {
+        res.message = "cannot relate " + rr.name + " to " + res.robots[ref].name;
+        return res;
+      }
+      propagate(res.robots, static_cast<int>(r), [&](const std::vector<RobotResult>& rs) { return registerRobot(rs, r); });
+    }
+    rr.has_pose = true;
+    rr.T_reference_robot = *T;
+  }
+
+  // 5. Joint maximum likelihood.
+  if (options.frame_method == FrameMethod::Joint) {
+    std::vector<int> ids;
+    for (const auto& rr : res.robots)
+      for (const auto& p : rr.points) ids.push_back(p.fit.point);
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    JointProblem jp;
+    jp.robots = static_cast<int>(N);
+    jp.reference = pb.reference;
+    jp.points = static_cast<int>(ids.size());
+    jp.estimate_offset = options.estimate_offset;
+    jp.fixed_offset_mm = po.wire_offset_mm;
+    JointState start;
+    start.points_ref_mm.assign(ids.size(), Vec3::Zero());
+    start.offset_mm = po.wire_offset_mm;
+    std::vector<int> seen(ids.size(), 0);
+    for (size_t r = 0; r < N; ++r) {
+      start.T_ref_robot.push_back(toIso(res.robots[r].T_reference_robot));
+      double rss = 0;
+      int dof = 0;
+      for (size_t k = 0; k < res.robots[r].points.size(); ++k) {
+        const PointFit& f = res.robots[r].points[k].fit;
+        rss += f.cost;
+        dof += f.used - 3;
+        const int slot = static_cast<int>(std::lower_bound(ids.begin(), ids.end(), f.point) - ids.begin());
+        const PointData& pd = pb.robots[r].points[k];
+        for (size_t j = 0; j < pd.samples.size(); ++j)
+          if (f.samples[j].status == SampleStatus::Used)
+            jp.observations.push_back({static_cast<int>(r), slot, pd.samples[j].tcp_mm, pd.samples[j].wire_length_mm});
+        // Start: the reference robot's own estimate where it has one, else the mapped mean.
+        const Vec3 mapped = (res.robots[r].T_reference_robot * f.position_mm.homogeneous()).head<3>();
+        if (r == ref) {
+          start.points_ref_mm[static_cast<size_t>(slot)] = mapped;
+          seen[static_cast<size_t>(slot)] = -1;
+        } else if (seen[static_cast<size_t>(slot)] >= 0) {
+          auto& acc = start.points_ref_mm[static_cast<size_t>(slot)];
+          acc = (acc * seen[static_cast<size_t>(slot)] + mapped) / (seen[static_cast<size_t>(slot)] + 1);
+          ++seen[static_cast<size_t>(slot)];
+        }
+      }
+      const double s = dof > 0 ? std::sqrt(rss / dof) : po.sensor_noise_mm;
+      jp.robot_sigma_mm.push_back(std::max(s, po.sensor_noise_mm));
+    }
+    const JointSolution js = solveJoint(jp, start);
+    if (!js.ok) {
+      res.message = js.error;
+      return res;
+    }
+    res.iterations = js.iterations;
+    res.chi2 = js.chi2;
+    res.dof = js.dof;
+    double ss = 0;
+    for (double v : js.residuals_mm) ss += v * v;
+    res.rms_mm = std::sqrt(ss / static_cast<double>(js.residuals_mm.size()));
+    if (options.estimate_offset) {
+      res.wire_offset_mm = js.state.offset_mm;
+      res.wire_offset_sd_mm = std::sqrt(std::max(0.0, js.covariance(js.offsetIndex(), js.offsetIndex())));
+    } else {
+      res.wire_offset_mm = po.wire_offset_mm;
+    }
+    // Tool frame in the reference frame from the joint points; each robot's from it.
+    std::optional<Mat4> T_ref_G;
+    const auto s1 = std::find(ids.begin(), ids.end(), 1), s2 = std::find(ids.begin(), ids.end(), 2),
+               s3 = std::find(ids.begin(), ids.end(), 3);
+    if (s1 != ids.end() && s2 != ids.end() && s3 != ids.end()) {
+      const auto tf = toolFrameFromPoints(js.state.points_ref_mm[static_cast<size_t>(s1 - ids.begin())],
+                                          js.state.points_ref_mm[static_cast<size_t>(s2 - ids.begin())],
+                                          js.state.points_ref_mm[static_cast<size_t>(s3 - ids.begin())]);
+      if (tf.ok) T_ref_G = tf.T_robot_G;
+    }
+    for (size_t r = 0; r < N; ++r) {
+      auto& rr = res.robots[r];
+      rr.T_reference_robot = toMat(js.state.T_ref_robot[r]);
+      if (T_ref_G && rr.has_tool_frame) rr.T_robot_G = rr.T_reference_robot.inverse() * *T_ref_G;
+      const int ix = js.poseIndex(static_cast<int>(r));
+      if (ix < 0) continue;
+      // Right perturbation [rho; phi] in the robot frame -> translation and rotation in the reference frame.
+      const Mat3 R = rr.T_reference_robot.block<3, 3>(0, 0);
+      Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+      A.block<3, 3>(0, 0) = R;
+      A.block<3, 3>(3, 3) = R;
+      setUncertainty(rr, A * js.covariance.block<6, 6>(ix, ix) * A.transpose());
+    }
+  }
+  if (paper) {
+    res.warnings.push_back("frame method 'paper': eqs. (6), (8), (9) as printed; tool_frame and T_reference_robot "
+                           "are NOT rigid transforms (columns of length about 0.85); use only to compare with the "
+                           "paper's published numbers");
+    // Eq. (4) with the general 4x4 inverse was applied above (pointsMethod); no covariance is claimed.
+    for (auto& rr : res.robots) rr.has_uncertainty = false;
+  }
+
+  // 6. Checks and warnings.
+  res.checks.inter_point_distances = interPointDistances(res.robots);
+  res.checks.mapped_residuals = mappedResiduals(res.robots, pb.reference);
+  if (options.split_half)
+    for (size_t r = 0; r < N; ++r) res.checks.split_half.push_back(splitHalf(pb.robots[r], res.robots[r], po, paper));
+
+  for (size_t r = 0; r < N; ++r) {
+    const auto& rr = res.robots[r];
+    for (const auto& p : rr.points) {
+      for (const auto& w : p.fit.warnings) res.warnings.push_back(rr.name + " " + w);
+      const auto rej = p.fit.rejected();
+      const auto st = p.fit.stale();
+      if (!rej.empty()) {
+        std::string w = rr.name + " point " + std::to_string(p.fit.point) + ": rejected sample" +
+                        (rej.size() > 1 ? "s " : " ") + joinInts(rej);
+        if (!st.empty()) w += " (stale reading, repeats the previous value: " + joinInts(st) + ")";
+        w += "; check them, re-teach or re-enable them if they are right";
+        res.warnings.push_back(w);
+      }
+    }
+    if (!rr.has_tool_frame && !rr.tool_frame_note.empty()) res.warnings.push_back(rr.name + ": " + rr.tool_frame_note);
+  }
+  for (const auto& d : res.checks.inter_point_distances)
+    if (d.per_robot_mm.size() > 1 && d.spread_mm > 1.0)
+      res.warnings.push_back("distance between points " + std::to_string(d.point_a) + " and " +
+                             std::to_string(d.point_b) + " differs by " + fmt(d.spread_mm) +
+                             " mm between robots: a point is measured badly; check its residuals and re-teach it");
+  res.status = Status::Success;
+  res.message = "solved " + std::to_string(N) + " robot" + (N == 1 ? "" : "s") + " with frame method " +
+                frameMethodName(options.frame_method);
+  return res;
+}
+
+}  // namespace wirecal::calib

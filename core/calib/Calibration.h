@@ -1,0 +1,125 @@
+#pragma once
+// The complete calibration: per-point robust multilateration for every robot, mirror resolution,
+// tool frames, robot-to-robot poses by the chosen frame method, uncertainty and checks.
+// Options in, result out (a failed solve is a result with status Failure and a message, never an
+// exception). No Qt.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "calib/Multilateration.h"
+#include "calib/Problem.h"
+#include "geometry/Transform.h"
+
+namespace wirecal::calib {
+
+using geometry::Mat4;
+
+enum class FrameMethod {
+  Joint,     // maximum likelihood over every wire length (default)
+  Register,  // weighted point-set registration of the calibration points
+  Points,    // corrected eq. (4): T_ref_G * inverse(T_i_G)
+  Paper,     // the paper's eqs. (6), (8), (9), (4) as printed, plain least squares; not rigid
+};
+std::optional<FrameMethod> frameMethodFromString(std::string_view name);
+const char* frameMethodName(FrameMethod m);
+
+struct CalibrationOptions {
+  FrameMethod frame_method = FrameMethod::Joint;
+  bool estimate_offset = false;  // one common wire zero offset c (joint only)
+  MultilaterationOptions point;  // per-point fit settings (paper mode forces plain least squares)
+  bool split_half = true;        // run the split-half repeatability check
+
+  bool isValid(std::string* error) const;
+};
+
+enum class Status { Success, Failure };
+
+struct PointResult {
+  PointFit fit;                      // the chosen solution (position in the robot's own frame)
+  bool ambiguous = false;            // a mirror solution fitted the wire lengths as well
+  std::optional<Vec3> mirror_mm;     // the other candidate, when ambiguous
+  std::string resolution;            // how the mirror was resolved, when ambiguous
+};
+
+struct RobotResult {
+  std::string name;
+  bool is_reference = false;
+  bool has_pose = false;
+  Mat4 T_reference_robot = Mat4::Identity();  // x_ref = T * x_robot
+  bool has_uncertainty = false;
+  Vec3 sd_translation_mm = Vec3::Zero();      // in the reference frame
+  Vec3 sd_rotation_deg = Vec3::Zero();        // small rotations about the reference frame's axes
+  Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();  // [t mm; rot rad], ref frame
+  bool has_tool_frame = false;
+  Mat4 T_robot_G = Mat4::Identity();
+  std::string tool_frame_note;                // why there is no tool frame
+  std::vector<PointResult> points;
+  const PointResult* findPoint(int point) const;
+};
+
+struct InterPointDistance {
+  int point_a = 0, point_b = 0;
+  std::vector<std::pair<std::string, double>> per_robot_mm;
+  double spread_mm = 0;  // max - min over robots
+};
+
+struct MappedResidual {
+  std::string robot;
+  int point = 0;
+  Vec3 residual_mm = Vec3::Zero();  // T_ref_robot * p_k(robot) - p_k(ref)
+  double norm_mm = 0;
+};
+
+struct SplitHalf {
+  std::string robot;
+  bool ok = false;
+  std::string note;                 // why it could not be computed
+  std::string halves;               // e.g. "samples 1-7 vs 8-14"
+  double delta_position_mm = 0;     // paper eq. (12): distance between the two tool-frame origins
+  double delta_angle_deg = 0;       // paper eq. (13) with eqs. (14)-(16), angle wrap handled
+  double rotation_angle_deg = 0;    // geodesic angle between the two tool-frame rotations
+  std::vector<std::string> warnings;
+};
+
+struct Checks {
+  std::vector<InterPointDistance> inter_point_distances;
+  std::vector<MappedResidual> mapped_residuals;
+  std::vector<SplitHalf> split_half;
+};
+
+struct CalibrationResult {
+  Status status = Status::Failure;
+  std::string message;  // failure reason, or a one-line summary
+  FrameMethod frame_method = FrameMethod::Joint;
+  int reference = 0;
+  double wire_offset_mm = 0;
+  std::optional<double> wire_offset_sd_mm;
+  std::vector<RobotResult> robots;
+  Checks checks;
+  std::vector<std::string> warnings;
+  // Joint solve statistics (joint method only).
+  int iterations = 0;
+  double chi2 = 0;
+  int dof = 0;
+  double rms_mm = 0;
+
+  bool ok() const { return status == Status::Success; }
+  const RobotResult* findRobot(const std::string& name) const;
+};
+
+// Checks the input before solving: at least one robot, the reference index valid, unique robot
+// names, at least 4 samples usable by the fit for every (robot, point), finite numbers. Returns an
+// empty string when the problem is fine, else a message naming the robot and point.
+std::string validateProblem(const Problem& problem);
+
+CalibrationResult solveCalibration(const Problem& problem, const CalibrationOptions& options);
+
+// Paper eqs. (14)-(16): ZYX Euler angles (deg) of a rotation part as the paper extracts them.
+Vec3 paperEulerDeg(const Mat4& H);
+
+}  // namespace wirecal::calib

@@ -1,0 +1,135 @@
+#include "calib/Checks.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "calib/ToolFrame.h"
+#include "geometry/Conventions.h"
+
+namespace wirecal::calib {
+
+std::vector<InterPointDistance> interPointDistances(const std::vector<RobotResult>& robots) {
+  std::vector<int> ids;
+  for (const auto& r : robots)
+    for (const auto& p : r.points) ids.push_back(p.fit.point);
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  std::vector<InterPointDistance> out;
+  for (size_t a = 0; a < ids.size(); ++a)
+    for (size_t b = a + 1; b < ids.size(); ++b) {
+      InterPointDistance d;
+      d.point_a = ids[a];
+      d.point_b = ids[b];
+      double lo = 1e300, hi = -1e300;
+      for (const auto& r : robots) {
+        const auto* pa = r.findPoint(ids[a]);
+        const auto* pb = r.findPoint(ids[b]);
+        if (!pa || !pb) continue;
+        const double dist = (pa->fit.position_mm - pb->fit.position_mm).norm();
+        d.per_robot_mm.emplace_back(r.name, dist);
+        lo = std::min(lo, dist);
+        hi = std::max(hi, dist);
+      }
+      if (d.per_robot_mm.empty()) continue;
+      d.spread_mm = hi - lo;
+      out.push_back(d);
+    }
+  return out;
+}
+
+std::vector<MappedResidual> mappedResiduals(const std::vector<RobotResult>& robots, int reference) {
+  std::vector<MappedResidual> out;
+  if (reference < 0 || reference >= static_cast<int>(robots.size())) return out;
+  const auto& ref = robots[static_cast<size_t>(reference)];
+  for (const auto& r : robots) {
+    if (r.is_reference || !r.has_pose) continue;
+    for (const auto& p : r.points) {
+      const auto* q = ref.findPoint(p.fit.point);
+      if (!q) continue;
+      MappedResidual m;
+      m.robot = r.name;
+      m.point = p.fit.point;
+      const Eigen::Vector4d x = r.T_reference_robot * p.fit.position_mm.homogeneous();
+      m.residual_mm = x.head<3>() - q->fit.position_mm;
+      m.norm_mm = m.residual_mm.norm();
+      out.push_back(m);
+    }
+  }
+  return out;
+}
+
+SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const MultilaterationOptions& options,
+                    bool paper_frame) {
+  SplitHalf out;
+  out.robot = robot.name;
+  Vec3 pts[2][3];
+  int lo_first = 0, hi_first = 0, lo_second = 0, hi_second = 0;
+  for (int k = 1; k <= 3; ++k) {
+    const PointData* pd = robot.findPoint(k);
+    const PointResult* pr = full.findPoint(k);
+    if (!pd || !pr) {
+      out.note = "needs calibration points 1, 2 and 3";
+      return out;
+    }
+    // The samples the full fit used: faults found there stay out of both halves.
+    std::vector<Observation> usable;
+    for (size_t j = 0; j < pd->samples.size() && j < pr->fit.samples.size(); ++j)
+      if (pr->fit.samples[j].status == SampleStatus::Used) usable.push_back(pd->samples[j]);
+    const size_t half = (usable.size() + 1) / 2;
+    if (usable.size() - half < 4) {
+      out.note = "point " + std::to_string(k) + " has " + std::to_string(usable.size()) +
+                 " usable samples; each half needs at least 4";
+      return out;
+    }
+    for (int h = 0; h < 2; ++h) {
+      PointData part;
+      part.point = k;
+      part.samples.assign(usable.begin() + (h == 0 ? 0 : static_cast<std::ptrdiff_t>(half)),
+                          h == 0 ? usable.begin() + static_cast<std::ptrdiff_t>(half) : usable.end());
+      if (k == 1) {
+        (h == 0 ? lo_first : lo_second) = part.samples.front().sample;
+        (h == 0 ? hi_first : hi_second) = part.samples.back().sample;
+      }
+      PointFitCandidates c = fitPoint(part, options);
+      if (!c.candidates[0].ok) {
+        out.note = "half " + std::to_string(h + 1) + ": " + c.candidates[0].error;
+        return out;
+      }
+      size_t pick = 0;
+      if (c.ambiguous()) {
+        const double d0 = (c.candidates[0].position_mm - pr->fit.position_mm).norm();
+        const double d1 = (c.candidates[1].position_mm - pr->fit.position_mm).norm();
+        pick = d1 < d0 ? 1 : 0;
+      }
+      const PointFit& f = c.candidates[pick];
+      for (const auto& w : f.warnings) out.warnings.push_back("split-half " + std::to_string(h + 1) + ", " + w);
+      pts[h][k - 1] = f.position_mm;
+    }
+  }
+  out.halves = "samples " + std::to_string(lo_first) + "-" + std::to_string(hi_first) + " vs " +
+               std::to_string(lo_second) + "-" + std::to_string(hi_second);
+  ToolFrameResult f[2];
+  for (int h = 0; h < 2; ++h) {
+    f[h] = paper_frame ? paperToolFrame(pts[h][0], pts[h][1], pts[h][2])
+                       : toolFrameFromPoints(pts[h][0], pts[h][1], pts[h][2]);
+    if (!f[h].ok) {
+      out.note = "half " + std::to_string(h + 1) + ": " + f[h].error;
+      return out;
+    }
+  }
+  out.delta_position_mm = (f[0].T_robot_G.block<3, 1>(0, 3) - f[1].T_robot_G.block<3, 1>(0, 3)).norm();
+  const Vec3 e0 = paperEulerDeg(f[0].T_robot_G), e1 = paperEulerDeg(f[1].T_robot_G);
+  double s = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double d = geometry::wrapDeg180(e0[i] - e1[i]);
+    s += d * d;
+  }
+  out.delta_angle_deg = std::sqrt(s);
+  if (!paper_frame)
+    out.rotation_angle_deg = geometry::rad2deg(geometry::rotationAngleBetween(
+        f[0].T_robot_G.block<3, 3>(0, 0), f[1].T_robot_G.block<3, 3>(0, 0)));
+  out.ok = true;
+  return out;
+}
+
+}  // namespace wirecal::calib

@@ -1,0 +1,164 @@
+#include "calib/JointSolver.h"
+
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+namespace wirecal::calib {
+
+int JointSolution::poseIndex(int robot) const {
+  if (robot == reference) return -1;
+  const int slot = robot < reference ? robot : robot - 1;
+  return 3 * points + 6 * slot;
+}
+
+int JointSolution::offsetIndex() const {
+  return estimate_offset ? 3 * points + 6 * (robots - 1) : -1;
+}
+
+namespace {
+
+struct Layout {
+  int points, robots, reference;
+  bool offset;
+  int size() const { return 3 * points + 6 * (robots - 1) + (offset ? 1 : 0); }
+  int pose(int robot) const {
+    if (robot == reference) return -1;
+    return 3 * points + 6 * (robot < reference ? robot : robot - 1);
+  }
+  int off() const { return offset ? 3 * points + 6 * (robots - 1) : -1; }
+};
+
+double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Eigen::MatrixXd* JtJ,
+                Eigen::VectorXd* Jtr, std::vector<double>* residuals) {
+  const int n = L.size();
+  if (JtJ) JtJ->setZero(n, n);
+  if (Jtr) Jtr->setZero(n);
+  if (residuals) residuals->assign(pb.observations.size(), 0.0);
+  std::vector<Iso3> inv(s.T_ref_robot.size());
+  for (size_t i = 0; i < inv.size(); ++i) inv[i] = s.T_ref_robot[i].inverse();
+  double chi2 = 0;
+  const double c = pb.estimate_offset ? s.offset_mm : pb.fixed_offset_mm;
+  Eigen::Matrix<double, 1, 10> j;
+  for (size_t o = 0; o < pb.observations.size(); ++o) {
+    const auto& ob = pb.observations[o];
+    const Iso3& Ti = inv[static_cast<size_t>(ob.robot)];
+    const Vec3 x = Ti * s.points_ref_mm[static_cast<size_t>(ob.point)];
+    const Vec3 d = x - ob.tcp_mm;
+    const double dn = d.norm();
+    const double r = dn - (ob.wire_length_mm + c);
+    const double w = 1.0 / pb.robot_sigma_mm[static_cast<size_t>(ob.robot)];
+    if (residuals) (*residuals)[o] = r;
+    chi2 += (w * r) * (w * r);
+    if (!JtJ || dn <= 0) continue;
+    const Vec3 u = d / dn;
+    // dr/dP = u^T R_i^T ; dr/drho = -u^T ; dr/dphi = u^T [x]x ; dr/dc = -1.
+    j.setZero();
+    // Ti.linear() is R_i^T, so dr/dP = u^T R_i^T = (R_i u)^T with R_i = Ti.linear()^T.
+    j.segment<3>(0) = (Ti.linear().transpose() * u).transpose();
+    j.segment<3>(3) = -u.transpose();
+    j.segment<3>(6) = (geometry::skew(x).transpose() * u).transpose();
+    j(9) = -1.0;
+    const int ip = 3 * ob.point;
+    const int ix = L.pose(ob.robot);
+    const int ic = L.off();
+    int idx[10];
+    int cnt = 0;
+    int col[10];
+    for (int a = 0; a < 3; ++a) { idx[cnt] = ip + a; col[cnt++] = a; }
+    if (ix >= 0)
+      for (int a = 0; a < 6; ++a) { idx[cnt] = ix + a; col[cnt++] = 3 + a; }
+    if (ic >= 0) { idx[cnt] = ic; col[cnt++] = 9; }
+    for (int a = 0; a < cnt; ++a) {
+      const double ja = w * j(col[a]);
+      (*Jtr)(idx[a]) += ja * w * r;
+      for (int b = 0; b < cnt; ++b) (*JtJ)(idx[a], idx[b]) += ja * w * j(col[b]);
+    }
+  }
+  return chi2;
+}
+
+JointState apply(const Layout& L, const JointState& s, const Eigen::VectorXd& dx) {
+  JointState t = s;
+  for (int k = 0; k < L.points; ++k) t.points_ref_mm[static_cast<size_t>(k)] += dx.segment<3>(3 * k);
+  for (int i = 0; i < L.robots; ++i) {
+    const int ix = L.pose(i);
+    if (ix < 0) continue;
+    const Vec3 rho = dx.segment<3>(ix);
+    const Vec3 phi = dx.segment<3>(ix + 3);
+    t.T_ref_robot[static_cast<size_t>(i)] =
+        s.T_ref_robot[static_cast<size_t>(i)] * geometry::makeTransform(geometry::expSO3(phi), rho);
+  }
+  if (L.offset) t.offset_mm += dx(L.off());
+  return t;
+}
+
+}  // namespace
+
+JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
+  JointSolution sol;
+  sol.points = pb.points;
+  sol.robots = pb.robots;
+  sol.reference = pb.reference;
+  sol.estimate_offset = pb.estimate_offset;
+  const Layout L{pb.points, pb.robots, pb.reference, pb.estimate_offset};
+  const int n = L.size();
+  const int m = static_cast<int>(pb.observations.size());
+  if (static_cast<int>(start.points_ref_mm.size()) != pb.points ||
+      static_cast<int>(start.T_ref_robot.size()) != pb.robots ||
+      static_cast<int>(pb.robot_sigma_mm.size()) != pb.robots) {
+    sol.error = "joint solve: inconsistent problem sizes";
+    return sol;
+  }
+  if (m <= n) {
+    sol.error = "joint solve: " + std::to_string(m) + " wire lengths for " + std::to_string(n) + " unknowns";
+    return sol;
+  }
+  JointState s = start;
+  Eigen::MatrixXd JtJ;
+  Eigen::VectorXd Jtr;
+  double chi2 = evaluate(pb, L, s, &JtJ, &Jtr, nullptr);
+  double lambda = 1e-4;
+  int it = 0;
+  for (; it < pb.max_iterations; ++it) {
+    bool improved = false;
+    bool converged = false;
+    for (int tries = 0; tries < 25; ++tries) {
+      Eigen::MatrixXd A = JtJ;
+      A.diagonal().array() += lambda * (JtJ.diagonal().array() + 1e-12);
+      const Eigen::VectorXd dx = -A.ldlt().solve(Jtr);
+      if (!dx.allFinite()) break;
+      const JointState t = apply(L, s, dx);
+      const double c2 = evaluate(pb, L, t, nullptr, nullptr, nullptr);
+      if (c2 <= chi2) {
+        const double rel = (chi2 - c2) / std::max(chi2, 1e-300);
+        s = t;
+        chi2 = evaluate(pb, L, s, &JtJ, &Jtr, nullptr);
+        lambda = std::max(lambda / 10, 1e-12);
+        improved = true;
+        converged = rel < 1e-14 || dx.norm() < 1e-11;
+        break;
+      }
+      lambda *= 10;
+    }
+    if (!improved || converged) break;
+  }
+  sol.iterations = it;
+  chi2 = evaluate(pb, L, s, &JtJ, &Jtr, &sol.residuals_mm);
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(JtJ);
+  if (lu.rank() < n) {
+    sol.error = "joint solve: the data do not determine every unknown (the calibration points may be collinear)";
+    return sol;
+  }
+  sol.chi2 = chi2;
+  sol.dof = m - n;
+  sol.variance_factor = std::max(1.0, chi2 / sol.dof);
+  sol.covariance = lu.inverse() * sol.variance_factor;
+  sol.state = s;
+  sol.ok = std::isfinite(chi2);
+  if (!sol.ok) sol.error = "joint solve diverged";
+  return sol;
+}
+
+}  // namespace wirecal::calib

@@ -1,0 +1,67 @@
+#pragma once
+// Maximum-likelihood joint solve over every raw wire length (method.md section 3, `joint`).
+//
+// Unknowns: the K calibration points in the reference robot's frame, the pose T_ref_i of every other
+// robot (6 each, right perturbation T_ref_i * Exp([rho; phi]), rho in mm, phi in rad) and optionally
+// one common wire offset c. Residual of sample j of robot i at point k, weighted by 1/sigma_i:
+//   r = || T_ref_i^-1 * P_k - t_ij || - (L_ij + c)
+// Levenberg-Marquardt on the normal equations (the problem is small: 3K + 6(N-1) + 1 unknowns).
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "geometry/Transform.h"
+
+namespace wirecal::calib {
+
+using geometry::Iso3;
+using geometry::Vec3;
+
+struct JointObservation {
+  int robot = 0;       // robot index
+  int point = 0;       // point slot index 0..K-1
+  Vec3 tcp_mm = Vec3::Zero();
+  double wire_length_mm = 0;
+};
+
+struct JointProblem {
+  int robots = 0;
+  int reference = 0;
+  int points = 0;
+  std::vector<JointObservation> observations;
+  std::vector<double> robot_sigma_mm;  // per robot 1-sigma of one residual (weights)
+  bool estimate_offset = false;
+  double fixed_offset_mm = 0;          // c when not estimated
+  int max_iterations = 200;
+};
+
+struct JointState {
+  std::vector<Vec3> points_ref_mm;     // P_k in the reference frame
+  std::vector<Iso3> T_ref_robot;       // identity for the reference
+  double offset_mm = 0;
+};
+
+struct JointSolution {
+  bool ok = false;
+  std::string error;
+  JointState state;
+  Eigen::MatrixXd covariance;          // of the parameter vector, scaled by max(1, chi2/dof)
+  double chi2 = 0;                     // weighted sum of squares at the solution
+  int dof = 0;
+  double variance_factor = 1;          // max(1, chi2/dof)
+  int iterations = 0;
+  std::vector<double> residuals_mm;    // unweighted, per observation
+
+  // Indices into the parameter vector.
+  int pointIndex(int k) const { return 3 * k; }
+  int poseIndex(int robot) const;      // -1 for the reference
+  int offsetIndex() const;             // -1 when the offset is not estimated
+  int points = 0, robots = 0, reference = 0;
+  bool estimate_offset = false;
+};
+
+JointSolution solveJoint(const JointProblem& problem, const JointState& start);
+
+}  // namespace wirecal::calib

@@ -1,0 +1,602 @@
+#include "calib/Multilateration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <nlopt.hpp>
+#include <random>
+#include <sstream>
+
+#include <Eigen/Cholesky>
+#include <Eigen/QR>
+#include <Eigen/SVD>
+
+#include "calib/Statistics.h"
+
+namespace wirecal::calib {
+
+namespace {
+
+constexpr double kTukeyC = 4.685;     // 95 % efficiency at the Gaussian
+constexpr double kTentativeK = 3.5;   // tentative outlier cut after the robust fit (x scale)
+
+bool sameReading(const Observation& a, const Observation& b) {
+  if (!a.raw.empty() && !b.raw.empty()) return a.raw == b.raw;
+  return std::memcmp(&a.wire_length_mm, &b.wire_length_mm, sizeof(double)) == 0;
+}
+
+std::string fmt(double v, int prec = 2) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(prec);
+  s << v;
+  return s.str();
+}
+
+struct FitSet {
+  std::vector<Vec3> tcp;
+  std::vector<double> range;  // L + c
+};
+
+double cost(const FitSet& s, const Vec3& p, const std::vector<int>& idx) {
+  double c = 0;
+  for (int i : idx) {
+    const double r = (s.tcp[static_cast<size_t>(i)] - p).norm() - s.range[static_cast<size_t>(i)];
+    c += r * r;
+  }
+  return c;
+}
+
+FitSet subset(const FitSet& s, const std::vector<int>& idx) {
+  FitSet out;
+  for (int i : idx) {
+    out.tcp.push_back(s.tcp[static_cast<size_t>(i)]);
+    out.range.push_back(s.range[static_cast<size_t>(i)]);
+  }
+  return out;
+}
+
+// Bounded global search (NLopt DIRECT-L) over a box around the centroid; returns the best point.
+struct GlobalData {
+  const FitSet* set;
+};
+double globalObjective(const std::vector<double>& x, std::vector<double>& /*grad*/, void* data) {
+  const auto* d = static_cast<const GlobalData*>(data);
+  const Vec3 p(x[0], x[1], x[2]);
+  double c = 0;
+  for (size_t i = 0; i < d->set->tcp.size(); ++i) {
+    const double r = (d->set->tcp[i] - p).norm() - d->set->range[i];
+    c += r * r;
+  }
+  return c;
+}
+
+bool globalSearch(const FitSet& set, const Vec3& centre, double half, Vec3& p) {
+  try {
+    nlopt::opt opt(nlopt::GN_DIRECT_L, 3);
+    std::vector<double> lb(3), ub(3), x(3);
+    for (int k = 0; k < 3; ++k) {
+      lb[static_cast<size_t>(k)] = centre[k] - half;
+      ub[static_cast<size_t>(k)] = centre[k] + half;
+      x[static_cast<size_t>(k)] = centre[k];
+    }
+    opt.set_lower_bounds(lb);
+    opt.set_upper_bounds(ub);
+    GlobalData data{&set};
+    opt.set_min_objective(globalObjective, &data);
+    opt.set_maxeval(6000);
+    opt.set_xtol_abs(1e-3);
+    double best = 0;
+    opt.optimize(x, best);
+    p = Vec3(x[0], x[1], x[2]);
+    return std::isfinite(best);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+struct Layout {
+  Vec3 centroid = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();
+  Vec3 e1 = Vec3::UnitX(), e2 = Vec3::UnitY();
+  double thickness = 0, extent = 0;
+};
+
+Layout layoutOf(const std::vector<Vec3>& pts) {
+  Layout l;
+  for (const auto& t : pts) l.centroid += t;
+  l.centroid /= static_cast<double>(pts.size());
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(pts.size()), 3);
+  for (size_t i = 0; i < pts.size(); ++i) A.row(static_cast<Eigen::Index>(i)) = (pts[i] - l.centroid).transpose();
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinV);
+  const double n = static_cast<double>(pts.size());
+  l.extent = svd.singularValues()(0) / std::sqrt(n);
+  l.thickness = svd.singularValues()(2) / std::sqrt(n);
+  l.e1 = svd.matrixV().col(0);
+  l.e2 = svd.matrixV().col(1);
+  l.normal = svd.matrixV().col(2);
+  return l;
+}
+
+// Start for an (almost) planar layout: in-plane position from the differenced equations, distance
+// from the plane from the mean squared range; both signs returned.
+std::vector<Vec3> planarStarts(const FitSet& s, const Layout& l) {
+  const size_t n = s.tcp.size();
+  std::vector<Eigen::Vector2d> a(n);
+  Eigen::Vector2d abar = Eigen::Vector2d::Zero();
+  double l2bar = 0, a2bar = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3 d = s.tcp[i] - l.centroid;
+    a[i] = Eigen::Vector2d(d.dot(l.e1), d.dot(l.e2));
+    abar += a[i];
+    l2bar += s.range[i] * s.range[i];
+    a2bar += a[i].squaredNorm();
+  }
+  abar /= static_cast<double>(n);
+  l2bar /= static_cast<double>(n);
+  a2bar /= static_cast<double>(n);
+  Eigen::MatrixXd M(static_cast<Eigen::Index>(n), 2);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(n));
+  for (size_t i = 0; i < n; ++i) {
+    M.row(static_cast<Eigen::Index>(i)) = (-2.0 * (a[i] - abar)).transpose();
+    b(static_cast<Eigen::Index>(i)) = (s.range[i] * s.range[i] - l2bar) - (a[i].squaredNorm() - a2bar);
+  }
+  const Eigen::Vector2d q = M.colPivHouseholderQr().solve(b);
+  double h2 = 0;
+  for (size_t i = 0; i < n; ++i) h2 += s.range[i] * s.range[i] - (a[i] - q).squaredNorm();
+  h2 /= static_cast<double>(n);
+  const double h = h2 > 0 ? std::sqrt(h2) : 0.0;
+  const Vec3 base = l.centroid + q(0) * l.e1 + q(1) * l.e2;
+  return {base + h * l.normal, base - h * l.normal};
+}
+
+// Normal matrix J^T J of the unweighted fit at p on idx.
+Mat3 normalMatrix(const FitSet& s, const Vec3& p, const std::vector<int>& idx) {
+  Mat3 N = Mat3::Zero();
+  for (int i : idx) {
+    const Vec3 d = p - s.tcp[static_cast<size_t>(i)];
+    const double dn = d.norm();
+    if (dn <= 0) continue;
+    const Vec3 u = d / dn;
+    N += u * u.transpose();
+  }
+  return N;
+}
+
+struct Robust {
+  Vec3 p;
+  std::vector<int> inliers;  // indices into the fit set
+  bool ok = false;
+  bool used_global = false;
+};
+
+// Least median of squares over 4-sample subsets (all of them for small sets, a fixed-seed random
+// selection for large ones): a start that up to half the samples being faulty cannot pull.
+bool lmedsStart(const FitSet& set, Vec3& best) {
+  const size_t n = set.tcp.size();
+  double best_med = std::numeric_limits<double>::infinity();
+  std::vector<double> r(n);
+  auto score = [&](const Vec3& p) {
+    for (size_t i = 0; i < n; ++i) r[i] = std::abs((set.tcp[i] - p).norm() - set.range[i]);
+    const double med = stats::median(r);
+    if (med < best_med) {
+      best_med = med;
+      best = p;
+    }
+  };
+  Vec3 p;
+  if (linearStart(set.tcp, set.range, p)) score(p);
+  std::vector<Vec3> t(4);
+  std::vector<double> l(4);
+  auto trySubset = [&](size_t a, size_t b, size_t c, size_t d) {
+    const size_t idx[4] = {a, b, c, d};
+    for (int k = 0; k < 4; ++k) {
+      t[static_cast<size_t>(k)] = set.tcp[idx[k]];
+      l[static_cast<size_t>(k)] = set.range[idx[k]];
+    }
+    Vec3 q;
+    if (linearStart(t, l, q)) score(q);
+  };
+  if (n <= 12) {
+    for (size_t a = 0; a < n; ++a)
+      for (size_t b = a + 1; b < n; ++b)
+        for (size_t c = b + 1; c < n; ++c)
+          for (size_t d = c + 1; d < n; ++d) trySubset(a, b, c, d);
+  } else {
+    std::mt19937 rng(12345);
+    std::uniform_int_distribution<size_t> pick(0, n - 1);
+    for (int draw = 0; draw < 400; ++draw) {
+      size_t a = pick(rng), b = pick(rng), c = pick(rng), d = pick(rng);
+      if (a == b || a == c || a == d || b == c || b == d || c == d) continue;
+      trySubset(a, b, c, d);
+    }
+  }
+  return std::isfinite(best_med);
+}
+
+Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, const MultilaterationOptions& o) {
+  Robust out;
+  std::vector<int> all(set.tcp.size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  Vec3 p = start;
+  // Plain least squares from the start; the robust path below starts from `start` itself so that
+  // faulty samples cannot pull it first.
+  Vec3 ls = start;
+  bool local_ok = refinePoint(set.tcp, set.range, ls, o.max_iterations);
+  if (!o.robust) p = ls;
+  using GS = MultilaterationOptions::GlobalSearch;
+  if (o.global_search == GS::Always || (!local_ok && o.global_search == GS::Fallback)) {
+    Vec3 g;
+    if (globalSearch(set, layout.centroid, o.global_box_half_mm, g)) {
+      if (refinePoint(set.tcp, set.range, g, o.max_iterations) &&
+          (!local_ok || cost(set, g, all) < cost(set, ls, all))) {
+        p = g;
+        local_ok = true;
+        out.used_global = true;
+      }
+    }
+  }
+  if (!local_ok || !p.allFinite()) return out;
+  out.p = p;
+  out.inliers = all;
+  out.ok = true;
+  if (!o.robust) return out;
+
+  const size_t n = set.tcp.size();
+  const double small_n = n > 3 ? std::sqrt(static_cast<double>(n) / static_cast<double>(n - 3)) : 1.0;
+  std::vector<double> r(n), w(n);
+  auto residuals = [&](const Vec3& q) {
+    for (size_t i = 0; i < n; ++i) r[i] = (set.tcp[i] - q).norm() - set.range[i];
+  };
+  // 1. Tukey biweight IRLS with a MAD scale: finds a fit that gross faults do not pull.
+  double scale = o.sensor_noise_mm;
+  for (int it = 0; it < 30; ++it) {
+    residuals(p);
+    scale = std::max(stats::madScale(r) * small_n, o.sensor_noise_mm);
+    int nonzero = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const double u = r[i] / (kTukeyC * scale);
+      w[i] = std::abs(u) < 1.0 ? (1 - u * u) * (1 - u * u) : 0.0;
+      if (w[i] > 0) ++nonzero;
+    }
+    if (nonzero < 4) break;
+    Vec3 q = p;
+    if (!refinePoint(set.tcp, set.range, q, 20, &w)) break;
+    const double step = (q - p).norm();
+    p = q;
+    if (step < 1e-7) break;
+  }
+  residuals(p);
+  std::vector<char> in(n, 1);
+  int count = 0;
+  for (size_t i = 0; i < n; ++i) {
+    in[i] = std::abs(r[i]) <= kTentativeK * scale ? 1 : 0;
+    count += in[i];
+  }
+  if (count < 4) std::fill(in.begin(), in.end(), 1);
+
+  // 2. Confirm: one sample at a time, externally studentised residuals against a Bonferroni t.
+  auto indices = [&]() {
+    std::vector<int> idx;
+    for (size_t i = 0; i < n; ++i)
+      if (in[i]) idx.push_back(static_cast<int>(i));
+    return idx;
+  };
+  for (size_t guard = 0; guard < 3 * n + 3; ++guard) {
+    std::vector<int> idx = indices();
+    Vec3 q = p;
+    if (!refinePoint(subset(set, idx).tcp, subset(set, idx).range, q, o.max_iterations)) break;
+    p = q;
+    residuals(p);
+    const int m = static_cast<int>(idx.size());
+    const double df_ext = m - 4;
+    if (df_ext < 1) break;
+    const Mat3 N = normalMatrix(set, p, idx);
+    const Mat3 Ninv = N.inverse();
+    double rss = 0;
+    for (int i : idx) rss += r[static_cast<size_t>(i)] * r[static_cast<size_t>(i)];
+    const double s2 = std::max(rss / (m - 3), o.sensor_noise_mm * o.sensor_noise_mm);
+    const double crit = stats::studentTQuantile(1.0 - o.outlier_alpha / (2.0 * static_cast<double>(n)), df_ext);
+    // Worst inlier.
+    int worst = -1;
+    double worst_t = 0;
+    for (int i : idx) {
+      const Vec3 d = p - set.tcp[static_cast<size_t>(i)];
+      const Vec3 u = d.normalized();
+      const double h = std::clamp(u.dot(Ninv * u), 0.0, 0.999999);
+      const double ri = r[static_cast<size_t>(i)];
+      const double s2i =
+          std::max(((m - 3) * s2 - ri * ri / (1 - h)) / df_ext, o.sensor_noise_mm * o.sensor_noise_mm);
+      const double t = std::abs(ri) / std::sqrt(s2i * (1 - h));
+      if (t > worst_t) {
+        worst_t = t;
+        worst = i;
+      }
+    }
+    // Re-admit rejected samples that the inlier fit predicts well.
+    bool changed = false;
+    const double crit_pred = stats::studentTQuantile(1.0 - o.outlier_alpha / (2.0 * static_cast<double>(n)), m - 3);
+    for (size_t i = 0; i < n; ++i) {
+      if (in[i]) continue;
+      const Vec3 u = (p - set.tcp[i]).normalized();
+      const double h = u.dot(Ninv * u);
+      const double t = std::abs(r[i]) / std::sqrt(s2 * (1 + h));
+      if (t <= crit_pred) {
+        in[i] = 1;
+        changed = true;
+      }
+    }
+    if (changed) continue;
+    if (worst >= 0 && worst_t > crit && m > 4) {
+      in[static_cast<size_t>(worst)] = 0;
+      continue;
+    }
+    break;
+  }
+  out.p = p;
+  out.inliers = indices();
+  return out;
+}
+
+}  // namespace
+
+bool MultilaterationOptions::isValid(std::string* error) const {
+  auto fail = [error](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (!(sensor_noise_mm > 0) || !std::isfinite(sensor_noise_mm)) return fail("sensor noise must be > 0 mm");
+  if (!(outlier_alpha > 0 && outlier_alpha < 0.5)) return fail("outlier probability must be in (0, 0.5)");
+  if (!(stale_min_motion_mm >= 0)) return fail("stale motion threshold must be >= 0 mm");
+  if (!std::isfinite(wire_offset_mm)) return fail("wire offset must be finite");
+  if (!(coplanar_ratio >= 0 && coplanar_ratio < 1)) return fail("coplanar ratio must be in [0, 1)");
+  if (!(mirror_chi2 >= 0)) return fail("mirror threshold must be >= 0");
+  if (!(global_box_half_mm > 0)) return fail("global search box must be > 0 mm");
+  if (max_iterations < 1) return fail("max iterations must be >= 1");
+  return true;
+}
+
+const char* sampleStatusName(SampleStatus s) {
+  switch (s) {
+    case SampleStatus::Used: return "used";
+    case SampleStatus::Disabled: return "disabled";
+    case SampleStatus::Validation: return "validation";
+    case SampleStatus::Outlier: return "outlier";
+    case SampleStatus::Stale: return "stale";
+  }
+  return "?";
+}
+
+std::vector<int> PointFit::rejected() const {
+  std::vector<int> out;
+  for (const auto& s : samples)
+    if (s.status == SampleStatus::Outlier || s.status == SampleStatus::Stale) out.push_back(s.sample);
+  return out;
+}
+
+std::vector<int> PointFit::stale() const {
+  std::vector<int> out;
+  for (const auto& s : samples)
+    if (s.status == SampleStatus::Stale) out.push_back(s.sample);
+  return out;
+}
+
+double PointFit::sd_mm() const { return std::sqrt(std::max(0.0, covariance_mm2.trace())); }
+
+bool linearStart(const std::vector<Vec3>& tcp, const std::vector<double>& range_mm, Vec3& p) {
+  const size_t n = tcp.size();
+  if (n < 4) return false;
+  Vec3 c = Vec3::Zero();
+  for (const auto& t : tcp) c += t;
+  c /= static_cast<double>(n);
+  Eigen::MatrixXd A(static_cast<Eigen::Index>(n), 4);
+  Eigen::VectorXd b(static_cast<Eigen::Index>(n));
+  for (size_t i = 0; i < n; ++i) {
+    const Vec3 t = tcp[i] - c;
+    A.row(static_cast<Eigen::Index>(i)) << -2 * t.x(), -2 * t.y(), -2 * t.z(), 1.0;
+    b(static_cast<Eigen::Index>(i)) = range_mm[i] * range_mm[i] - t.squaredNorm();
+  }
+  // Column scaling so that the constant column does not dominate the conditioning test.
+  Eigen::Vector4d scale = A.colwise().norm().transpose();
+  for (int k = 0; k < 4; ++k)
+    if (scale(k) <= 0) return false;
+  Eigen::MatrixXd As = A * scale.cwiseInverse().asDiagonal();
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(As, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const auto& sv = svd.singularValues();
+  if (!(sv(3) > 1e-9 * sv(0))) return false;
+  const Eigen::Vector4d xs = svd.solve(b);
+  const Eigen::Vector4d x = xs.cwiseQuotient(scale);
+  p = c + x.head<3>();
+  return p.allFinite();
+}
+
+bool refinePoint(const std::vector<Vec3>& tcp, const std::vector<double>& range_mm, Vec3& p, int max_iterations,
+                 const std::vector<double>* weights) {
+  const size_t n = tcp.size();
+  if (n < 3 || !p.allFinite()) return false;
+  auto eval = [&](const Vec3& q, Mat3* JtJ, Vec3* Jtr) {
+    double c = 0;
+    if (JtJ) JtJ->setZero();
+    if (Jtr) Jtr->setZero();
+    for (size_t i = 0; i < n; ++i) {
+      const double w = weights ? (*weights)[i] : 1.0;
+      if (w <= 0) continue;
+      const Vec3 d = q - tcp[i];
+      const double dn = d.norm();
+      const double r = dn - range_mm[i];
+      c += w * r * r;
+      if (JtJ && dn > 0) {
+        const Vec3 u = d / dn;  // analytic Jacobian of ||q - t|| with respect to q
+        *JtJ += w * u * u.transpose();
+        *Jtr += w * u * r;
+      }
+    }
+    return c;
+  };
+  double lambda = 1e-3;
+  Mat3 JtJ;
+  Vec3 Jtr;
+  double c = eval(p, &JtJ, &Jtr);
+  for (int it = 0; it < max_iterations; ++it) {
+    bool improved = false;
+    for (int tries = 0; tries < 20; ++tries) {
+      Mat3 A = JtJ;
+      A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-9).matrix();
+      const Vec3 step = -A.ldlt().solve(Jtr);
+      if (!step.allFinite()) return false;
+      const Vec3 q = p + step;
+      const double cq = eval(q, nullptr, nullptr);
+      if (cq <= c) {
+        const double rel = (c - cq) / std::max(c, 1e-30);
+        p = q;
+        lambda = std::max(lambda / 10, 1e-12);
+        c = eval(p, &JtJ, &Jtr);
+        improved = true;
+        if (step.norm() < 1e-10 * (1 + p.norm()) || rel < 1e-15) return p.allFinite();
+        break;
+      }
+      lambda *= 10;
+    }
+    if (!improved) return p.allFinite();  // at a minimum within numerical precision
+  }
+  return p.allFinite();
+}
+
+PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions& o) {
+  PointFit base;
+  base.point = data.point;
+  // Status of every sample; stale readings among enabled ones.
+  const Observation* prev = nullptr;
+  for (const auto& s : data.samples) {
+    SampleFit f;
+    f.sample = s.sample;
+    if (!s.enabled) {
+      f.status = SampleStatus::Disabled;
+    } else {
+      f.status = s.validation ? SampleStatus::Validation : SampleStatus::Used;
+      if (o.detect_stale && prev && sameReading(*prev, s) && (prev->tcp_mm - s.tcp_mm).norm() > o.stale_min_motion_mm)
+        f.status = SampleStatus::Stale;
+      prev = &s;
+    }
+    base.samples.push_back(f);
+  }
+  FitSet set;
+  std::vector<size_t> map;  // fit-set index -> sample index
+  for (size_t i = 0; i < data.samples.size(); ++i) {
+    if (base.samples[i].status != SampleStatus::Used) continue;
+    set.tcp.push_back(data.samples[i].tcp_mm);
+    set.range.push_back(data.samples[i].wire_length_mm + o.wire_offset_mm);
+    map.push_back(i);
+  }
+  PointFitCandidates out;
+  const auto n = set.tcp.size();
+  if (n < 4) {
+    base.error = "point " + std::to_string(data.point) + ": " + std::to_string(n) +
+                 " usable samples, at least 4 are needed (teach more poses)";
+    out.candidates.push_back(base);
+    return out;
+  }
+  const Layout layout = layoutOf(set.tcp);
+  std::vector<Vec3> starts;
+  Vec3 lin;
+  const bool have_linear = o.robust ? lmedsStart(set, lin) : linearStart(set.tcp, set.range, lin);
+  if (have_linear) {
+    starts.push_back(lin);
+    starts.push_back(lin - 2.0 * (lin - layout.centroid).dot(layout.normal) * layout.normal);
+  } else {
+    starts = planarStarts(set, layout);
+  }
+
+  std::vector<PointFit> fits;
+  for (const Vec3& start : starts) {
+    Robust rf = robustFit(set, start, layout, o);
+    if (!rf.ok) continue;
+    PointFit f = base;
+    f.ok = true;
+    f.used_global_search = rf.used_global;
+    f.position_mm = rf.p;
+    std::vector<char> in(n, 0);
+    for (int i : rf.inliers) in[static_cast<size_t>(i)] = 1;
+    double rss = 0;
+    for (size_t k = 0; k < n; ++k) {
+      auto& sf = f.samples[map[k]];
+      sf.residual_mm = (set.tcp[k] - rf.p).norm() - set.range[k];
+      if (in[k]) {
+        rss += sf.residual_mm * sf.residual_mm;
+      } else {
+        sf.status = SampleStatus::Outlier;
+      }
+    }
+    // Residuals of samples not in the fit set (validation, stale) at the estimate, for reporting.
+    for (size_t i = 0; i < data.samples.size(); ++i) {
+      auto& sf = f.samples[i];
+      if (sf.status == SampleStatus::Validation || sf.status == SampleStatus::Stale ||
+          sf.status == SampleStatus::Disabled)
+        sf.residual_mm = (data.samples[i].tcp_mm - rf.p).norm() - (data.samples[i].wire_length_mm + o.wire_offset_mm);
+    }
+    f.used = static_cast<int>(rf.inliers.size());
+    f.cost = rss;
+    f.rms_mm = std::sqrt(rss / f.used);
+    const double s_hat = f.used > 3 ? std::sqrt(rss / (f.used - 3)) : 0.0;
+    f.sigma_mm = std::max(s_hat, o.sensor_noise_mm);
+    const Mat3 N = normalMatrix(set, rf.p, rf.inliers);
+    Eigen::FullPivLU<Mat3> lu(N);
+    if (lu.rank() < 3) {
+      f.ok = false;
+      f.error = "point " + std::to_string(data.point) + ": the teach points do not determine the position";
+      fits.push_back(f);
+      continue;
+    }
+    f.covariance_mm2 = f.sigma_mm * f.sigma_mm * N.inverse();
+    std::vector<Vec3> used_tcp;
+    for (int i : rf.inliers) used_tcp.push_back(set.tcp[static_cast<size_t>(i)]);
+    const Layout ul = layoutOf(used_tcp);
+    f.plane_normal = ul.normal;
+    f.thickness_mm = ul.thickness;
+    f.extent_mm = ul.extent;
+    f.normal_sd_mm = std::sqrt(std::max(0.0, ul.normal.dot(f.covariance_mm2 * ul.normal)));
+    f.nearly_coplanar = ul.extent > 0 && ul.thickness < o.coplanar_ratio * ul.extent;
+    fits.push_back(f);
+  }
+  if (fits.empty()) {
+    base.error = "point " + std::to_string(data.point) + ": the fit did not converge";
+    out.candidates.push_back(base);
+    return out;
+  }
+  std::sort(fits.begin(), fits.end(), [](const PointFit& a, const PointFit& b) {
+    if (a.ok != b.ok) return a.ok;
+    return a.cost / std::max(a.used, 1) < b.cost / std::max(b.used, 1);
+  });
+  PointFit& best = fits[0];
+  out.candidates.push_back(best);
+  if (fits.size() == 2 && fits[1].ok && best.ok) {
+    const PointFit& other = fits[1];
+    const double dist = (other.position_mm - best.position_mm).norm();
+    // Compare both on the best candidate's inlier set, in units of its residual variance.
+    std::vector<int> idx;
+    for (size_t k = 0; k < n; ++k)
+      if (best.samples[map[k]].status == SampleStatus::Used) idx.push_back(static_cast<int>(k));
+    const double delta = (cost(set, other.position_mm, idx) - cost(set, best.position_mm, idx)) /
+                         (best.sigma_mm * best.sigma_mm);
+    if (dist > std::max(1.0, 3.0 * best.normal_sd_mm) && delta < o.mirror_chi2) out.candidates.push_back(other);
+  }
+  for (auto& f : out.candidates) {
+    if (!f.ok) continue;
+    if (f.nearly_coplanar || out.ambiguous()) {
+      std::string w = "point " + std::to_string(data.point) + ": the teach points lie close to one plane (" +
+                      fmt(f.thickness_mm) + " mm thick over " + fmt(f.extent_mm) +
+                      " mm): the point's distance along the plane normal is poorly determined (sd " +
+                      fmt(f.normal_sd_mm) + " mm)";
+      if (out.ambiguous()) w += " and a mirror solution fits the wire lengths as well";
+      w += "; teach poses at different distances from that plane";
+      f.warnings.push_back(w);
+    }
+    if (f.used_global_search)
+      f.warnings.push_back("point " + std::to_string(data.point) +
+                           ": the local fit failed; the position comes from the bounded global search");
+  }
+  return out;
+}
+
+}  // namespace wirecal::calib

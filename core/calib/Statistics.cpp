@@ -1,0 +1,116 @@
+#include "calib/Statistics.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace wirecal::calib::stats {
+
+double median(std::vector<double> values) {
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  const auto mid = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
+  const double upper = values[mid];
+  if (values.size() % 2 == 1) return upper;
+  const double lower = *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid));
+  return 0.5 * (lower + upper);
+}
+
+double madScale(const std::vector<double>& residuals) {
+  std::vector<double> a;
+  a.reserve(residuals.size());
+  for (double r : residuals) a.push_back(std::abs(r));
+  return 1.482602218505602 * median(std::move(a));
+}
+
+namespace {
+// Continued fraction for the incomplete beta function (modified Lentz).
+double betaContinuedFraction(double a, double b, double x) {
+  constexpr int kMaxIter = 300;
+  constexpr double kEps = 1e-15;
+  constexpr double kTiny = 1e-300;
+  const double qab = a + b;
+  const double qap = a + 1.0;
+  const double qam = a - 1.0;
+  double c = 1.0;
+  double d = 1.0 - qab * x / qap;
+  if (std::abs(d) < kTiny) d = kTiny;
+  d = 1.0 / d;
+  double h = d;
+  for (int m = 1; m <= kMaxIter; ++m) {
+    const double m2 = 2.0 * m;
+    double aa = m * (b - m) * x / ((qam + m2) * (a + m2));
+    d = 1.0 + aa * d;
+    if (std::abs(d) < kTiny) d = kTiny;
+    c = 1.0 + aa / c;
+    if (std::abs(c) < kTiny) c = kTiny;
+    d = 1.0 / d;
+    h *= d * c;
+    aa = -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2));
+    d = 1.0 + aa * d;
+    if (std::abs(d) < kTiny) d = kTiny;
+    c = 1.0 + aa / c;
+    if (std::abs(c) < kTiny) c = kTiny;
+    d = 1.0 / d;
+    const double del = d * c;
+    h *= del;
+    if (std::abs(del - 1.0) < kEps) break;
+  }
+  return h;
+}
+}  // namespace
+
+double incompleteBeta(double a, double b, double x) {
+  if (x <= 0.0) return 0.0;
+  if (x >= 1.0) return 1.0;
+  const double log_front =
+      std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
+  const double front = std::exp(log_front);
+  if (x < (a + 1.0) / (a + b + 2.0)) return front * betaContinuedFraction(a, b, x) / a;
+  return 1.0 - front * betaContinuedFraction(b, a, 1.0 - x) / b;
+}
+
+double studentTCdf(double t, double df) {
+  const double x = df / (df + t * t);
+  const double tail = 0.5 * incompleteBeta(0.5 * df, 0.5, x);
+  return t >= 0 ? 1.0 - tail : tail;
+}
+
+double studentTQuantile(double p, double df) {
+  if (p == 0.5) return 0.0;
+  if (p < 0.5) return -studentTQuantile(1.0 - p, df);
+  // Bisection on the upper tail probability, which is monotone; robust for tiny tail probabilities.
+  const double target_tail = 1.0 - p;
+  auto tail = [df](double t) { return 0.5 * incompleteBeta(0.5 * df, 0.5, df / (df + t * t)); };
+  double lo = 0.0;
+  double hi = 1.0;
+  while (tail(hi) > target_tail && hi < 1e12) hi *= 2.0;
+  for (int i = 0; i < 200 && (hi - lo) > 1e-12 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (tail(mid) > target_tail)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+double normalQuantile(double p) {
+  // Bisection on erfc: accurate to 1e-12 and plenty fast for the few calls made here.
+  if (p == 0.5) return 0.0;
+  if (p < 0.5) return -normalQuantile(1.0 - p);
+  const double target_tail = 1.0 - p;
+  auto tail = [](double z) { return 0.5 * std::erfc(z / std::sqrt(2.0)); };
+  double lo = 0.0;
+  double hi = 40.0;
+  for (int i = 0; i < 200 && (hi - lo) > 1e-13; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (tail(mid) > target_tail)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace wirecal::calib::stats

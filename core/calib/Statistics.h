@@ -1,0 +1,26 @@
+#pragma once
+// Small statistics helpers for the robust fits. Plain C++, no Qt.
+
+#include <vector>
+
+namespace wirecal::calib::stats {
+
+// Median of the values (copy is sorted). NaN for an empty input.
+double median(std::vector<double> values);
+
+// 1.4826 * median(|v|): a robust estimate of the standard deviation of residuals centred on zero.
+double madScale(const std::vector<double>& residuals);
+
+// Regularised incomplete beta function I_x(a, b), 0 <= x <= 1, a, b > 0.
+double incompleteBeta(double a, double b, double x);
+
+// Cumulative distribution of Student's t with `df` degrees of freedom (df > 0).
+double studentTCdf(double t, double df);
+
+// Quantile of Student's t: the t with studentTCdf(t, df) == p, 0 < p < 1.
+double studentTQuantile(double p, double df);
+
+// Quantile of the standard normal distribution.
+double normalQuantile(double p);
+
+}  // namespace wirecal::calib::stats

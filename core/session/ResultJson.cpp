@@ -1,0 +1,135 @@
+#include "session/ResultJson.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QString>
+
+namespace wirecal::session {
+
+namespace {
+
+QString qs(const std::string& s) { return QString::fromStdString(s); }
+
+QJsonArray vec(const Eigen::Vector3d& v) { return QJsonArray{v.x(), v.y(), v.z()}; }
+
+QJsonArray mat(const Eigen::Matrix4d& m) {
+  QJsonArray rows;
+  for (int i = 0; i < 4; ++i) rows.append(QJsonArray{m(i, 0), m(i, 1), m(i, 2), m(i, 3)});
+  return rows;
+}
+
+QJsonArray ints(const std::vector<int>& v) {
+  QJsonArray a;
+  for (int x : v) a.append(x);
+  return a;
+}
+
+QJsonArray strings(const std::vector<std::string>& v) {
+  QJsonArray a;
+  for (const auto& s : v) a.append(qs(s));
+  return a;
+}
+
+}  // namespace
+
+std::string resultToJson(const calib::CalibrationResult& res, const calib::Problem& pb) {
+  QJsonObject root;
+  root[QStringLiteral("schema")] = QStringLiteral("wirecal.result/1");
+  root[QStringLiteral("status")] = res.ok() ? QStringLiteral("ok") : QStringLiteral("failed");
+  if (!res.ok()) root[QStringLiteral("error")] = qs(res.message);
+  const bool ref_ok = res.reference >= 0 && res.reference < static_cast<int>(pb.robots.size());
+  root[QStringLiteral("reference")] = ref_ok ? qs(pb.robots[static_cast<size_t>(res.reference)].name) : QJsonValue();
+  root[QStringLiteral("frame_method")] = QString::fromLatin1(calib::frameMethodName(res.frame_method));
+  root[QStringLiteral("wire_offset_mm")] = res.wire_offset_mm;
+  root[QStringLiteral("wire_offset_sd_mm")] = res.wire_offset_sd_mm ? QJsonValue(*res.wire_offset_sd_mm) : QJsonValue();
+
+  QJsonArray robots;
+  for (size_t r = 0; r < res.robots.size(); ++r) {
+    const auto& rr = res.robots[r];
+    QJsonObject o;
+    o[QStringLiteral("name")] = qs(rr.name);
+    o[QStringLiteral("is_reference")] = rr.is_reference;
+    o[QStringLiteral("T_reference_robot")] = rr.has_pose ? QJsonValue(mat(rr.T_reference_robot)) : QJsonValue();
+    const bool sd = rr.has_uncertainty || rr.is_reference;
+    o[QStringLiteral("sd_translation_mm")] = sd ? QJsonValue(vec(rr.sd_translation_mm)) : QJsonValue();
+    o[QStringLiteral("sd_rotation_deg")] = sd ? QJsonValue(vec(rr.sd_rotation_deg)) : QJsonValue();
+    o[QStringLiteral("tool_frame")] = rr.has_tool_frame ? QJsonValue(mat(rr.T_robot_G)) : QJsonValue();
+    if (!rr.has_tool_frame) o[QStringLiteral("tool_frame_note")] = qs(rr.tool_frame_note);
+    QJsonArray points;
+    for (size_t k = 0; k < rr.points.size(); ++k) {
+      const auto& p = rr.points[k];
+      const auto& f = p.fit;
+      QJsonObject po;
+      po[QStringLiteral("point")] = f.point;
+      po[QStringLiteral("position_mm")] = vec(f.position_mm);
+      po[QStringLiteral("sd_mm")] = vec(f.covariance_mm2.diagonal().cwiseMax(0.0).cwiseSqrt());
+      po[QStringLiteral("rms_mm")] = f.rms_mm;
+      po[QStringLiteral("samples")] = static_cast<int>(f.samples.size());
+      po[QStringLiteral("used")] = f.used;
+      po[QStringLiteral("rejected")] = ints(f.rejected());
+      po[QStringLiteral("stale")] = ints(f.stale());
+      po[QStringLiteral("warnings")] = strings(f.warnings);
+      QJsonArray residuals;
+      for (const auto& s : f.samples)
+        residuals.append(QJsonObject{{QStringLiteral("sample"), s.sample},
+                                     {QStringLiteral("residual_mm"), s.residual_mm},
+                                     {QStringLiteral("status"), QString::fromLatin1(calib::sampleStatusName(s.status))}});
+      po[QStringLiteral("sample_residuals")] = residuals;
+      po[QStringLiteral("layout")] = QJsonObject{{QStringLiteral("thickness_mm"), f.thickness_mm},
+                                                 {QStringLiteral("extent_mm"), f.extent_mm},
+                                                 {QStringLiteral("normal_sd_mm"), f.normal_sd_mm},
+                                                 {QStringLiteral("nearly_coplanar"), f.nearly_coplanar}};
+      if (p.ambiguous)
+        po[QStringLiteral("mirror")] = QJsonObject{{QStringLiteral("position_mm"), vec(*p.mirror_mm)},
+                                                   {QStringLiteral("resolution"), qs(p.resolution)}};
+      points.append(po);
+    }
+    o[QStringLiteral("points")] = points;
+    robots.append(o);
+  }
+  root[QStringLiteral("robots")] = robots;
+
+  QJsonObject checks;
+  QJsonArray dists;
+  for (const auto& d : res.checks.inter_point_distances) {
+    QJsonObject per;
+    for (const auto& [name, v] : d.per_robot_mm) per[qs(name)] = v;
+    dists.append(QJsonObject{{QStringLiteral("points"), QJsonArray{d.point_a, d.point_b}},
+                             {QStringLiteral("per_robot_mm"), per},
+                             {QStringLiteral("spread_mm"), d.spread_mm}});
+  }
+  checks[QStringLiteral("inter_point_distances")] = dists;
+  QJsonArray mapped;
+  for (const auto& m : res.checks.mapped_residuals)
+    mapped.append(QJsonObject{{QStringLiteral("robot"), qs(m.robot)},
+                              {QStringLiteral("point"), m.point},
+                              {QStringLiteral("residual_mm"), vec(m.residual_mm)},
+                              {QStringLiteral("norm_mm"), m.norm_mm}});
+  checks[QStringLiteral("mapped_residuals")] = mapped;
+  QJsonArray split;
+  for (const auto& s : res.checks.split_half) {
+    QJsonObject o{{QStringLiteral("robot"), qs(s.robot)}, {QStringLiteral("ok"), s.ok}};
+    if (s.ok) {
+      o[QStringLiteral("halves")] = qs(s.halves);
+      o[QStringLiteral("delta_position_mm")] = s.delta_position_mm;
+      o[QStringLiteral("delta_angle_deg")] = s.delta_angle_deg;
+      o[QStringLiteral("rotation_angle_deg")] = s.rotation_angle_deg;
+      o[QStringLiteral("warnings")] = strings(s.warnings);
+    } else {
+      o[QStringLiteral("note")] = qs(s.note);
+    }
+    split.append(o);
+  }
+  checks[QStringLiteral("split_half")] = split;
+  root[QStringLiteral("checks")] = checks;
+  if (res.frame_method == calib::FrameMethod::Joint && res.ok())
+    root[QStringLiteral("solver")] = QJsonObject{{QStringLiteral("iterations"), res.iterations},
+                                                 {QStringLiteral("chi2"), res.chi2},
+                                                 {QStringLiteral("dof"), res.dof},
+                                                 {QStringLiteral("rms_mm"), res.rms_mm}};
+  root[QStringLiteral("warnings")] = strings(res.warnings);
+  return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
+}
+
+}  // namespace wirecal::session

@@ -1,0 +1,28 @@
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+set(WIRECAL_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
+    "The shared reference folder (data sets of the paper and of RobotCali)")
+get_filename_component(WIRECAL_SHARED_DIR "${WIRECAL_SHARED_DIR}" ABSOLUTE)
+
+# One Catch2 main for all test executables.
+add_library(wirecal_catch_main STATIC catch_main.cpp)
+target_link_libraries(wirecal_catch_main PUBLIC Catch2::Catch2 PRIVATE WireCal::flags)
+
+# wirecal_add_test(NAME LABEL SOURCES ... LIBS ...): a Catch2 executable whose test cases are
+# registered in CTest one by one, with a label per layer (ctest -L core.calib).
+function(wirecal_add_test name label)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE wirecal_catch_main ${ARG_LIBS} WireCal::flags)
+  target_compile_definitions(${name} PRIVATE
+    WIRECAL_SHARED_DIR="${WIRECAL_SHARED_DIR}"
+    WIRECAL_CLI_PATH="$<TARGET_FILE:wirecal-cli>")
+  catch_discover_tests(${name} TEST_PREFIX "${label}: " PROPERTIES LABELS ${label})
+endfunction()
+
+add_subdirectory(support)
+add_subdirectory(core/geometry)
+add_subdirectory(core/calib)
+add_subdirectory(core/session)
+add_subdirectory(app)
