@@ -96,6 +96,19 @@ JointState apply(const Layout& L, const JointState& s, const Eigen::VectorXd& dx
 
 }  // namespace
 
+double jointChi2(const JointProblem& pb, const JointState& s, Eigen::VectorXd* gradient) {
+  const Layout L{pb.points, pb.robots, pb.reference, pb.estimate_offset};
+  Eigen::MatrixXd JtJ;
+  Eigen::VectorXd Jtr;
+  const double c = evaluate(pb, L, s, gradient ? &JtJ : nullptr, gradient ? &Jtr : nullptr, nullptr);
+  if (gradient) *gradient = Jtr;
+  return c;
+}
+
+JointState jointRetract(const JointProblem& pb, const JointState& s, const Eigen::VectorXd& dx) {
+  return apply(Layout{pb.points, pb.robots, pb.reference, pb.estimate_offset}, s, dx);
+}
+
 JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
   JointSolution sol;
   sol.points = pb.points;

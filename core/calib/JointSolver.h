@@ -64,4 +64,10 @@ struct JointSolution {
 
 JointSolution solveJoint(const JointProblem& problem, const JointState& start);
 
+// Exposed for tests of the analytic Jacobian: chi2 at a state and, optionally, its gradient
+// J^T W r (half the derivative of chi2) in the parameter layout above; and the update used by the
+// solver (points += dx, T_ref_i = T_ref_i * Exp([rho; phi]), c += dc).
+double jointChi2(const JointProblem& problem, const JointState& state, Eigen::VectorXd* gradient);
+JointState jointRetract(const JointProblem& problem, const JointState& state, const Eigen::VectorXd& dx);
+
 }  // namespace wirecal::calib

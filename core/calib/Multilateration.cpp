@@ -215,7 +215,11 @@ bool lmedsStart(const FitSet& set, Vec3& best) {
   return std::isfinite(best_med);
 }
 
-Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, const MultilaterationOptions& o) {
+// tukey == false: plain least squares from the start, then the one-at-a-time confirmation starting
+// from every sample (rejects only what is significant). tukey == true: a Tukey biweight fit from the
+// start first, whose tentative outliers the confirmation then re-admits or keeps out.
+Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, const MultilaterationOptions& o,
+                 bool tukey) {
   Robust out;
   std::vector<int> all(set.tcp.size());
   for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
@@ -251,7 +255,7 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
   };
   // 1. Tukey biweight IRLS with a MAD scale: finds a fit that gross faults do not pull.
   double scale = o.sensor_noise_mm;
-  for (int it = 0; it < 30; ++it) {
+  for (int it = 0; it < (tukey ? 30 : 0); ++it) {
     residuals(p);
     scale = std::max(stats::madScale(r) * small_n, o.sensor_noise_mm);
     int nonzero = 0;
@@ -270,11 +274,11 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
   residuals(p);
   std::vector<char> in(n, 1);
   int count = 0;
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t i = 0; tukey && i < n; ++i) {
     in[i] = std::abs(r[i]) <= kTentativeK * scale ? 1 : 0;
     count += in[i];
   }
-  if (count < 4) std::fill(in.begin(), in.end(), 1);
+  if (tukey && count < 4) std::fill(in.begin(), in.end(), 1);
 
   // 2. Confirm: one sample at a time, externally studentised residuals against a Bonferroni t.
   auto indices = [&]() {
@@ -498,19 +502,28 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     return out;
   }
   const Layout layout = layoutOf(set.tcp);
-  std::vector<Vec3> starts;
+  // Starts: the linear solution and, when robust, the least-median one; each with its mirror through
+  // the teach plane. The least-squares path is tried from every start, the Tukey path from the robust ones.
+  std::vector<std::pair<Vec3, bool>> starts;
+  auto addWithMirror = [&](const Vec3& q, bool tukey) {
+    starts.emplace_back(q, tukey);
+    starts.emplace_back(q - 2.0 * (q - layout.centroid).dot(layout.normal) * layout.normal, tukey);
+  };
   Vec3 lin;
-  const bool have_linear = o.robust ? lmedsStart(set, lin) : linearStart(set.tcp, set.range, lin);
-  if (have_linear) {
-    starts.push_back(lin);
-    starts.push_back(lin - 2.0 * (lin - layout.centroid).dot(layout.normal) * layout.normal);
+  if (linearStart(set.tcp, set.range, lin)) {
+    addWithMirror(lin, false);
   } else {
-    starts = planarStarts(set, layout);
+    for (const Vec3& q : planarStarts(set, layout)) starts.emplace_back(q, false);
+  }
+  Vec3 rob;
+  if (o.robust && lmedsStart(set, rob)) {
+    addWithMirror(rob, false);
+    addWithMirror(rob, true);
   }
 
   std::vector<PointFit> fits;
-  for (const Vec3& start : starts) {
-    Robust rf = robustFit(set, start, layout, o);
+  for (const auto& [start, tukey] : starts) {
+    Robust rf = robustFit(set, start, layout, o, tukey);
     if (!rf.ok) continue;
     PointFit f = base;
     f.ok = true;
@@ -564,22 +577,46 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     out.candidates.push_back(base);
     return out;
   }
-  std::sort(fits.begin(), fits.end(), [](const PointFit& a, const PointFit& b) {
+  // The preferred fit: the one keeping more samples, unless a fit with fewer has a significantly smaller
+  // residual variance (F test at the outlier probability). Rejections must earn their place.
+  const double floor2 = o.sensor_noise_mm * o.sensor_noise_mm;
+  auto s2 = [floor2](const PointFit& f) { return std::max(f.cost / std::max(f.used - 3, 1), floor2); };
+  auto better = [&](const PointFit& a, const PointFit& b) {
     if (a.ok != b.ok) return a.ok;
-    return a.cost / std::max(a.used, 1) < b.cost / std::max(b.used, 1);
-  });
-  PointFit& best = fits[0];
+    if (a.used == b.used) return s2(a) < s2(b);
+    const PointFit& more = a.used > b.used ? a : b;
+    const PointFit& fewer = a.used > b.used ? b : a;
+    const double F = s2(more) / s2(fewer);
+    const bool prefer_fewer = F > stats::fQuantile(1.0 - o.outlier_alpha, more.used - 3, fewer.used - 3);
+    return (&a == &fewer) == prefer_fewer;
+  };
+  size_t bi = 0;
+  for (size_t i = 1; i < fits.size(); ++i)
+    if (better(fits[i], fits[bi])) bi = i;
+  const PointFit best = fits[bi];
   out.candidates.push_back(best);
-  if (fits.size() == 2 && fits[1].ok && best.ok) {
-    const PointFit& other = fits[1];
-    const double dist = (other.position_mm - best.position_mm).norm();
-    // Compare both on the best candidate's inlier set, in units of its residual variance.
+  if (best.ok) {
+    // A mirror: another fit far from the best that explains the best's samples almost as well.
     std::vector<int> idx;
     for (size_t k = 0; k < n; ++k)
       if (best.samples[map[k]].status == SampleStatus::Used) idx.push_back(static_cast<int>(k));
-    const double delta = (cost(set, other.position_mm, idx) - cost(set, best.position_mm, idx)) /
-                         (best.sigma_mm * best.sigma_mm);
-    if (dist > std::max(1.0, 3.0 * best.normal_sd_mm) && delta < o.mirror_chi2) out.candidates.push_back(other);
+    const double c_best = cost(set, best.position_mm, idx);
+    double best_delta = std::numeric_limits<double>::infinity();
+    int mirror = -1;
+    for (size_t i = 0; i < fits.size(); ++i) {
+      if (i == bi || !fits[i].ok) continue;
+      if ((fits[i].position_mm - best.position_mm).norm() <= std::max(1.0, 3.0 * best.normal_sd_mm)) continue;
+      const double delta = (cost(set, fits[i].position_mm, idx) - c_best) / (best.sigma_mm * best.sigma_mm);
+      if (delta < best_delta) {
+        best_delta = delta;
+        mirror = static_cast<int>(i);
+      }
+    }
+    if (mirror >= 0 && best_delta < o.mirror_chi2) {
+      // Refit the mirror on the best's samples so that both candidates describe the same data.
+      PointFit m = fits[static_cast<size_t>(mirror)];
+      out.candidates.push_back(m);
+    }
   }
   for (auto& f : out.candidates) {
     if (!f.ok) continue;

@@ -95,6 +95,25 @@ double studentTQuantile(double p, double df) {
   return 0.5 * (lo + hi);
 }
 
+double fCdf(double x, double d1, double d2) {
+  if (x <= 0) return 0.0;
+  return incompleteBeta(0.5 * d1, 0.5 * d2, d1 * x / (d1 * x + d2));
+}
+
+double fQuantile(double p, double d1, double d2) {
+  double lo = 0.0;
+  double hi = 1.0;
+  while (fCdf(hi, d1, d2) < p && hi < 1e15) hi *= 2.0;
+  for (int i = 0; i < 200 && (hi - lo) > 1e-12 * hi; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (fCdf(mid, d1, d2) < p)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 double normalQuantile(double p) {
   // Bisection on erfc: accurate to 1e-12 and plenty fast for the few calls made here.
   if (p == 0.5) return 0.0;

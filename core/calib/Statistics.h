@@ -20,6 +20,10 @@ double studentTCdf(double t, double df);
 // Quantile of Student's t: the t with studentTCdf(t, df) == p, 0 < p < 1.
 double studentTQuantile(double p, double df);
 
+// Cumulative distribution and quantile of Fisher's F with (d1, d2) degrees of freedom.
+double fCdf(double x, double d1, double d2);
+double fQuantile(double p, double d1, double d2);
+
 // Quantile of the standard normal distribution.
 double normalQuantile(double p);
 

@@ -9,25 +9,32 @@ namespace wirecal::session {
 
 namespace {
 
-QString qs(const std::string& s) { return QString::fromStdString(s); }
+QString qs(const std::string& s) {
+  return QString::fromStdString(s);
+}
 
-QJsonArray vec(const Eigen::Vector3d& v) { return QJsonArray{v.x(), v.y(), v.z()}; }
+QJsonArray vec(const Eigen::Vector3d& v) {
+  return QJsonArray{v.x(), v.y(), v.z()};
+}
 
 QJsonArray mat(const Eigen::Matrix4d& m) {
   QJsonArray rows;
-  for (int i = 0; i < 4; ++i) rows.append(QJsonArray{m(i, 0), m(i, 1), m(i, 2), m(i, 3)});
+  for (int i = 0; i < 4; ++i)
+    rows.append(QJsonArray{m(i, 0), m(i, 1), m(i, 2), m(i, 3)});
   return rows;
 }
 
 QJsonArray ints(const std::vector<int>& v) {
   QJsonArray a;
-  for (int x : v) a.append(x);
+  for (int x : v)
+    a.append(x);
   return a;
 }
 
 QJsonArray strings(const std::vector<std::string>& v) {
   QJsonArray a;
-  for (const auto& s : v) a.append(qs(s));
+  for (const auto& s : v)
+    a.append(qs(s));
   return a;
 }
 
@@ -39,10 +46,12 @@ std::string resultToJson(const calib::CalibrationResult& res, const calib::Probl
   root[QStringLiteral("status")] = res.ok() ? QStringLiteral("ok") : QStringLiteral("failed");
   if (!res.ok()) root[QStringLiteral("error")] = qs(res.message);
   const bool ref_ok = res.reference >= 0 && res.reference < static_cast<int>(pb.robots.size());
-  root[QStringLiteral("reference")] = ref_ok ? qs(pb.robots[static_cast<size_t>(res.reference)].name) : QJsonValue();
+  root[QStringLiteral("reference")] =
+      ref_ok ? qs(pb.robots[static_cast<size_t>(res.reference)].name) : QJsonValue();
   root[QStringLiteral("frame_method")] = QString::fromLatin1(calib::frameMethodName(res.frame_method));
   root[QStringLiteral("wire_offset_mm")] = res.wire_offset_mm;
-  root[QStringLiteral("wire_offset_sd_mm")] = res.wire_offset_sd_mm ? QJsonValue(*res.wire_offset_sd_mm) : QJsonValue();
+  root[QStringLiteral("wire_offset_sd_mm")] =
+      res.wire_offset_sd_mm ? QJsonValue(*res.wire_offset_sd_mm) : QJsonValue();
 
   QJsonArray robots;
   for (size_t r = 0; r < res.robots.size(); ++r) {
@@ -50,7 +59,8 @@ std::string resultToJson(const calib::CalibrationResult& res, const calib::Probl
     QJsonObject o;
     o[QStringLiteral("name")] = qs(rr.name);
     o[QStringLiteral("is_reference")] = rr.is_reference;
-    o[QStringLiteral("T_reference_robot")] = rr.has_pose ? QJsonValue(mat(rr.T_reference_robot)) : QJsonValue();
+    o[QStringLiteral("T_reference_robot")] =
+        rr.has_pose ? QJsonValue(mat(rr.T_reference_robot)) : QJsonValue();
     const bool sd = rr.has_uncertainty || rr.is_reference;
     o[QStringLiteral("sd_translation_mm")] = sd ? QJsonValue(vec(rr.sd_translation_mm)) : QJsonValue();
     o[QStringLiteral("sd_rotation_deg")] = sd ? QJsonValue(vec(rr.sd_rotation_deg)) : QJsonValue();
@@ -72,9 +82,10 @@ std::string resultToJson(const calib::CalibrationResult& res, const calib::Probl
       po[QStringLiteral("warnings")] = strings(f.warnings);
       QJsonArray residuals;
       for (const auto& s : f.samples)
-        residuals.append(QJsonObject{{QStringLiteral("sample"), s.sample},
-                                     {QStringLiteral("residual_mm"), s.residual_mm},
-                                     {QStringLiteral("status"), QString::fromLatin1(calib::sampleStatusName(s.status))}});
+        residuals.append(
+            QJsonObject{{QStringLiteral("sample"), s.sample},
+                        {QStringLiteral("residual_mm"), s.residual_mm},
+                        {QStringLiteral("status"), QString::fromLatin1(calib::sampleStatusName(s.status))}});
       po[QStringLiteral("sample_residuals")] = residuals;
       po[QStringLiteral("layout")] = QJsonObject{{QStringLiteral("thickness_mm"), f.thickness_mm},
                                                  {QStringLiteral("extent_mm"), f.extent_mm},
@@ -94,7 +105,8 @@ std::string resultToJson(const calib::CalibrationResult& res, const calib::Probl
   QJsonArray dists;
   for (const auto& d : res.checks.inter_point_distances) {
     QJsonObject per;
-    for (const auto& [name, v] : d.per_robot_mm) per[qs(name)] = v;
+    for (const auto& [name, v] : d.per_robot_mm)
+      per[qs(name)] = v;
     dists.append(QJsonObject{{QStringLiteral("points"), QJsonArray{d.point_a, d.point_b}},
                              {QStringLiteral("per_robot_mm"), per},
                              {QStringLiteral("spread_mm"), d.spread_mm}});

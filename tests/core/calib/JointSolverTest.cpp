@@ -1,0 +1,73 @@
+#include <catch2/catch.hpp>
+
+#include "calib/JointSolver.h"
+#include "support/SyntheticCell.h"
+
+using namespace wirecal;
+using namespace wirecal::calib;
+
+namespace {
+JointProblem problemOf(const testing::Cell& cell, bool offset) {
+  JointProblem jp;
+  jp.robots = static_cast<int>(cell.problem.robots.size());
+  jp.points = static_cast<int>(cell.points_ref.size());
+  jp.estimate_offset = offset;
+  for (size_t r = 0; r < cell.problem.robots.size(); ++r) {
+    jp.robot_sigma_mm.push_back(0.2);
+    for (size_t k = 0; k < cell.problem.robots[r].points.size(); ++k)
+      for (const auto& s : cell.problem.robots[r].points[k].samples)
+        jp.observations.push_back({static_cast<int>(r), static_cast<int>(k), s.tcp_mm, s.wire_length_mm});
+  }
+  return jp;
+}
+JointState truthOf(const testing::Cell& cell) {
+  JointState s;
+  s.points_ref_mm = cell.points_ref;
+  s.T_ref_robot = cell.T_ref_robot;
+  s.offset_mm = cell.wire_offset_mm;
+  return s;
+}
+}  // namespace
+
+TEST_CASE("The joint solver's analytic gradient matches finite differences", "[joint]") {
+  testing::CellSpec spec = testing::CellSpec::threeRobots();
+  spec.wire_offset_mm = 1.5;
+  const auto cell = testing::makeCell(spec);
+  const auto jp = problemOf(cell, true);
+  JointState s = truthOf(cell);
+  // Move away from the optimum so that the gradient is not near zero.
+  Eigen::VectorXd d = Eigen::VectorXd::Zero(3 * jp.points + 6 * (jp.robots - 1) + 1);
+  for (int i = 0; i < d.size(); ++i) d(i) = (i % 2 ? 0.3 : -0.2) * (i >= 3 * jp.points ? 0.01 : 1.0);
+  s = jointRetract(jp, s, d);
+  Eigen::VectorXd g;
+  jointChi2(jp, s, &g);
+  for (int i = 0; i < g.size(); ++i) {
+    const double h = i >= 3 * jp.points && i < 3 * jp.points + 6 * (jp.robots - 1) && (i - 3 * jp.points) % 6 >= 3
+                         ? 1e-7
+                         : 1e-5;
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(g.size());
+    e(i) = h;
+    const double num = (jointChi2(jp, jointRetract(jp, s, e), nullptr) - jointChi2(jp, jointRetract(jp, s, -e), nullptr)) /
+                       (2 * h) / 2;  // gradient of chi2 / 2
+    CHECK(g(i) == Approx(num).epsilon(1e-4).margin(1e-3));
+  }
+}
+
+TEST_CASE("The joint solver converges from a perturbed start to the truth", "[joint]") {
+  testing::CellSpec spec = testing::CellSpec::threeRobots();
+  spec.wire_noise_mm = 0;
+  spec.robot_noise_mm = 0;
+  const auto cell = testing::makeCell(spec);
+  const auto jp = problemOf(cell, false);
+  JointState start = truthOf(cell);
+  for (auto& p : start.points_ref_mm) p += Vec3(8, -6, 5);
+  for (size_t r = 1; r < start.T_ref_robot.size(); ++r)
+    start.T_ref_robot[r] = start.T_ref_robot[r] *
+                           geometry::makeTransform(geometry::expSO3(Vec3(0.02, -0.03, 0.04)), Vec3(40, -30, 20));
+  const auto sol = solveJoint(jp, start);
+  REQUIRE(sol.ok);
+  for (size_t r = 0; r < cell.T_ref_robot.size(); ++r) {
+    CHECK(testing::translationError(sol.state.T_ref_robot[r], cell.T_ref_robot[r]) < 1e-6);
+    CHECK(testing::rotationErrorDeg(sol.state.T_ref_robot[r], cell.T_ref_robot[r]) < 1e-7);
+  }
+}

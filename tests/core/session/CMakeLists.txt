@@ -1,0 +1,3 @@
+wirecal_add_test(test_session core.session
+  SOURCES SessionTest.cpp CsvImportTest.cpp
+  LIBS WireCal::session)
