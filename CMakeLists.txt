@@ -28,6 +28,9 @@ if(WIRECAL_SANITIZE)
   target_compile_options(wirecal_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                  -fno-sanitize-recover=undefined)
   target_link_options(wirecal_flags INTERFACE -fsanitize=address,undefined)
+  # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::function in std::regex, used by
+  # Catch2) once sanitizers are on; the dev preset keeps the warning.
+  target_compile_options(wirecal_flags INTERFACE -Wno-maybe-uninitialized)
 endif()
 target_compile_definitions(wirecal_flags INTERFACE
   WIRECAL_VERSION="${PROJECT_VERSION}"

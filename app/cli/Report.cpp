@@ -29,7 +29,8 @@ void matrix(std::ostringstream& o, const Eigen::Matrix4d& m, const std::string& 
 
 }  // namespace
 
-std::string solveReport(const calib::CalibrationResult& res, const calib::Problem& pb, const std::string& source) {
+std::string solveReport(const calib::CalibrationResult& res, const calib::Problem& pb,
+                        const std::string& source) {
   std::ostringstream o;
   const std::string ref = pb.robots[static_cast<size_t>(res.reference)].name;
   o << "WireCal " << WIRECAL_VERSION << " - calibration of " << source << "\n";
@@ -41,8 +42,8 @@ std::string solveReport(const calib::CalibrationResult& res, const calib::Proble
   for (const auto& rr : res.robots) {
     o << "\n== " << rr.name << (rr.is_reference ? " (reference)" : "") << " ==\n";
     if (!rr.is_reference && rr.has_pose) {
-      o << "Base of " << rr.name << " in the " << ref << " frame, T_" << ref << "_" << rr.name
-        << " (x_" << ref << " = T * x_" << rr.name << "):\n";
+      o << "Base of " << rr.name << " in the " << ref << " frame, T_" << ref << "_" << rr.name << " (x_"
+        << ref << " = T * x_" << rr.name << "):\n";
       matrix(o, rr.T_reference_robot, "  ");
       const Eigen::Vector3d t = rr.T_reference_robot.block<3, 1>(0, 3);
       o << "  X " << f(t.x()) << "  Y " << f(t.y()) << "  Z " << f(t.z()) << " mm";
@@ -54,10 +55,10 @@ std::string solveReport(const calib::CalibrationResult& res, const calib::Proble
       }
       o << "\n";
       if (rr.has_uncertainty)
-        o << "  1-sigma: translation " << f(rr.sd_translation_mm.x()) << ", " << f(rr.sd_translation_mm.y()) << ", "
-          << f(rr.sd_translation_mm.z()) << " mm; rotation " << f(rr.sd_rotation_deg.x(), 4) << ", "
-          << f(rr.sd_rotation_deg.y(), 4) << ", " << f(rr.sd_rotation_deg.z(), 4) << " deg (about X, Y, Z of " << ref
-          << ")\n";
+        o << "  1-sigma: translation " << f(rr.sd_translation_mm.x()) << ", " << f(rr.sd_translation_mm.y())
+          << ", " << f(rr.sd_translation_mm.z()) << " mm; rotation " << f(rr.sd_rotation_deg.x(), 4) << ", "
+          << f(rr.sd_rotation_deg.y(), 4) << ", " << f(rr.sd_rotation_deg.z(), 4) << " deg (about X, Y, Z of "
+          << ref << ")\n";
     }
     if (rr.has_tool_frame) {
       o << "Calibration tool frame in the " << rr.name << " frame, T_" << rr.name << "_G:\n";
@@ -78,8 +79,8 @@ std::string solveReport(const calib::CalibrationResult& res, const calib::Proble
         o << "      rejected:";
         for (const auto& s : fit.samples)
           if (s.status == calib::SampleStatus::Outlier || s.status == calib::SampleStatus::Stale)
-            o << " " << s.sample << " (" << calib::sampleStatusName(s.status) << ", residual " << f(s.residual_mm, 2)
-              << " mm)";
+            o << " " << s.sample << " (" << calib::sampleStatusName(s.status) << ", residual "
+              << f(s.residual_mm, 2) << " mm)";
         o << "\n";
       }
       if (p.ambiguous)
@@ -93,7 +94,8 @@ std::string solveReport(const calib::CalibrationResult& res, const calib::Proble
     o << "Inter-point distances (the same in every frame when the calibration is good):\n";
     for (const auto& d : res.checks.inter_point_distances) {
       o << "  |p" << d.point_a << " - p" << d.point_b << "|:";
-      for (const auto& [name, v] : d.per_robot_mm) o << "  " << name << " " << f(v) << " mm";
+      for (const auto& [name, v] : d.per_robot_mm)
+        o << "  " << name << " " << f(v) << " mm";
       if (d.per_robot_mm.size() > 1) o << "   spread " << f(d.spread_mm) << " mm";
       o << "\n";
     }
@@ -117,7 +119,8 @@ std::string solveReport(const calib::CalibrationResult& res, const calib::Proble
 
   o << "\n== Warnings ==\n";
   if (res.warnings.empty()) o << "  none\n";
-  for (const auto& w : res.warnings) o << "  - " << w << "\n";
+  for (const auto& w : res.warnings)
+    o << "  - " << w << "\n";
   return o.str();
 }
 

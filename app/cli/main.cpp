@@ -77,7 +77,8 @@ std::optional<Args> parse(const std::vector<std::string>& argv, const std::vecto
 
 int solve(const std::vector<std::string>& argv) {
   std::string error;
-  auto args = parse(argv, {"--input", "--reference", "--frame-method"}, {"--estimate-offset", "--json"}, error);
+  auto args =
+      parse(argv, {"--input", "--reference", "--frame-method"}, {"--estimate-offset", "--json"}, error);
   if (!args) return usageError("solve: " + error);
   if (!args->values.count("--input")) return usageError("solve: --input FILE is required");
   const std::string input = args->values["--input"];
@@ -103,7 +104,8 @@ int solve(const std::vector<std::string>& argv) {
   auto problem = session.toProblem(reference);
   if (!problem) {
     std::string names;
-    for (const auto& r : session.robots) names += (names.empty() ? "" : ", ") + r.name;
+    for (const auto& r : session.robots)
+      names += (names.empty() ? "" : ", ") + r.name;
     std::cerr << "wirecal-cli: --reference '" << reference << "' is not a robot in " << input
               << " (robots: " << names << ")\n";
     return kBadInput;
@@ -116,7 +118,8 @@ int solve(const std::vector<std::string>& argv) {
   if (args->has("--json")) {
     std::cout << wirecal::session::resultToJson(result, *problem);
   } else if (result.ok()) {
-    std::cout << wirecal::cli::solveReport(result, *problem, std::filesystem::path(input).filename().string());
+    std::cout << wirecal::cli::solveReport(result, *problem,
+                                           std::filesystem::path(input).filename().string());
   }
   if (!result.ok()) {
     std::cerr << "wirecal-cli: the calibration failed: " << result.message << "\n";

@@ -31,11 +31,14 @@ std::string fmt(double v, int prec = 2) {
 
 std::string joinInts(const std::vector<int>& v) {
   std::string s;
-  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+  for (size_t i = 0; i < v.size(); ++i)
+    s += (i ? ", " : "") + std::to_string(v[i]);
   return s;
 }
 
-Mat4 toMat(const Iso3& T) { return T.matrix(); }
+Mat4 toMat(const Iso3& T) {
+  return T.matrix();
+}
 Iso3 toIso(const Mat4& M) {
   Iso3 T = Iso3::Identity();
   T.linear() = M.block<3, 3>(0, 0);
@@ -63,7 +66,9 @@ void resolveMirrors(const Problem& pb, std::vector<std::vector<PointFitCandidate
   auto position = [&](int r, int k, const std::vector<int>& choice) -> Vec3 {
     for (size_t a = 0; a < amb.size(); ++a)
       if (amb[a].robot == r && amb[a].point == k)
-        return fits[static_cast<size_t>(r)][static_cast<size_t>(k)].candidates[static_cast<size_t>(choice[a])].position_mm;
+        return fits[static_cast<size_t>(r)][static_cast<size_t>(k)]
+            .candidates[static_cast<size_t>(choice[a])]
+            .position_mm;
     return fits[static_cast<size_t>(r)][static_cast<size_t>(k)].candidates[0].position_mm;
   };
   auto score = [&](const std::vector<int>& choice, int& terms) {
@@ -71,7 +76,8 @@ void resolveMirrors(const Problem& pb, std::vector<std::vector<PointFitCandidate
     terms = 0;
     std::set<int> ids;
     for (const auto& rd : pb.robots)
-      for (const auto& p : rd.points) ids.insert(p.point);
+      for (const auto& p : rd.points)
+        ids.insert(p.point);
     std::vector<int> idv(ids.begin(), ids.end());
     for (size_t a = 0; a < idv.size(); ++a)
       for (size_t b = a + 1; b < idv.size(); ++b) {
@@ -83,14 +89,18 @@ void resolveMirrors(const Problem& pb, std::vector<std::vector<PointFitCandidate
             if (pb.robots[r].points[k].point == idv[b]) kb = static_cast<int>(k);
           }
           if (ka < 0 || kb < 0) continue;
-          d.push_back((position(static_cast<int>(r), ka, choice) - position(static_cast<int>(r), kb, choice)).norm());
+          d.push_back(
+              (position(static_cast<int>(r), ka, choice) - position(static_cast<int>(r), kb, choice)).norm());
         }
-        if (nominal.count(idv[a]) && nominal.count(idv[b])) d.push_back((nominal[idv[a]] - nominal[idv[b]]).norm());
+        if (nominal.count(idv[a]) && nominal.count(idv[b]))
+          d.push_back((nominal[idv[a]] - nominal[idv[b]]).norm());
         if (d.size() < 2) continue;
         double mean = 0;
-        for (double x : d) mean += x;
+        for (double x : d)
+          mean += x;
         mean /= static_cast<double>(d.size());
-        for (double x : d) s += (x - mean) * (x - mean);
+        for (double x : d)
+          s += (x - mean) * (x - mean);
         ++terms;
       }
     return s;
@@ -101,7 +111,8 @@ void resolveMirrors(const Problem& pb, std::vector<std::vector<PointFitCandidate
   int terms = 0;
   for (size_t mask = 0; mask < combos; ++mask) {
     std::vector<int> choice(amb.size());
-    for (size_t a = 0; a < amb.size(); ++a) choice[a] = static_cast<int>((mask >> a) & 1U);
+    for (size_t a = 0; a < amb.size(); ++a)
+      choice[a] = static_cast<int>((mask >> a) & 1U);
     int t = 0;
     const double s = score(choice, t);
     terms = std::max(terms, t);
@@ -137,8 +148,10 @@ void resolveMirrors(const Problem& pb, std::vector<std::vector<PointFitCandidate
       const double d0 = c.candidates[0].position_mm.norm();
       const double d1 = c.candidates[1].position_mm.norm();
       pick = d1 > d0 ? 1 : 0;
-      how = "resolved by the layout prior (the cable exit lies beyond the teach poses, seen from the robot base); "
-            "no other robot or nominal tool geometry to confirm it";
+      how =
+          "resolved by the layout prior (the cable exit lies beyond the teach poses, seen from the robot "
+          "base); "
+          "no other robot or nominal tool geometry to confirm it";
       warnings.push_back(name + " point " + std::to_string(point) + ": mirror solution " +
                          "resolved only by the layout prior; teach poses at different distances from the "
                          "teach plane, or give the nominal tool geometry");
@@ -198,14 +211,17 @@ std::optional<Mat4> toolFrameOf(const RobotResult& r, bool paper, std::string* w
   if (!p[0] || !p[1] || !p[2]) {
     if (why) {
       std::vector<int> have;
-      for (const auto& q : r.points) have.push_back(q.fit.point);
-      *why = "no tool frame: it needs calibration points 1, 2 (on the tool's Z axis) and 3 (on its X axis); " +
-             r.name + " measured point" + (have.size() == 1 ? " " : "s ") + joinInts(have);
+      for (const auto& q : r.points)
+        have.push_back(q.fit.point);
+      *why =
+          "no tool frame: it needs calibration points 1, 2 (on the tool's Z axis) and 3 (on its X axis); " +
+          r.name + " measured point" + (have.size() == 1 ? " " : "s ") + joinInts(have);
     }
     return std::nullopt;
   }
-  const auto f = paper ? paperToolFrame(p[0]->fit.position_mm, p[1]->fit.position_mm, p[2]->fit.position_mm)
-                       : toolFrameFromPoints(p[0]->fit.position_mm, p[1]->fit.position_mm, p[2]->fit.position_mm);
+  const auto f =
+      paper ? paperToolFrame(p[0]->fit.position_mm, p[1]->fit.position_mm, p[2]->fit.position_mm)
+            : toolFrameFromPoints(p[0]->fit.position_mm, p[1]->fit.position_mm, p[2]->fit.position_mm);
   if (!f.ok) {
     if (why) *why = "no tool frame: " + f.error;
     return std::nullopt;
@@ -225,10 +241,14 @@ std::optional<FrameMethod> frameMethodFromString(std::string_view name) {
 
 const char* frameMethodName(FrameMethod m) {
   switch (m) {
-    case FrameMethod::Joint: return "joint";
-    case FrameMethod::Register: return "register";
-    case FrameMethod::Points: return "points";
-    case FrameMethod::Paper: return "paper";
+    case FrameMethod::Joint:
+      return "joint";
+    case FrameMethod::Register:
+      return "register";
+    case FrameMethod::Points:
+      return "points";
+    case FrameMethod::Paper:
+      return "paper";
   }
   return "?";
 }
@@ -262,7 +282,8 @@ Vec3 paperEulerDeg(const Mat4& H) {
 
 std::string validateProblem(const Problem& pb) {
   if (pb.robots.empty()) return "no samples: the input holds no robot";
-  if (pb.reference < 0 || pb.reference >= static_cast<int>(pb.robots.size())) return "the reference robot is not in the input";
+  if (pb.reference < 0 || pb.reference >= static_cast<int>(pb.robots.size()))
+    return "the reference robot is not in the input";
   std::set<std::string> names;
   for (const auto& r : pb.robots) {
     if (!names.insert(r.name).second) return "robot '" + r.name + "' appears twice";
@@ -271,8 +292,8 @@ std::string validateProblem(const Problem& pb) {
       int usable = 0;
       for (const auto& s : p.samples) {
         if (!s.tcp_mm.allFinite() || !std::isfinite(s.wire_length_mm))
-          return "robot '" + r.name + "' point " + std::to_string(p.point) + " sample " + std::to_string(s.sample) +
-                 ": non-finite value";
+          return "robot '" + r.name + "' point " + std::to_string(p.point) + " sample " +
+                 std::to_string(s.sample) + ": non-finite value";
         if (s.enabled && !s.validation) ++usable;
       }
       if (usable < 4)
@@ -372,7 +393,9 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
                       (res.robots[ref].has_tool_frame ? rr.tool_frame_note : res.robots[ref].tool_frame_note);
         return res;
       }
-      if (!paper) propagate(res.robots, static_cast<int>(r), [&](const std::vector<RobotResult>& rs) { return pointsMethod(rs, r); });
+      if (!paper)
+        propagate(res.robots, static_cast<int>(r),
+                  [&](const std::vector<RobotResult>& rs) { return pointsMethod(rs, r); });
     } else {
       std::vector<Vec3> src, dst;
       std::vector<double> w;
@@ -392,7 +415,8 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
         res.message = "cannot relate " + rr.name + " to " + res.robots[ref].name;
         return res;
       }
-      propagate(res.robots, static_cast<int>(r), [&](const std::vector<RobotResult>& rs) { return registerRobot(rs, r); });
+      propagate(res.robots, static_cast<int>(r),
+                [&](const std::vector<RobotResult>& rs) { return registerRobot(rs, r); });
     }
     rr.has_pose = true;
     rr.T_reference_robot = *T;
@@ -402,7 +426,8 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
   if (options.frame_method == FrameMethod::Joint) {
     std::vector<int> ids;
     for (const auto& rr : res.robots)
-      for (const auto& p : rr.points) ids.push_back(p.fit.point);
+      for (const auto& p : rr.points)
+        ids.push_back(p.fit.point);
     std::sort(ids.begin(), ids.end());
     ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
     JointProblem jp;
@@ -427,7 +452,8 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
         const PointData& pd = pb.robots[r].points[k];
         for (size_t j = 0; j < pd.samples.size(); ++j)
           if (f.samples[j].status == SampleStatus::Used)
-            jp.observations.push_back({static_cast<int>(r), slot, pd.samples[j].tcp_mm, pd.samples[j].wire_length_mm});
+            jp.observations.push_back(
+                {static_cast<int>(r), slot, pd.samples[j].tcp_mm, pd.samples[j].wire_length_mm});
         // Start: the reference robot's own estimate where it has one, else the mapped mean.
         const Vec3 mapped = (res.robots[r].T_reference_robot * f.position_mm.homogeneous()).head<3>();
         if (r == ref) {
@@ -451,7 +477,8 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
     res.chi2 = js.chi2;
     res.dof = js.dof;
     double ss = 0;
-    for (double v : js.residuals_mm) ss += v * v;
+    for (double v : js.residuals_mm)
+      ss += v * v;
     res.rms_mm = std::sqrt(ss / static_cast<double>(js.residuals_mm.size()));
     if (options.estimate_offset) {
       res.wire_offset_mm = js.state.offset_mm;
@@ -484,23 +511,27 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
     }
   }
   if (paper) {
-    res.warnings.push_back("frame method 'paper': eqs. (6), (8), (9) as printed; tool_frame and T_reference_robot "
-                           "are NOT rigid transforms (columns of length about 0.85); use only to compare with the "
-                           "paper's published numbers");
+    res.warnings.push_back(
+        "frame method 'paper': eqs. (6), (8), (9) as printed; tool_frame and T_reference_robot "
+        "are NOT rigid transforms (columns of length about 0.85); use only to compare with the "
+        "paper's published numbers");
     // Eq. (4) with the general 4x4 inverse was applied above (pointsMethod); no covariance is claimed.
-    for (auto& rr : res.robots) rr.has_uncertainty = false;
+    for (auto& rr : res.robots)
+      rr.has_uncertainty = false;
   }
 
   // 6. Checks and warnings.
   res.checks.inter_point_distances = interPointDistances(res.robots);
   res.checks.mapped_residuals = mappedResiduals(res.robots, pb.reference);
   if (options.split_half)
-    for (size_t r = 0; r < N; ++r) res.checks.split_half.push_back(splitHalf(pb.robots[r], res.robots[r], po, paper));
+    for (size_t r = 0; r < N; ++r)
+      res.checks.split_half.push_back(splitHalf(pb.robots[r], res.robots[r], po, paper));
 
   for (size_t r = 0; r < N; ++r) {
     const auto& rr = res.robots[r];
     for (const auto& p : rr.points) {
-      for (const auto& w : p.fit.warnings) res.warnings.push_back(rr.name + " " + w);
+      for (const auto& w : p.fit.warnings)
+        res.warnings.push_back(rr.name + " " + w);
       const auto rej = p.fit.rejected();
       const auto st = p.fit.stale();
       if (!rej.empty()) {
@@ -511,13 +542,15 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
         res.warnings.push_back(w);
       }
     }
-    if (!rr.has_tool_frame && !rr.tool_frame_note.empty()) res.warnings.push_back(rr.name + ": " + rr.tool_frame_note);
+    if (!rr.has_tool_frame && !rr.tool_frame_note.empty())
+      res.warnings.push_back(rr.name + ": " + rr.tool_frame_note);
   }
   for (const auto& d : res.checks.inter_point_distances)
     if (d.per_robot_mm.size() > 1 && d.spread_mm > 1.0)
-      res.warnings.push_back("distance between points " + std::to_string(d.point_a) + " and " +
-                             std::to_string(d.point_b) + " differs by " + fmt(d.spread_mm) +
-                             " mm between robots: a point is measured badly; check its residuals and re-teach it");
+      res.warnings.push_back(
+          "distance between points " + std::to_string(d.point_a) + " and " + std::to_string(d.point_b) +
+          " differs by " + fmt(d.spread_mm) +
+          " mm between robots: a point is measured badly; check its residuals and re-teach it");
   res.status = Status::Success;
   res.message = "solved " + std::to_string(N) + " robot" + (N == 1 ? "" : "s") + " with frame method " +
                 frameMethodName(options.frame_method);

@@ -40,10 +40,10 @@ struct CalibrationOptions {
 enum class Status { Success, Failure };
 
 struct PointResult {
-  PointFit fit;                      // the chosen solution (position in the robot's own frame)
-  bool ambiguous = false;            // a mirror solution fitted the wire lengths as well
-  std::optional<Vec3> mirror_mm;     // the other candidate, when ambiguous
-  std::string resolution;            // how the mirror was resolved, when ambiguous
+  PointFit fit;                   // the chosen solution (position in the robot's own frame)
+  bool ambiguous = false;         // a mirror solution fitted the wire lengths as well
+  std::optional<Vec3> mirror_mm;  // the other candidate, when ambiguous
+  std::string resolution;         // how the mirror was resolved, when ambiguous
 };
 
 struct RobotResult {
@@ -52,12 +52,12 @@ struct RobotResult {
   bool has_pose = false;
   Mat4 T_reference_robot = Mat4::Identity();  // x_ref = T * x_robot
   bool has_uncertainty = false;
-  Vec3 sd_translation_mm = Vec3::Zero();      // in the reference frame
-  Vec3 sd_rotation_deg = Vec3::Zero();        // small rotations about the reference frame's axes
+  Vec3 sd_translation_mm = Vec3::Zero();  // in the reference frame
+  Vec3 sd_rotation_deg = Vec3::Zero();    // small rotations about the reference frame's axes
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();  // [t mm; rot rad], ref frame
   bool has_tool_frame = false;
   Mat4 T_robot_G = Mat4::Identity();
-  std::string tool_frame_note;                // why there is no tool frame
+  std::string tool_frame_note;  // why there is no tool frame
   std::vector<PointResult> points;
   const PointResult* findPoint(int point) const;
 };
@@ -78,11 +78,11 @@ struct MappedResidual {
 struct SplitHalf {
   std::string robot;
   bool ok = false;
-  std::string note;                 // why it could not be computed
-  std::string halves;               // e.g. "samples 1-7 vs 8-14"
-  double delta_position_mm = 0;     // paper eq. (12): distance between the two tool-frame origins
-  double delta_angle_deg = 0;       // paper eq. (13) with eqs. (14)-(16), angle wrap handled
-  double rotation_angle_deg = 0;    // geodesic angle between the two tool-frame rotations
+  std::string note;               // why it could not be computed
+  std::string halves;             // e.g. "samples 1-7 vs 8-14"
+  double delta_position_mm = 0;   // paper eq. (12): distance between the two tool-frame origins
+  double delta_angle_deg = 0;     // paper eq. (13) with eqs. (14)-(16), angle wrap handled
+  double rotation_angle_deg = 0;  // geodesic angle between the two tool-frame rotations
   std::vector<std::string> warnings;
 };
 

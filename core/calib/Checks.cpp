@@ -11,7 +11,8 @@ namespace wirecal::calib {
 std::vector<InterPointDistance> interPointDistances(const std::vector<RobotResult>& robots) {
   std::vector<int> ids;
   for (const auto& r : robots)
-    for (const auto& p : r.points) ids.push_back(p.fit.point);
+    for (const auto& p : r.points)
+      ids.push_back(p.fit.point);
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
   std::vector<InterPointDistance> out;
@@ -102,7 +103,8 @@ SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const Multi
         pick = d1 < d0 ? 1 : 0;
       }
       const PointFit& f = c.candidates[pick];
-      for (const auto& w : f.warnings) out.warnings.push_back("split-half " + std::to_string(h + 1) + ", " + w);
+      for (const auto& w : f.warnings)
+        out.warnings.push_back("split-half " + std::to_string(h + 1) + ", " + w);
       pts[h][k - 1] = f.position_mm;
     }
   }
@@ -126,8 +128,8 @@ SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const Multi
   }
   out.delta_angle_deg = std::sqrt(s);
   if (!paper_frame)
-    out.rotation_angle_deg = geometry::rad2deg(geometry::rotationAngleBetween(
-        f[0].T_robot_G.block<3, 3>(0, 0), f[1].T_robot_G.block<3, 3>(0, 0)));
+    out.rotation_angle_deg = geometry::rad2deg(
+        geometry::rotationAngleBetween(f[0].T_robot_G.block<3, 3>(0, 0), f[1].T_robot_G.block<3, 3>(0, 0)));
   out.ok = true;
   return out;
 }

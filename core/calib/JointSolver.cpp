@@ -37,7 +37,8 @@ double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Ei
   if (Jtr) Jtr->setZero(n);
   if (residuals) residuals->assign(pb.observations.size(), 0.0);
   std::vector<Iso3> inv(s.T_ref_robot.size());
-  for (size_t i = 0; i < inv.size(); ++i) inv[i] = s.T_ref_robot[i].inverse();
+  for (size_t i = 0; i < inv.size(); ++i)
+    inv[i] = s.T_ref_robot[i].inverse();
   double chi2 = 0;
   const double c = pb.estimate_offset ? s.offset_mm : pb.fixed_offset_mm;
   Eigen::Matrix<double, 1, 10> j;
@@ -66,14 +67,24 @@ double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Ei
     int idx[10];
     int cnt = 0;
     int col[10];
-    for (int a = 0; a < 3; ++a) { idx[cnt] = ip + a; col[cnt++] = a; }
+    for (int a = 0; a < 3; ++a) {
+      idx[cnt] = ip + a;
+      col[cnt++] = a;
+    }
     if (ix >= 0)
-      for (int a = 0; a < 6; ++a) { idx[cnt] = ix + a; col[cnt++] = 3 + a; }
-    if (ic >= 0) { idx[cnt] = ic; col[cnt++] = 9; }
+      for (int a = 0; a < 6; ++a) {
+        idx[cnt] = ix + a;
+        col[cnt++] = 3 + a;
+      }
+    if (ic >= 0) {
+      idx[cnt] = ic;
+      col[cnt++] = 9;
+    }
     for (int a = 0; a < cnt; ++a) {
       const double ja = w * j(col[a]);
       (*Jtr)(idx[a]) += ja * w * r;
-      for (int b = 0; b < cnt; ++b) (*JtJ)(idx[a], idx[b]) += ja * w * j(col[b]);
+      for (int b = 0; b < cnt; ++b)
+        (*JtJ)(idx[a], idx[b]) += ja * w * j(col[b]);
     }
   }
   return chi2;
@@ -81,7 +92,8 @@ double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Ei
 
 JointState apply(const Layout& L, const JointState& s, const Eigen::VectorXd& dx) {
   JointState t = s;
-  for (int k = 0; k < L.points; ++k) t.points_ref_mm[static_cast<size_t>(k)] += dx.segment<3>(3 * k);
+  for (int k = 0; k < L.points; ++k)
+    t.points_ref_mm[static_cast<size_t>(k)] += dx.segment<3>(3 * k);
   for (int i = 0; i < L.robots; ++i) {
     const int ix = L.pose(i);
     if (ix < 0) continue;
@@ -161,7 +173,8 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
   chi2 = evaluate(pb, L, s, &JtJ, &Jtr, &sol.residuals_mm);
   Eigen::FullPivLU<Eigen::MatrixXd> lu(JtJ);
   if (lu.rank() < n) {
-    sol.error = "joint solve: the data do not determine every unknown (the calibration points may be collinear)";
+    sol.error =
+        "joint solve: the data do not determine every unknown (the calibration points may be collinear)";
     return sol;
   }
   sol.chi2 = chi2;

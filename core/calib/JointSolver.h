@@ -20,8 +20,8 @@ using geometry::Iso3;
 using geometry::Vec3;
 
 struct JointObservation {
-  int robot = 0;       // robot index
-  int point = 0;       // point slot index 0..K-1
+  int robot = 0;  // robot index
+  int point = 0;  // point slot index 0..K-1
   Vec3 tcp_mm = Vec3::Zero();
   double wire_length_mm = 0;
 };
@@ -33,13 +33,13 @@ struct JointProblem {
   std::vector<JointObservation> observations;
   std::vector<double> robot_sigma_mm;  // per robot 1-sigma of one residual (weights)
   bool estimate_offset = false;
-  double fixed_offset_mm = 0;          // c when not estimated
+  double fixed_offset_mm = 0;  // c when not estimated
   int max_iterations = 200;
 };
 
 struct JointState {
-  std::vector<Vec3> points_ref_mm;     // P_k in the reference frame
-  std::vector<Iso3> T_ref_robot;       // identity for the reference
+  std::vector<Vec3> points_ref_mm;  // P_k in the reference frame
+  std::vector<Iso3> T_ref_robot;    // identity for the reference
   double offset_mm = 0;
 };
 
@@ -47,17 +47,17 @@ struct JointSolution {
   bool ok = false;
   std::string error;
   JointState state;
-  Eigen::MatrixXd covariance;          // of the parameter vector, scaled by max(1, chi2/dof)
-  double chi2 = 0;                     // weighted sum of squares at the solution
+  Eigen::MatrixXd covariance;  // of the parameter vector, scaled by max(1, chi2/dof)
+  double chi2 = 0;             // weighted sum of squares at the solution
   int dof = 0;
-  double variance_factor = 1;          // max(1, chi2/dof)
+  double variance_factor = 1;  // max(1, chi2/dof)
   int iterations = 0;
-  std::vector<double> residuals_mm;    // unweighted, per observation
+  std::vector<double> residuals_mm;  // unweighted, per observation
 
   // Indices into the parameter vector.
   int pointIndex(int k) const { return 3 * k; }
-  int poseIndex(int robot) const;      // -1 for the reference
-  int offsetIndex() const;             // -1 when the offset is not estimated
+  int poseIndex(int robot) const;  // -1 for the reference
+  int offsetIndex() const;         // -1 when the offset is not estimated
   int points = 0, robots = 0, reference = 0;
   bool estimate_offset = false;
 };

@@ -18,8 +18,8 @@ namespace wirecal::calib {
 
 namespace {
 
-constexpr double kTukeyC = 4.685;     // 95 % efficiency at the Gaussian
-constexpr double kTentativeK = 3.5;   // tentative outlier cut after the robust fit (x scale)
+constexpr double kTukeyC = 4.685;    // 95 % efficiency at the Gaussian
+constexpr double kTentativeK = 3.5;  // tentative outlier cut after the robust fit (x scale)
 
 bool sameReading(const Observation& a, const Observation& b) {
   if (!a.raw.empty() && !b.raw.empty()) return a.raw == b.raw;
@@ -105,10 +105,12 @@ struct Layout {
 
 Layout layoutOf(const std::vector<Vec3>& pts) {
   Layout l;
-  for (const auto& t : pts) l.centroid += t;
+  for (const auto& t : pts)
+    l.centroid += t;
   l.centroid /= static_cast<double>(pts.size());
   Eigen::MatrixXd A(static_cast<Eigen::Index>(pts.size()), 3);
-  for (size_t i = 0; i < pts.size(); ++i) A.row(static_cast<Eigen::Index>(i)) = (pts[i] - l.centroid).transpose();
+  for (size_t i = 0; i < pts.size(); ++i)
+    A.row(static_cast<Eigen::Index>(i)) = (pts[i] - l.centroid).transpose();
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinV);
   const double n = static_cast<double>(pts.size());
   l.extent = svd.singularValues()(0) / std::sqrt(n);
@@ -144,7 +146,8 @@ std::vector<Vec3> planarStarts(const FitSet& s, const Layout& l) {
   }
   const Eigen::Vector2d q = M.colPivHouseholderQr().solve(b);
   double h2 = 0;
-  for (size_t i = 0; i < n; ++i) h2 += s.range[i] * s.range[i] - (a[i] - q).squaredNorm();
+  for (size_t i = 0; i < n; ++i)
+    h2 += s.range[i] * s.range[i] - (a[i] - q).squaredNorm();
   h2 /= static_cast<double>(n);
   const double h = h2 > 0 ? std::sqrt(h2) : 0.0;
   const Vec3 base = l.centroid + q(0) * l.e1 + q(1) * l.e2;
@@ -178,7 +181,8 @@ bool lmedsStart(const FitSet& set, Vec3& best) {
   double best_med = std::numeric_limits<double>::infinity();
   std::vector<double> r(n);
   auto score = [&](const Vec3& p) {
-    for (size_t i = 0; i < n; ++i) r[i] = std::abs((set.tcp[i] - p).norm() - set.range[i]);
+    for (size_t i = 0; i < n; ++i)
+      r[i] = std::abs((set.tcp[i] - p).norm() - set.range[i]);
     const double med = stats::median(r);
     if (med < best_med) {
       best_med = med;
@@ -202,7 +206,8 @@ bool lmedsStart(const FitSet& set, Vec3& best) {
     for (size_t a = 0; a < n; ++a)
       for (size_t b = a + 1; b < n; ++b)
         for (size_t c = b + 1; c < n; ++c)
-          for (size_t d = c + 1; d < n; ++d) trySubset(a, b, c, d);
+          for (size_t d = c + 1; d < n; ++d)
+            trySubset(a, b, c, d);
   } else {
     std::mt19937 rng(12345);
     std::uniform_int_distribution<size_t> pick(0, n - 1);
@@ -222,7 +227,8 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
                  bool tukey) {
   Robust out;
   std::vector<int> all(set.tcp.size());
-  for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+  for (size_t i = 0; i < all.size(); ++i)
+    all[i] = static_cast<int>(i);
   Vec3 p = start;
   // Plain least squares from the start; the robust path below starts from `start` itself so that
   // faulty samples cannot pull it first.
@@ -251,7 +257,8 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
   const double small_n = n > 3 ? std::sqrt(static_cast<double>(n) / static_cast<double>(n - 3)) : 1.0;
   std::vector<double> r(n), w(n);
   auto residuals = [&](const Vec3& q) {
-    for (size_t i = 0; i < n; ++i) r[i] = (set.tcp[i] - q).norm() - set.range[i];
+    for (size_t i = 0; i < n; ++i)
+      r[i] = (set.tcp[i] - q).norm() - set.range[i];
   };
   // 1. Tukey biweight IRLS with a MAD scale: finds a fit that gross faults do not pull.
   double scale = o.sensor_noise_mm;
@@ -299,9 +306,11 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
     const Mat3 N = normalMatrix(set, p, idx);
     const Mat3 Ninv = N.inverse();
     double rss = 0;
-    for (int i : idx) rss += r[static_cast<size_t>(i)] * r[static_cast<size_t>(i)];
+    for (int i : idx)
+      rss += r[static_cast<size_t>(i)] * r[static_cast<size_t>(i)];
     const double s2 = std::max(rss / (m - 3), o.sensor_noise_mm * o.sensor_noise_mm);
-    const double crit = stats::studentTQuantile(1.0 - o.outlier_alpha / (2.0 * static_cast<double>(n)), df_ext);
+    const double crit =
+        stats::studentTQuantile(1.0 - o.outlier_alpha / (2.0 * static_cast<double>(n)), df_ext);
     // Worst inlier.
     int worst = -1;
     double worst_t = 0;
@@ -320,7 +329,8 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
     }
     // Re-admit rejected samples that the inlier fit predicts well.
     bool changed = false;
-    const double crit_pred = stats::studentTQuantile(1.0 - o.outlier_alpha / (2.0 * static_cast<double>(n)), m - 3);
+    const double crit_pred =
+        stats::studentTQuantile(1.0 - o.outlier_alpha / (2.0 * static_cast<double>(n)), m - 3);
     for (size_t i = 0; i < n; ++i) {
       if (in[i]) continue;
       const Vec3 u = (p - set.tcp[i]).normalized();
@@ -363,11 +373,16 @@ bool MultilaterationOptions::isValid(std::string* error) const {
 
 const char* sampleStatusName(SampleStatus s) {
   switch (s) {
-    case SampleStatus::Used: return "used";
-    case SampleStatus::Disabled: return "disabled";
-    case SampleStatus::Validation: return "validation";
-    case SampleStatus::Outlier: return "outlier";
-    case SampleStatus::Stale: return "stale";
+    case SampleStatus::Used:
+      return "used";
+    case SampleStatus::Disabled:
+      return "disabled";
+    case SampleStatus::Validation:
+      return "validation";
+    case SampleStatus::Outlier:
+      return "outlier";
+    case SampleStatus::Stale:
+      return "stale";
   }
   return "?";
 }
@@ -386,13 +401,16 @@ std::vector<int> PointFit::stale() const {
   return out;
 }
 
-double PointFit::sd_mm() const { return std::sqrt(std::max(0.0, covariance_mm2.trace())); }
+double PointFit::sd_mm() const {
+  return std::sqrt(std::max(0.0, covariance_mm2.trace()));
+}
 
 bool linearStart(const std::vector<Vec3>& tcp, const std::vector<double>& range_mm, Vec3& p) {
   const size_t n = tcp.size();
   if (n < 4) return false;
   Vec3 c = Vec3::Zero();
-  for (const auto& t : tcp) c += t;
+  for (const auto& t : tcp)
+    c += t;
   c /= static_cast<double>(n);
   Eigen::MatrixXd A(static_cast<Eigen::Index>(n), 4);
   Eigen::VectorXd b(static_cast<Eigen::Index>(n));
@@ -415,8 +433,8 @@ bool linearStart(const std::vector<Vec3>& tcp, const std::vector<double>& range_
   return p.allFinite();
 }
 
-bool refinePoint(const std::vector<Vec3>& tcp, const std::vector<double>& range_mm, Vec3& p, int max_iterations,
-                 const std::vector<double>* weights) {
+bool refinePoint(const std::vector<Vec3>& tcp, const std::vector<double>& range_mm, Vec3& p,
+                 int max_iterations, const std::vector<double>* weights) {
   const size_t n = tcp.size();
   if (n < 3 || !p.allFinite()) return false;
   auto eval = [&](const Vec3& q, Mat3* JtJ, Vec3* Jtr) {
@@ -479,7 +497,8 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
       f.status = SampleStatus::Disabled;
     } else {
       f.status = s.validation ? SampleStatus::Validation : SampleStatus::Used;
-      if (o.detect_stale && prev && sameReading(*prev, s) && (prev->tcp_mm - s.tcp_mm).norm() > o.stale_min_motion_mm)
+      if (o.detect_stale && prev && sameReading(*prev, s) &&
+          (prev->tcp_mm - s.tcp_mm).norm() > o.stale_min_motion_mm)
         f.status = SampleStatus::Stale;
       prev = &s;
     }
@@ -513,7 +532,8 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
   if (linearStart(set.tcp, set.range, lin)) {
     addWithMirror(lin, false);
   } else {
-    for (const Vec3& q : planarStarts(set, layout)) starts.emplace_back(q, false);
+    for (const Vec3& q : planarStarts(set, layout))
+      starts.emplace_back(q, false);
   }
   Vec3 rob;
   if (o.robust && lmedsStart(set, rob)) {
@@ -530,7 +550,8 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     f.used_global_search = rf.used_global;
     f.position_mm = rf.p;
     std::vector<char> in(n, 0);
-    for (int i : rf.inliers) in[static_cast<size_t>(i)] = 1;
+    for (int i : rf.inliers)
+      in[static_cast<size_t>(i)] = 1;
     double rss = 0;
     for (size_t k = 0; k < n; ++k) {
       auto& sf = f.samples[map[k]];
@@ -546,7 +567,8 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
       auto& sf = f.samples[i];
       if (sf.status == SampleStatus::Validation || sf.status == SampleStatus::Stale ||
           sf.status == SampleStatus::Disabled)
-        sf.residual_mm = (data.samples[i].tcp_mm - rf.p).norm() - (data.samples[i].wire_length_mm + o.wire_offset_mm);
+        sf.residual_mm =
+            (data.samples[i].tcp_mm - rf.p).norm() - (data.samples[i].wire_length_mm + o.wire_offset_mm);
     }
     f.used = static_cast<int>(rf.inliers.size());
     f.cost = rss;
@@ -563,7 +585,8 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     }
     f.covariance_mm2 = f.sigma_mm * f.sigma_mm * N.inverse();
     std::vector<Vec3> used_tcp;
-    for (int i : rf.inliers) used_tcp.push_back(set.tcp[static_cast<size_t>(i)]);
+    for (int i : rf.inliers)
+      used_tcp.push_back(set.tcp[static_cast<size_t>(i)]);
     const Layout ul = layoutOf(used_tcp);
     f.plane_normal = ul.normal;
     f.thickness_mm = ul.thickness;

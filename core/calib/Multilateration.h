@@ -20,17 +20,17 @@ namespace wirecal::calib {
 using geometry::Mat3;
 
 struct MultilaterationOptions {
-  double sensor_noise_mm = 0.05;       // stated 1-sigma noise of one sample: floor of the residual scale
-  bool robust = true;                  // reject outliers; false: plain least squares on every sample
-  double outlier_alpha = 0.01;         // family-wise probability of rejecting a good sample
-  bool detect_stale = true;            // reject repeated sensor values while the TCP moved
-  double stale_min_motion_mm = 1.0;    // TCP motion that must change the reading
-  double wire_offset_mm = 0.0;         // c, added to every length
-  double coplanar_ratio = 0.05;        // warn when teach-point thickness / extent is below this
-  double mirror_chi2 = 10.83;          // mirror kept when its cost exceeds the best by less (x s^2)
+  double sensor_noise_mm = 0.05;     // stated 1-sigma noise of one sample: floor of the residual scale
+  bool robust = true;                // reject outliers; false: plain least squares on every sample
+  double outlier_alpha = 0.01;       // family-wise probability of rejecting a good sample
+  bool detect_stale = true;          // reject repeated sensor values while the TCP moved
+  double stale_min_motion_mm = 1.0;  // TCP motion that must change the reading
+  double wire_offset_mm = 0.0;       // c, added to every length
+  double coplanar_ratio = 0.05;      // warn when teach-point thickness / extent is below this
+  double mirror_chi2 = 10.83;        // mirror kept when its cost exceeds the best by less (x s^2)
   enum class GlobalSearch { Off, Fallback, Always };
   GlobalSearch global_search = GlobalSearch::Fallback;  // NLopt box search when the local solve fails
-  double global_box_half_mm = 1500.0;  // box half-size around the teach points' centroid
+  double global_box_half_mm = 1500.0;                   // box half-size around the teach points' centroid
   int max_iterations = 100;
 
   bool isValid(std::string* error) const;
@@ -42,33 +42,33 @@ const char* sampleStatusName(SampleStatus s);
 struct SampleFit {
   int sample = 0;
   SampleStatus status = SampleStatus::Used;
-  double residual_mm = 0;  // ||t - p|| - (L + c) at the final estimate (also for rejected samples)
+  double residual_mm = 0;     // ||t - p|| - (L + c) at the final estimate (also for rejected samples)
   double test_statistic = 0;  // studentised residual (|t|), 0 when not computed
 };
 
 struct PointFit {
   bool ok = false;
-  std::string error;               // why it failed (ok == false)
+  std::string error;  // why it failed (ok == false)
   int point = 0;
-  Vec3 position_mm = Vec3::Zero(); // p in the robot's base frame
+  Vec3 position_mm = Vec3::Zero();  // p in the robot's base frame
   Mat3 covariance_mm2 = Mat3::Zero();
-  double rms_mm = 0;               // RMS residual of the samples used
-  double sigma_mm = 0;             // residual scale used for the covariance (floored at sensor noise)
-  double cost = 0;                 // sum of squared residuals of the samples used
+  double rms_mm = 0;    // RMS residual of the samples used
+  double sigma_mm = 0;  // residual scale used for the covariance (floored at sensor noise)
+  double cost = 0;      // sum of squared residuals of the samples used
   int used = 0;
   std::vector<SampleFit> samples;  // every sample, in input order
   // Layout of the used teach points.
   Vec3 plane_normal = Vec3::UnitZ();
-  double thickness_mm = 0;         // RMS distance of the teach points from their best plane
-  double extent_mm = 0;            // RMS spread along the main direction
-  double normal_sd_mm = 0;         // sd of p along the plane normal
+  double thickness_mm = 0;  // RMS distance of the teach points from their best plane
+  double extent_mm = 0;     // RMS spread along the main direction
+  double normal_sd_mm = 0;  // sd of p along the plane normal
   bool nearly_coplanar = false;
   bool used_global_search = false;
   std::vector<std::string> warnings;
 
   std::vector<int> rejected() const;  // outliers and stale, by sample number
   std::vector<int> stale() const;
-  double sd_mm() const;               // sqrt(trace(covariance))
+  double sd_mm() const;  // sqrt(trace(covariance))
 };
 
 // The fit and, when the data cannot tell them apart, its mirror through the teach plane.

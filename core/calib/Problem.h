@@ -14,12 +14,12 @@ using geometry::Vec3;
 
 // One teach point j of one robot for one calibration point k.
 struct Observation {
-  int sample = 0;             // sample number j within (robot, point), 1-based, unique
-  Vec3 tcp_mm = Vec3::Zero(); // TCP position t_j in the robot's base frame (mm)
-  double wire_length_mm = 0;  // sensor reading L_j (mm)
-  bool enabled = true;        // false: left out by the operator (never used by the fit)
-  bool validation = false;    // true: held out of the fit, used only by the acceptance check
-  std::string raw;            // raw register words (hex) when known; empty otherwise
+  int sample = 0;              // sample number j within (robot, point), 1-based, unique
+  Vec3 tcp_mm = Vec3::Zero();  // TCP position t_j in the robot's base frame (mm)
+  double wire_length_mm = 0;   // sensor reading L_j (mm)
+  bool enabled = true;         // false: left out by the operator (never used by the fit)
+  bool validation = false;     // true: held out of the fit, used only by the acceptance check
+  std::string raw;             // raw register words (hex) when known; empty otherwise
 };
 
 struct PointData {

@@ -41,8 +41,9 @@ RegistrationResult registerPoints(const std::vector<Vec3>& source, const std::ve
   }
   Eigen::JacobiSVD<Eigen::Matrix3d> spread(S / wsum);
   if (std::sqrt(std::max(0.0, spread.singularValues()(1))) < min_spread_mm) {
-    r.error = "the calibration points are collinear: the rotation about their common line is undetermined; "
-              "point 3 must lie off the line through points 1 and 2";
+    r.error =
+        "the calibration points are collinear: the rotation about their common line is undetermined; "
+        "point 3 must lie off the line through points 1 and 2";
     return r;
   }
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);

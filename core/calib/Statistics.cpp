@@ -19,7 +19,8 @@ double median(std::vector<double> values) {
 double madScale(const std::vector<double>& residuals) {
   std::vector<double> a;
   a.reserve(residuals.size());
-  for (double r : residuals) a.push_back(std::abs(r));
+  for (double r : residuals)
+    a.push_back(std::abs(r));
   return 1.482602218505602 * median(std::move(a));
 }
 
@@ -84,7 +85,8 @@ double studentTQuantile(double p, double df) {
   auto tail = [df](double t) { return 0.5 * incompleteBeta(0.5 * df, 0.5, df / (df + t * t)); };
   double lo = 0.0;
   double hi = 1.0;
-  while (tail(hi) > target_tail && hi < 1e12) hi *= 2.0;
+  while (tail(hi) > target_tail && hi < 1e12)
+    hi *= 2.0;
   for (int i = 0; i < 200 && (hi - lo) > 1e-12 * hi; ++i) {
     const double mid = 0.5 * (lo + hi);
     if (tail(mid) > target_tail)
@@ -103,7 +105,8 @@ double fCdf(double x, double d1, double d2) {
 double fQuantile(double p, double d1, double d2) {
   double lo = 0.0;
   double hi = 1.0;
-  while (fCdf(hi, d1, d2) < p && hi < 1e15) hi *= 2.0;
+  while (fCdf(hi, d1, d2) < p && hi < 1e15)
+    hi *= 2.0;
   for (int i = 0; i < 200 && (hi - lo) > 1e-12 * hi; ++i) {
     const double mid = 0.5 * (lo + hi);
     if (fCdf(mid, d1, d2) < p)

@@ -15,8 +15,9 @@ ToolFrameResult toolFrameFromPoints(const Vec3& p1, const Vec3& p2, const Vec3& 
   const Vec3 v = p3 - p2;
   const Vec3 zv = z.cross(v);
   if (zv.norm() < min_offset_mm) {
-    r.error = "calibration point 3 lies on the line through points 1 and 2 (collinear points): the tool's X axis "
-              "is undefined; point 3 must be off the Z axis";
+    r.error =
+        "calibration point 3 lies on the line through points 1 and 2 (collinear points): the tool's X axis "
+        "is undefined; point 3 must be off the Z axis";
     return r;
   }
   const Vec3 y = zv.normalized();

@@ -36,8 +36,12 @@ bool isRigid(const Mat4& M, double tol = 1e-6);
 
 // Degrees / radians.
 constexpr double kPi = 3.14159265358979323846;
-constexpr double deg2rad(double deg) { return deg * kPi / 180.0; }
-constexpr double rad2deg(double rad) { return rad * 180.0 / kPi; }
+constexpr double deg2rad(double deg) {
+  return deg * kPi / 180.0;
+}
+constexpr double rad2deg(double rad) {
+  return rad * 180.0 / kPi;
+}
 
 // Wraps an angle in degrees into (-180, 180].
 double wrapDeg180(double deg);

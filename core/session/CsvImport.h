@@ -10,10 +10,10 @@
 namespace wirecal::session {
 
 struct ImportError {
-  std::string source;  // file name or "<input>"
-  int line = 0;        // 1-based physical line; 0 when the error is about the whole file
-  std::string column;  // column name, empty when not about one column
-  std::string message; // what is wrong and what to do
+  std::string source;   // file name or "<input>"
+  int line = 0;         // 1-based physical line; 0 when the error is about the whole file
+  std::string column;   // column name, empty when not about one column
+  std::string message;  // what is wrong and what to do
 
   // "FILE:LINE: column 'x_mm': message" (parts omitted when unknown).
   std::string toString() const;

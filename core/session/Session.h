@@ -21,22 +21,22 @@ struct Robot {
 };
 
 struct CalibrationPoint {
-  int number = 0;                       // 1-based
-  std::optional<Vec3> nominal_G_mm;     // nominal position in the tool frame G, when known
-  std::string instruction;              // how to set the tool for this point (shown while teaching)
+  int number = 0;                    // 1-based
+  std::optional<Vec3> nominal_G_mm;  // nominal position in the tool frame G, when known
+  std::string instruction;           // how to set the tool for this point (shown while teaching)
 };
 
 struct Sample {
   std::string robot;
   int point = 0;
-  int sample = 0;                  // unique within (robot, point)
+  int sample = 0;  // unique within (robot, point)
   double wire_length_mm = 0;
-  Vec3 tcp_mm = Vec3::Zero();      // TCP in the robot's own base frame
+  Vec3 tcp_mm = Vec3::Zero();  // TCP in the robot's own base frame
   bool enabled = true;
-  std::string reason;              // why it is disabled (operator's words or the solver's finding)
-  bool validation = false;         // held out of the fit, used for the acceptance check
-  std::string timestamp;           // ISO 8601 as captured or imported; may be empty
-  std::string raw;                 // raw sensor register words, hex; may be empty
+  std::string reason;       // why it is disabled (operator's words or the solver's finding)
+  bool validation = false;  // held out of the fit, used for the acceptance check
+  std::string timestamp;    // ISO 8601 as captured or imported; may be empty
+  std::string raw;          // raw sensor register words, hex; may be empty
   std::vector<std::pair<std::string, std::string>> notes;  // unknown CSV columns, kept verbatim
 };
 
@@ -44,9 +44,9 @@ struct Session {
   std::string name;
   std::string cell;
   std::string operator_name;
-  std::vector<Robot> robots;              // in order of first appearance
-  std::vector<CalibrationPoint> points;   // sorted by number
-  std::vector<Sample> samples;            // in input order
+  std::vector<Robot> robots;             // in order of first appearance
+  std::vector<CalibrationPoint> points;  // sorted by number
+  std::vector<Sample> samples;           // in input order
 
   const Robot* findRobot(const std::string& name) const;
   int robotIndex(const std::string& name) const;  // -1 when absent

@@ -2,12 +2,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <sys/wait.h>
 
 #include "support/SyntheticCell.h"
 
@@ -24,13 +24,16 @@ Run run(const std::string& args) {
   REQUIRE(p);
   std::array<char, 4096> buf{};
   size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0)
+    r.out.append(buf.data(), n);
   const int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
 
-std::string shared(const std::string& rel) { return std::string(WIRECAL_SHARED_DIR) + "/data/" + rel; }
+std::string shared(const std::string& rel) {
+  return std::string(WIRECAL_SHARED_DIR) + "/data/" + rel;
+}
 
 std::string writeTemp(const std::string& name, const std::string& text) {
   const auto dir = std::filesystem::temp_directory_path() / "wirecal-cli-test";
@@ -60,11 +63,26 @@ TEST_CASE("solve prints the ABB pose in the KUKA frame with rejected samples and
 TEST_CASE("solve --json prints the wirecal.result/1 schema", "[cli]") {
   const auto r = run("solve --input " + shared("mao2023/dual_robot.csv") + " --reference KUKA --json");
   REQUIRE(r.code == 0);
-  for (const char* key : {"\"schema\": \"wirecal.result/1\"", "\"reference\": \"KUKA\"", "\"frame_method\": \"joint\"",
-                          "\"wire_offset_mm\"", "\"wire_offset_sd_mm\": null", "\"T_reference_robot\"",
-                          "\"sd_translation_mm\"", "\"sd_rotation_deg\"", "\"tool_frame\"", "\"points\"",
-                          "\"position_mm\"", "\"sd_mm\"", "\"rms_mm\"", "\"samples\"", "\"rejected\"", "\"stale\"",
-                          "\"checks\"", "\"inter_point_distances\"", "\"mapped_residuals\"", "\"split_half\"",
+  for (const char* key : {"\"schema\": \"wirecal.result/1\"",
+                          "\"reference\": \"KUKA\"",
+                          "\"frame_method\": \"joint\"",
+                          "\"wire_offset_mm\"",
+                          "\"wire_offset_sd_mm\": null",
+                          "\"T_reference_robot\"",
+                          "\"sd_translation_mm\"",
+                          "\"sd_rotation_deg\"",
+                          "\"tool_frame\"",
+                          "\"points\"",
+                          "\"position_mm\"",
+                          "\"sd_mm\"",
+                          "\"rms_mm\"",
+                          "\"samples\"",
+                          "\"rejected\"",
+                          "\"stale\"",
+                          "\"checks\"",
+                          "\"inter_point_distances\"",
+                          "\"mapped_residuals\"",
+                          "\"split_half\"",
                           "\"warnings\""})
     CHECK_THAT(r.out, Catch::Contains(key));
 }
@@ -105,7 +123,8 @@ TEST_CASE("Bad input gets a clear message and exit code 2", "[cli]") {
 
 TEST_CASE("Too few samples, an unknown reference and bad flags exit 2", "[cli]") {
   std::string few = kHeader;
-  for (int j = 1; j <= 3; ++j) few += "A,1," + std::to_string(j) + ",500," + std::to_string(1000 + j * 50) + ",0,500\n";
+  for (int j = 1; j <= 3; ++j)
+    few += "A,1," + std::to_string(j) + ",500," + std::to_string(1000 + j * 50) + ",0,500\n";
   auto r = run("solve --input " + writeTemp("few.csv", few));
   CHECK(r.code == 2);
   CHECK_THAT(r.out, Catch::Contains("at least 4"));
@@ -125,8 +144,10 @@ TEST_CASE("Too few samples, an unknown reference and bad flags exit 2", "[cli]")
 
 TEST_CASE("Collinear calibration points exit 1: the computation ran but failed", "[cli]") {
   wirecal::testing::CellSpec spec;
-  spec.points_G = {wirecal::geometry::Vec3(0, 0, 170), wirecal::geometry::Vec3(0, 0, 85), wirecal::geometry::Vec3(0, 0, 10)};
-  const auto csv = writeTemp("collinear.csv", wirecal::testing::toCsv(wirecal::testing::makeCell(spec).problem));
+  spec.points_G = {wirecal::geometry::Vec3(0, 0, 170), wirecal::geometry::Vec3(0, 0, 85),
+                   wirecal::geometry::Vec3(0, 0, 10)};
+  const auto csv =
+      writeTemp("collinear.csv", wirecal::testing::toCsv(wirecal::testing::makeCell(spec).problem));
   const auto r = run("solve --input " + csv);
   CHECK(r.code == 1);
   CHECK_THAT(r.out, Catch::Contains("collinear"));

@@ -39,7 +39,8 @@ Cell makeCell(const CellSpec& spec) {
   cell.T_ref_robot = spec.T_ref_robot;
   cell.T_ref_G = spec.T_ref_G;
   cell.wire_offset_mm = spec.wire_offset_mm;
-  for (const auto& pg : spec.points_G) cell.points_ref.push_back(spec.T_ref_G * pg);
+  for (const auto& pg : spec.points_G)
+    cell.points_ref.push_back(spec.T_ref_G * pg);
   std::mt19937 rng(spec.seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
@@ -101,15 +102,17 @@ std::string toCsv(const calib::Problem& problem) {
   for (const auto& r : problem.robots)
     for (const auto& p : r.points)
       for (const auto& s : p.samples) {
-        std::snprintf(buf, sizeof buf, "%s,%d,%d,%.17g,%.17g,%.17g,%.17g,%d,%d\n", r.name.c_str(), p.point, s.sample,
-                      s.wire_length_mm, s.tcp_mm.x(), s.tcp_mm.y(), s.tcp_mm.z(), s.enabled ? 1 : 0,
+        std::snprintf(buf, sizeof buf, "%s,%d,%d,%.17g,%.17g,%.17g,%.17g,%d,%d\n", r.name.c_str(), p.point,
+                      s.sample, s.wire_length_mm, s.tcp_mm.x(), s.tcp_mm.y(), s.tcp_mm.z(), s.enabled ? 1 : 0,
                       s.validation ? 1 : 0);
         o << buf;
       }
   return o.str();
 }
 
-double translationError(const Iso3& a, const Iso3& b) { return (a.translation() - b.translation()).norm(); }
+double translationError(const Iso3& a, const Iso3& b) {
+  return (a.translation() - b.translation()).norm();
+}
 
 double rotationErrorDeg(const Iso3& a, const Iso3& b) {
   return geometry::rad2deg(geometry::rotationAngleBetween(a.linear(), b.linear()));

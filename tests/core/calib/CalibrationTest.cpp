@@ -12,7 +12,8 @@ namespace {
 // Position error (mm) of the estimated T_ref_robot at the calibration tool (where it is used).
 double errorAtTool(const CalibrationResult& res, const Cell& cell, size_t robot) {
   Vec3 tool_ref = Vec3::Zero();
-  for (const auto& p : cell.points_ref) tool_ref += p;
+  for (const auto& p : cell.points_ref)
+    tool_ref += p;
   tool_ref /= static_cast<double>(cell.points_ref.size());
   const Vec3 q = cell.T_ref_robot[robot].inverse() * tool_ref;
   const Eigen::Vector4d est = res.robots[robot].T_reference_robot * q.homogeneous();
@@ -20,7 +21,8 @@ double errorAtTool(const CalibrationResult& res, const Cell& cell, size_t robot)
 }
 
 double rotationError(const CalibrationResult& res, const Cell& cell, size_t robot) {
-  return testing::rotationErrorDeg(testing::toIso(res.robots[robot].T_reference_robot), cell.T_ref_robot[robot]);
+  return testing::rotationErrorDeg(testing::toIso(res.robots[robot].T_reference_robot),
+                                   cell.T_ref_robot[robot]);
 }
 
 CalibrationResult solve(const Cell& cell, FrameMethod m = FrameMethod::Joint, bool offset = false) {
@@ -62,7 +64,8 @@ TEST_CASE("Three robots far apart and rotated solve jointly", "[calibration]") {
     CHECK(rotationError(res, cell, r) < 0.5);
   }
   CHECK(res.checks.inter_point_distances.size() == 3);
-  for (const auto& d : res.checks.inter_point_distances) CHECK(d.spread_mm < 1.5);
+  for (const auto& d : res.checks.inter_point_distances)
+    CHECK(d.spread_mm < 1.5);
   CHECK(res.checks.mapped_residuals.size() == 6);
 }
 
@@ -79,14 +82,16 @@ TEST_CASE("Joint errors are honest: within 3 sigma of the reported covariance", 
     const auto& rr = res.robots[1];
     Eigen::Matrix<double, 6, 1> e;
     e.head<3>() = rr.T_reference_robot.block<3, 1>(0, 3) - cell.T_ref_robot[1].translation();
-    e.tail<3>() = geometry::logSO3(rr.T_reference_robot.block<3, 3>(0, 0) * cell.T_ref_robot[1].linear().transpose());
+    e.tail<3>() =
+        geometry::logSO3(rr.T_reference_robot.block<3, 3>(0, 0) * cell.T_ref_robot[1].linear().transpose());
     sum += e.dot(rr.covariance.inverse() * e);
   }
   // Mean of 40 chi2(6): 6 +- 3 * sqrt(12 / 40) = 6 +- 1.6.
   CHECK(sum / trials == Approx(6.0).margin(1.8));
 }
 
-TEST_CASE("Gross outliers and stale readings are found, reported, and do not spoil the pose", "[calibration]") {
+TEST_CASE("Gross outliers and stale readings are found, reported, and do not spoil the pose",
+          "[calibration]") {
   CellSpec spec;
   spec.seed = 21;
   spec.outliers = {{0, 0, 3}, {1, 2, 7}};
@@ -99,7 +104,8 @@ TEST_CASE("Gross outliers and stale readings are found, reported, and do not spo
   CHECK(res.robots[1].points[1].fit.stale() == std::vector<int>{6});
   CHECK(errorAtTool(res, cell, 1) < 1.0);
   int mentioned = 0;
-  for (const auto& w : res.warnings) mentioned += w.find("rejected") != std::string::npos;
+  for (const auto& w : res.warnings)
+    mentioned += w.find("rejected") != std::string::npos;
   CHECK(mentioned == 3);
 }
 
@@ -134,7 +140,8 @@ TEST_CASE("A coplanar teach layout warns and its mirror is resolved by the other
   CHECK((*p.mirror_mm - cell.pointInRobot(1, 0)).norm() > 500.0);
   CHECK_THAT(p.resolution, Catch::Contains("inter-point distances"));
   bool warned = false;
-  for (const auto& w : res.warnings) warned |= w.find("close to one plane") != std::string::npos;
+  for (const auto& w : res.warnings)
+    warned |= w.find("close to one plane") != std::string::npos;
   CHECK(warned);
   CHECK(errorAtTool(res, cell, 1) < 3.0);
 }
@@ -161,7 +168,8 @@ TEST_CASE("Perfect data gives the exact truth", "[calibration]") {
   const auto res = solve(cell);
   REQUIRE(res.ok());
   for (size_t r = 1; r < 3; ++r) {
-    CHECK(testing::translationError(testing::toIso(res.robots[r].T_reference_robot), cell.T_ref_robot[r]) < 1e-5);
+    CHECK(testing::translationError(testing::toIso(res.robots[r].T_reference_robot), cell.T_ref_robot[r]) <
+          1e-5);
     CHECK(rotationError(res, cell, r) < 1e-6);
   }
 }

@@ -37,18 +37,20 @@ TEST_CASE("The joint solver's analytic gradient matches finite differences", "[j
   JointState s = truthOf(cell);
   // Move away from the optimum so that the gradient is not near zero.
   Eigen::VectorXd d = Eigen::VectorXd::Zero(3 * jp.points + 6 * (jp.robots - 1) + 1);
-  for (int i = 0; i < d.size(); ++i) d(i) = (i % 2 ? 0.3 : -0.2) * (i >= 3 * jp.points ? 0.01 : 1.0);
+  for (int i = 0; i < d.size(); ++i)
+    d(i) = (i % 2 ? 0.3 : -0.2) * (i >= 3 * jp.points ? 0.01 : 1.0);
   s = jointRetract(jp, s, d);
   Eigen::VectorXd g;
   jointChi2(jp, s, &g);
   for (int i = 0; i < g.size(); ++i) {
-    const double h = i >= 3 * jp.points && i < 3 * jp.points + 6 * (jp.robots - 1) && (i - 3 * jp.points) % 6 >= 3
-                         ? 1e-7
-                         : 1e-5;
+    const double h =
+        i >= 3 * jp.points && i < 3 * jp.points + 6 * (jp.robots - 1) && (i - 3 * jp.points) % 6 >= 3 ? 1e-7
+                                                                                                      : 1e-5;
     Eigen::VectorXd e = Eigen::VectorXd::Zero(g.size());
     e(i) = h;
-    const double num = (jointChi2(jp, jointRetract(jp, s, e), nullptr) - jointChi2(jp, jointRetract(jp, s, -e), nullptr)) /
-                       (2 * h) / 2;  // gradient of chi2 / 2
+    const double num =
+        (jointChi2(jp, jointRetract(jp, s, e), nullptr) - jointChi2(jp, jointRetract(jp, s, -e), nullptr)) /
+        (2 * h) / 2;  // gradient of chi2 / 2
     CHECK(g(i) == Approx(num).epsilon(1e-4).margin(1e-3));
   }
 }
@@ -60,10 +62,12 @@ TEST_CASE("The joint solver converges from a perturbed start to the truth", "[jo
   const auto cell = testing::makeCell(spec);
   const auto jp = problemOf(cell, false);
   JointState start = truthOf(cell);
-  for (auto& p : start.points_ref_mm) p += Vec3(8, -6, 5);
+  for (auto& p : start.points_ref_mm)
+    p += Vec3(8, -6, 5);
   for (size_t r = 1; r < start.T_ref_robot.size(); ++r)
-    start.T_ref_robot[r] = start.T_ref_robot[r] *
-                           geometry::makeTransform(geometry::expSO3(Vec3(0.02, -0.03, 0.04)), Vec3(40, -30, 20));
+    start.T_ref_robot[r] =
+        start.T_ref_robot[r] *
+        geometry::makeTransform(geometry::expSO3(Vec3(0.02, -0.03, 0.04)), Vec3(40, -30, 20));
   const auto sol = solveJoint(jp, start);
   REQUIRE(sol.ok);
   for (size_t r = 0; r < cell.T_ref_robot.size(); ++r) {

@@ -131,7 +131,8 @@ TEST_CASE("Stale readings are named and rejected", "[multilateration]") {
   CHECK(fitPoint(pd, MultilaterationOptions{}).candidates[0].stale() == std::vector<int>{4});
 }
 
-TEST_CASE("Coplanar teach points are detected and the mirror solution is kept as a candidate", "[multilateration]") {
+TEST_CASE("Coplanar teach points are detected and the mirror solution is kept as a candidate",
+          "[multilateration]") {
   const Vec3 p(1500, -100, 200);
   const auto fit = fitPoint(makePoint(p, 12, 0.05, 11, true), MultilaterationOptions{});
   REQUIRE(fit.candidates[0].ok);

@@ -59,16 +59,18 @@ TEST_CASE("Paper single robot, samples 1-7: paper mode gives the published H_B1^
   const auto res = solveWith(keepSamples(load("mao2023/single_robot.csv"), 1, 7), FrameMethod::Paper);
   REQUIRE(res.ok());
   REQUIRE(res.robots[0].has_tool_frame);
-  const double published[3][4] = {{0.058, -0.85, 0.026, 1564.579}, {0.848, 0.055, -0.068, -189.606},
-                                  {0.077, 0.036, 0.996, 99.142}};
+  const double published[3][4] = {
+      {0.058, -0.85, 0.026, 1564.579}, {0.848, 0.055, -0.068, -189.606}, {0.077, 0.036, 0.996, 99.142}};
   const auto& H = res.robots[0].T_robot_G;
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) CHECK(H(i, j) == Approx(published[i][j]).margin(0.0015));
+    for (int j = 0; j < 3; ++j)
+      CHECK(H(i, j) == Approx(published[i][j]).margin(0.0015));
     CHECK(H(i, 3) == Approx(published[i][3]).margin(0.01));
   }
   CHECK_FALSE(geometry::isRigid(H, 1e-3));
   bool warned = false;
-  for (const auto& w : res.warnings) warned |= w.find("NOT rigid") != std::string::npos;
+  for (const auto& w : res.warnings)
+    warned |= w.find("NOT rigid") != std::string::npos;
   CHECK(warned);
 }
 
@@ -79,7 +81,8 @@ TEST_CASE("Paper single robot, samples 8-14: point 1 is warned about", "[paper]"
   CHECK_FALSE(p1.fit.warnings.empty());
   CHECK(p1.fit.nearly_coplanar);
   bool about_point1 = false;
-  for (const auto& w : res.warnings) about_point1 |= w.find("point 1") != std::string::npos;
+  for (const auto& w : res.warnings)
+    about_point1 |= w.find("point 1") != std::string::npos;
   CHECK(about_point1);
   // Resolved to the side of the tool, near the first half's point 1.
   CHECK((p1.fit.position_mm - kPublished[0]).norm() < 10.0);
@@ -107,7 +110,8 @@ TEST_CASE("Paper dual robot: solves with reference KUKA and reports its faulty s
   CHECK(p3->fit.rejected() == std::vector<int>{6, 7, 10});
   CHECK(p3->fit.rms_mm < 1.0);
   bool reported = false;
-  for (const auto& w : res.warnings) reported |= w.find("ABB point 3: rejected samples 6, 7, 10") != std::string::npos;
+  for (const auto& w : res.warnings)
+    reported |= w.find("ABB point 3: rejected samples 6, 7, 10") != std::string::npos;
   CHECK(reported);
   // Other methods agree with the joint solve at the tool within a few mm.
   for (FrameMethod m : {FrameMethod::Register, FrameMethod::Points}) {
@@ -120,7 +124,8 @@ TEST_CASE("Paper dual robot: solves with reference KUKA and reports its faulty s
   }
 }
 
-TEST_CASE("RobotCali IRB 120: one point, its gross fault found, no tool frame and why", "[paper][robotcali]") {
+TEST_CASE("RobotCali IRB 120: one point, its gross fault found, no tool frame and why",
+          "[paper][robotcali]") {
   const Problem pb = load("robotcali/irb120_single_point.csv");
   const auto res = solveWith(pb, FrameMethod::Joint);
   REQUIRE(res.ok());

@@ -12,7 +12,8 @@ TEST_CASE("Registration recovers random rigid transforms", "[registration]") {
   std::uniform_real_distribution<double> u(-1, 1);
   for (int trial = 0; trial < 50; ++trial) {
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-    T.linear() = Eigen::AngleAxisd(3.1 * u(rng), Vec3(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+    T.linear() =
+        Eigen::AngleAxisd(3.1 * u(rng), Vec3(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
     T.translation() = 3000 * Vec3(u(rng), u(rng), u(rng));
     std::vector<Vec3> src, dst;
     for (int k = 0; k < 4; ++k) {

@@ -36,10 +36,11 @@ TEST_CASE("The paper's printed formulas reproduce its published H_B1^G", "[toolf
                                 Vec3(1553.236, -356.504, 83.975));
   REQUIRE(f.ok);
   CHECK_FALSE(f.rigid);
-  const double published[3][4] = {{0.058, -0.85, 0.026, 1564.579}, {0.848, 0.055, -0.068, -189.606},
-                                  {0.077, 0.036, 0.996, 99.142}};
+  const double published[3][4] = {
+      {0.058, -0.85, 0.026, 1564.579}, {0.848, 0.055, -0.068, -189.606}, {0.077, 0.036, 0.996, 99.142}};
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) CHECK(f.T_robot_G(i, j) == Approx(published[i][j]).margin(0.0015));
+    for (int j = 0; j < 3; ++j)
+      CHECK(f.T_robot_G(i, j) == Approx(published[i][j]).margin(0.0015));
     CHECK(f.T_robot_G(i, 3) == Approx(published[i][3]).margin(0.01));
   }
   // Not rigid: the first column has length of about 0.85.
