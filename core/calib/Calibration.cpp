@@ -362,7 +362,8 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
   res.robots[ref].T_reference_robot.setIdentity();
 
   // 4. Robot poses.
-  auto registerRobot = [&](const std::vector<RobotResult>& rs, size_t r) -> std::optional<Mat4> {
+  // Weighted registration of robot r's points onto the reference robot's (weights from both covariances).
+  auto registerRobot = [&](const std::vector<RobotResult>& rs, size_t r) -> RegistrationResult {
     std::vector<Vec3> src, dst;
     std::vector<double> w;
     for (const auto& p : rs[r].points) {
@@ -372,9 +373,7 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
       dst.push_back(q->fit.position_mm);
       w.push_back(1.0 / std::max(1e-12, p.fit.covariance_mm2.trace() + q->fit.covariance_mm2.trace()));
     }
-    const auto reg = registerPoints(src, dst, w);
-    if (!reg.ok) return std::nullopt;
-    return toMat(reg.T_target_source);
+    return registerPoints(src, dst, w);
   };
   auto pointsMethod = [&](const std::vector<RobotResult>& rs, size_t r) -> std::optional<Mat4> {
     auto a = toolFrameOf(rs[ref], paper);
@@ -397,26 +396,18 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
         propagate(res.robots, static_cast<int>(r),
                   [&](const std::vector<RobotResult>& rs) { return pointsMethod(rs, r); });
     } else {
-      std::vector<Vec3> src, dst;
-      std::vector<double> w;
-      for (const auto& p : rr.points)
-        if (const PointResult* q = res.robots[ref].findPoint(p.fit.point)) {
-          src.push_back(p.fit.position_mm);
-          dst.push_back(q->fit.position_mm);
-          w.push_back(1.0);
-        }
-      const auto reg = registerPoints(src, dst, w);
+      const auto reg = registerRobot(res.robots, r);
       if (!reg.ok) {
         res.message = "cannot relate " + rr.name + " to " + res.robots[ref].name + ": " + reg.error;
         return res;
       }
-      T = registerRobot(res.robots, r);
-      if (!T) {
-        res.message = "cannot relate " + rr.name + " to " + res.robots[ref].name;
-        return res;
-      }
+      T = toMat(reg.T_target_source);
       propagate(res.robots, static_cast<int>(r),
-                [&](const std::vector<RobotResult>& rs) { return registerRobot(rs, r); });
+                [&](const std::vector<RobotResult>& rs) -> std::optional<Mat4> {
+                  const auto x = registerRobot(rs, r);
+                  if (!x.ok) return std::nullopt;
+                  return toMat(x.T_target_source);
+                });
     }
     rr.has_pose = true;
     rr.T_reference_robot = *T;

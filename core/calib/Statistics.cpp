@@ -77,24 +77,31 @@ double studentTCdf(double t, double df) {
   return t >= 0 ? 1.0 - tail : tail;
 }
 
-double studentTQuantile(double p, double df) {
-  if (p == 0.5) return 0.0;
-  if (p < 0.5) return -studentTQuantile(1.0 - p, df);
-  // Bisection on the upper tail probability, which is monotone; robust for tiny tail probabilities.
-  const double target_tail = 1.0 - p;
-  auto tail = [df](double t) { return 0.5 * incompleteBeta(0.5 * df, 0.5, df / (df + t * t)); };
+namespace {
+// The x >= 0 where a decreasing tail probability tail(x) falls to target: bracket by doubling from 1,
+// then bisect to a relative 1e-12. Working on the tail keeps tiny probabilities accurate.
+template <typename Tail>
+double invertTail(Tail tail, double target, double limit) {
   double lo = 0.0;
   double hi = 1.0;
-  while (tail(hi) > target_tail && hi < 1e12)
+  while (tail(hi) > target && hi < limit)
     hi *= 2.0;
   for (int i = 0; i < 200 && (hi - lo) > 1e-12 * hi; ++i) {
     const double mid = 0.5 * (lo + hi);
-    if (tail(mid) > target_tail)
+    if (tail(mid) > target)
       lo = mid;
     else
       hi = mid;
   }
   return 0.5 * (lo + hi);
+}
+}  // namespace
+
+double studentTQuantile(double p, double df) {
+  if (p == 0.5) return 0.0;
+  if (p < 0.5) return -studentTQuantile(1.0 - p, df);
+  return invertTail([df](double t) { return 0.5 * incompleteBeta(0.5 * df, 0.5, df / (df + t * t)); },
+                    1.0 - p, 1e12);
 }
 
 double fCdf(double x, double d1, double d2) {
@@ -103,36 +110,13 @@ double fCdf(double x, double d1, double d2) {
 }
 
 double fQuantile(double p, double d1, double d2) {
-  double lo = 0.0;
-  double hi = 1.0;
-  while (fCdf(hi, d1, d2) < p && hi < 1e15)
-    hi *= 2.0;
-  for (int i = 0; i < 200 && (hi - lo) > 1e-12 * hi; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    if (fCdf(mid, d1, d2) < p)
-      lo = mid;
-    else
-      hi = mid;
-  }
-  return 0.5 * (lo + hi);
+  return invertTail([d1, d2](double x) { return 1.0 - fCdf(x, d1, d2); }, 1.0 - p, 1e15);
 }
 
 double normalQuantile(double p) {
-  // Bisection on erfc: accurate to 1e-12 and plenty fast for the few calls made here.
   if (p == 0.5) return 0.0;
   if (p < 0.5) return -normalQuantile(1.0 - p);
-  const double target_tail = 1.0 - p;
-  auto tail = [](double z) { return 0.5 * std::erfc(z / std::sqrt(2.0)); };
-  double lo = 0.0;
-  double hi = 40.0;
-  for (int i = 0; i < 200 && (hi - lo) > 1e-13; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    if (tail(mid) > target_tail)
-      lo = mid;
-    else
-      hi = mid;
-  }
-  return 0.5 * (lo + hi);
+  return invertTail([](double z) { return 0.5 * std::erfc(z / std::sqrt(2.0)); }, 1.0 - p, 64.0);
 }
 
 }  // namespace wirecal::calib::stats
