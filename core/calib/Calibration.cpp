@@ -12,6 +12,7 @@
 #include "calib/Checks.h"
 #include "calib/JointSolver.h"
 #include "calib/Registration.h"
+#include "calib/Text.h"
 #include "calib/ToolFrame.h"
 
 namespace wirecal::calib {
@@ -21,29 +22,10 @@ using geometry::Mat3;
 
 namespace {
 
-std::string fmt(double v, int prec = 2) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(prec);
-  s << v;
-  return s.str();
-}
-
-std::string joinInts(const std::vector<int>& v) {
-  std::string s;
-  for (size_t i = 0; i < v.size(); ++i)
-    s += (i ? ", " : "") + std::to_string(v[i]);
-  return s;
-}
+using text::joinInts;
 
 Mat4 toMat(const Iso3& T) {
   return T.matrix();
-}
-Iso3 toIso(const Mat4& M) {
-  Iso3 T = Iso3::Identity();
-  T.linear() = M.block<3, 3>(0, 0);
-  T.translation() = M.block<3, 1>(0, 3);
-  return T;
 }
 
 struct Candidate {
@@ -71,29 +53,32 @@ void resolveMirrors(const Problem& pb, std::vector<std::vector<PointFitCandidate
             .position_mm;
     return fits[static_cast<size_t>(r)][static_cast<size_t>(k)].candidates[0].position_mm;
   };
+  // Point numbers, and for each robot the index of each point in its list (-1 when not measured).
+  std::set<int> id_set;
+  for (const auto& rd : pb.robots)
+    for (const auto& p : rd.points)
+      id_set.insert(p.point);
+  const std::vector<int> ids(id_set.begin(), id_set.end());
+  std::vector<std::vector<int>> slot(pb.robots.size(), std::vector<int>(ids.size(), -1));
+  for (size_t r = 0; r < pb.robots.size(); ++r)
+    for (size_t k = 0; k < pb.robots[r].points.size(); ++k)
+      slot[r][static_cast<size_t>(std::lower_bound(ids.begin(), ids.end(), pb.robots[r].points[k].point) -
+                                  ids.begin())] = static_cast<int>(k);
+  // Sum over point pairs of the spread (sum of squared deviations from the mean) of their distance.
   auto score = [&](const std::vector<int>& choice, int& terms) {
     double s = 0;
     terms = 0;
-    std::set<int> ids;
-    for (const auto& rd : pb.robots)
-      for (const auto& p : rd.points)
-        ids.insert(p.point);
-    std::vector<int> idv(ids.begin(), ids.end());
-    for (size_t a = 0; a < idv.size(); ++a)
-      for (size_t b = a + 1; b < idv.size(); ++b) {
+    for (size_t a = 0; a < ids.size(); ++a)
+      for (size_t b = a + 1; b < ids.size(); ++b) {
         std::vector<double> d;
         for (size_t r = 0; r < pb.robots.size(); ++r) {
-          int ka = -1, kb = -1;
-          for (size_t k = 0; k < pb.robots[r].points.size(); ++k) {
-            if (pb.robots[r].points[k].point == idv[a]) ka = static_cast<int>(k);
-            if (pb.robots[r].points[k].point == idv[b]) kb = static_cast<int>(k);
-          }
+          const int ka = slot[r][a], kb = slot[r][b];
           if (ka < 0 || kb < 0) continue;
           d.push_back(
               (position(static_cast<int>(r), ka, choice) - position(static_cast<int>(r), kb, choice)).norm());
         }
-        if (nominal.count(idv[a]) && nominal.count(idv[b]))
-          d.push_back((nominal[idv[a]] - nominal[idv[b]]).norm());
+        if (nominal.count(ids[a]) && nominal.count(ids[b]))
+          d.push_back((nominal[ids[a]] - nominal[ids[b]]).norm());
         if (d.size() < 2) continue;
         double mean = 0;
         for (double x : d)
@@ -432,7 +417,7 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
     start.offset_mm = po.wire_offset_mm;
     std::vector<int> seen(ids.size(), 0);
     for (size_t r = 0; r < N; ++r) {
-      start.T_ref_robot.push_back(toIso(res.robots[r].T_reference_robot));
+      start.T_ref_robot.push_back(geometry::toIsometry(res.robots[r].T_reference_robot));
       double rss = 0;
       int dof = 0;
       for (size_t k = 0; k < res.robots[r].points.size(); ++k) {
@@ -473,7 +458,8 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
     res.rms_mm = std::sqrt(ss / static_cast<double>(js.residuals_mm.size()));
     if (options.estimate_offset) {
       res.wire_offset_mm = js.state.offset_mm;
-      res.wire_offset_sd_mm = std::sqrt(std::max(0.0, js.covariance(js.offsetIndex(), js.offsetIndex())));
+      res.wire_offset_sd_mm =
+          std::sqrt(std::max(0.0, js.covariance(js.layout.offsetIndex(), js.layout.offsetIndex())));
     } else {
       res.wire_offset_mm = po.wire_offset_mm;
     }
@@ -491,7 +477,7 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
       auto& rr = res.robots[r];
       rr.T_reference_robot = toMat(js.state.T_ref_robot[r]);
       if (T_ref_G && rr.has_tool_frame) rr.T_robot_G = rr.T_reference_robot.inverse() * *T_ref_G;
-      const int ix = js.poseIndex(static_cast<int>(r));
+      const int ix = js.layout.poseIndex(static_cast<int>(r));
       if (ix < 0) continue;
       // Right perturbation [rho; phi] in the robot frame -> translation and rotation in the reference frame.
       const Mat3 R = rr.T_reference_robot.block<3, 3>(0, 0);
@@ -540,7 +526,7 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
     if (d.per_robot_mm.size() > 1 && d.spread_mm > 1.0)
       res.warnings.push_back(
           "distance between points " + std::to_string(d.point_a) + " and " + std::to_string(d.point_b) +
-          " differs by " + fmt(d.spread_mm) +
+          " differs by " + text::fixed(d.spread_mm) +
           " mm between robots: a point is measured badly; check its residuals and re-teach it");
   res.status = Status::Success;
   res.message = "solved " + std::to_string(N) + " robot" + (N == 1 ? "" : "s") + " with frame method " +

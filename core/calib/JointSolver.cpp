@@ -7,28 +7,14 @@
 
 namespace wirecal::calib {
 
-int JointSolution::poseIndex(int robot) const {
+int JointLayout::poseIndex(int robot) const {
   if (robot == reference) return -1;
-  const int slot = robot < reference ? robot : robot - 1;
-  return 3 * points + 6 * slot;
-}
-
-int JointSolution::offsetIndex() const {
-  return estimate_offset ? 3 * points + 6 * (robots - 1) : -1;
+  return 3 * points + 6 * (robot < reference ? robot : robot - 1);
 }
 
 namespace {
 
-struct Layout {
-  int points, robots, reference;
-  bool offset;
-  int size() const { return 3 * points + 6 * (robots - 1) + (offset ? 1 : 0); }
-  int pose(int robot) const {
-    if (robot == reference) return -1;
-    return 3 * points + 6 * (robot < reference ? robot : robot - 1);
-  }
-  int off() const { return offset ? 3 * points + 6 * (robots - 1) : -1; }
-};
+using Layout = JointLayout;
 
 double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Eigen::MatrixXd* JtJ,
                 Eigen::VectorXd* Jtr, std::vector<double>* residuals) {
@@ -62,8 +48,8 @@ double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Ei
     j.segment<3>(6) = (geometry::skew(x).transpose() * u).transpose();
     j(9) = -1.0;
     const int ip = 3 * ob.point;
-    const int ix = L.pose(ob.robot);
-    const int ic = L.off();
+    const int ix = L.poseIndex(ob.robot);
+    const int ic = L.offsetIndex();
     int idx[10];
     int cnt = 0;
     int col[10];
@@ -95,14 +81,14 @@ JointState apply(const Layout& L, const JointState& s, const Eigen::VectorXd& dx
   for (int k = 0; k < L.points; ++k)
     t.points_ref_mm[static_cast<size_t>(k)] += dx.segment<3>(3 * k);
   for (int i = 0; i < L.robots; ++i) {
-    const int ix = L.pose(i);
+    const int ix = L.poseIndex(i);
     if (ix < 0) continue;
     const Vec3 rho = dx.segment<3>(ix);
     const Vec3 phi = dx.segment<3>(ix + 3);
     t.T_ref_robot[static_cast<size_t>(i)] =
         s.T_ref_robot[static_cast<size_t>(i)] * geometry::makeTransform(geometry::expSO3(phi), rho);
   }
-  if (L.offset) t.offset_mm += dx(L.off());
+  if (L.offset) t.offset_mm += dx(L.offsetIndex());
   return t;
 }
 
@@ -123,11 +109,8 @@ JointState jointRetract(const JointProblem& pb, const JointState& s, const Eigen
 
 JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
   JointSolution sol;
-  sol.points = pb.points;
-  sol.robots = pb.robots;
-  sol.reference = pb.reference;
-  sol.estimate_offset = pb.estimate_offset;
-  const Layout L{pb.points, pb.robots, pb.reference, pb.estimate_offset};
+  sol.layout = Layout{pb.points, pb.robots, pb.reference, pb.estimate_offset};
+  const Layout& L = sol.layout;
   const int n = L.size();
   const int m = static_cast<int>(pb.observations.size());
   if (static_cast<int>(start.points_ref_mm.size()) != pb.points ||

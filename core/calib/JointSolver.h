@@ -43,6 +43,17 @@ struct JointState {
   double offset_mm = 0;
 };
 
+// Where each unknown sits in the parameter vector:
+// [P_1 .. P_K (3 each)] [pose of every non-reference robot, in robot order (6 each)] [c, if estimated].
+struct JointLayout {
+  int points = 0, robots = 0, reference = 0;
+  bool offset = false;
+  int size() const { return 3 * points + 6 * (robots - 1) + (offset ? 1 : 0); }
+  int pointIndex(int k) const { return 3 * k; }
+  int poseIndex(int robot) const;  // -1 for the reference
+  int offsetIndex() const { return offset ? 3 * points + 6 * (robots - 1) : -1; }
+};
+
 struct JointSolution {
   bool ok = false;
   std::string error;
@@ -54,12 +65,7 @@ struct JointSolution {
   int iterations = 0;
   std::vector<double> residuals_mm;  // unweighted, per observation
 
-  // Indices into the parameter vector.
-  int pointIndex(int k) const { return 3 * k; }
-  int poseIndex(int robot) const;  // -1 for the reference
-  int offsetIndex() const;         // -1 when the offset is not estimated
-  int points = 0, robots = 0, reference = 0;
-  bool estimate_offset = false;
+  JointLayout layout;  // indices into the parameter vector and the covariance
 };
 
 JointSolution solveJoint(const JointProblem& problem, const JointState& start);

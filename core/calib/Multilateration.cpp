@@ -13,6 +13,7 @@
 #include <Eigen/SVD>
 
 #include "calib/Statistics.h"
+#include "calib/Text.h"
 
 namespace wirecal::calib {
 
@@ -26,13 +27,7 @@ bool sameReading(const Observation& a, const Observation& b) {
   return std::memcmp(&a.wire_length_mm, &b.wire_length_mm, sizeof(double)) == 0;
 }
 
-std::string fmt(double v, int prec = 2) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(prec);
-  s << v;
-  return s.str();
-}
+using text::fixed;
 
 struct FitSet {
   std::vector<Vec3> tcp;
@@ -297,7 +292,8 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
   for (size_t guard = 0; guard < 3 * n + 3; ++guard) {
     std::vector<int> idx = indices();
     Vec3 q = p;
-    if (!refinePoint(subset(set, idx).tcp, subset(set, idx).range, q, o.max_iterations)) break;
+    const FitSet part = subset(set, idx);
+    if (!refinePoint(part.tcp, part.range, q, o.max_iterations)) break;
     p = q;
     residuals(p);
     const int m = static_cast<int>(idx.size());
@@ -645,9 +641,9 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     if (!f.ok) continue;
     if (f.nearly_coplanar || out.ambiguous()) {
       std::string w = "point " + std::to_string(data.point) + ": the teach points lie close to one plane (" +
-                      fmt(f.thickness_mm) + " mm thick over " + fmt(f.extent_mm) +
+                      fixed(f.thickness_mm) + " mm thick over " + fixed(f.extent_mm) +
                       " mm): the point's distance along the plane normal is poorly determined (sd " +
-                      fmt(f.normal_sd_mm) + " mm)";
+                      fixed(f.normal_sd_mm) + " mm)";
       if (out.ambiguous()) w += " and a mirror solution fits the wire lengths as well";
       w += "; teach poses at different distances from that plane";
       f.warnings.push_back(w);

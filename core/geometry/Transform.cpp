@@ -118,4 +118,11 @@ double wrapDeg180(double deg) {
   return r == 0.0 ? 0.0 : r;  // no negative zero
 }
 
+Iso3 toIsometry(const Mat4& M) {
+  Iso3 T = Iso3::Identity();
+  T.linear() = M.block<3, 3>(0, 0);
+  T.translation() = M.block<3, 1>(0, 3);
+  return T;
+}
+
 }  // namespace wirecal::geometry

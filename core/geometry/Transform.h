@@ -25,6 +25,9 @@ Vec3 logSO3(const Mat3& R);
 // Builds a rigid transform from rotation and translation.
 Iso3 makeTransform(const Mat3& R, const Vec3& t);
 
+// The rigid transform held in a 4x4 matrix (its last row is ignored).
+Iso3 toIsometry(const Mat4& M);
+
 // Angle (rad, in [0, pi]) of the relative rotation between two rotations: |log(Ra^T Rb)|.
 double rotationAngleBetween(const Mat3& Ra, const Mat3& Rb);
 

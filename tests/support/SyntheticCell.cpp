@@ -118,11 +118,4 @@ double rotationErrorDeg(const Iso3& a, const Iso3& b) {
   return geometry::rad2deg(geometry::rotationAngleBetween(a.linear(), b.linear()));
 }
 
-Iso3 toIso(const Eigen::Matrix4d& m) {
-  Iso3 T = Iso3::Identity();
-  T.linear() = m.block<3, 3>(0, 0);
-  T.translation() = m.block<3, 1>(0, 3);
-  return T;
-}
-
 }  // namespace wirecal::testing

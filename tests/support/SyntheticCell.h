@@ -57,6 +57,5 @@ std::string toCsv(const calib::Problem& problem);
 // Translation error (mm) and rotation error (deg) between two transforms.
 double translationError(const Iso3& a, const Iso3& b);
 double rotationErrorDeg(const Iso3& a, const Iso3& b);
-Iso3 toIso(const Eigen::Matrix4d& m);
 
 }  // namespace wirecal::testing

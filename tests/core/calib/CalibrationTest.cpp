@@ -21,7 +21,7 @@ double errorAtTool(const CalibrationResult& res, const Cell& cell, size_t robot)
 }
 
 double rotationError(const CalibrationResult& res, const Cell& cell, size_t robot) {
-  return testing::rotationErrorDeg(testing::toIso(res.robots[robot].T_reference_robot),
+  return testing::rotationErrorDeg(geometry::toIsometry(res.robots[robot].T_reference_robot),
                                    cell.T_ref_robot[robot]);
 }
 
@@ -168,8 +168,8 @@ TEST_CASE("Perfect data gives the exact truth", "[calibration]") {
   const auto res = solve(cell);
   REQUIRE(res.ok());
   for (size_t r = 1; r < 3; ++r) {
-    CHECK(testing::translationError(testing::toIso(res.robots[r].T_reference_robot), cell.T_ref_robot[r]) <
-          1e-5);
+    CHECK(testing::translationError(geometry::toIsometry(res.robots[r].T_reference_robot),
+                                    cell.T_ref_robot[r]) < 1e-5);
     CHECK(rotationError(res, cell, r) < 1e-6);
   }
 }
