@@ -1,6 +1,8 @@
 add_library(wirecal_session STATIC
   Session.cpp
+  CsvTable.cpp
   CsvImport.cpp
+  PoseCsvImport.cpp
   ResultJson.cpp)
 add_library(WireCal::session ALIAS wirecal_session)
 target_include_directories(wirecal_session PUBLIC ${PROJECT_SOURCE_DIR}/core)
