@@ -78,6 +78,7 @@ TEST_CASE("TCP: a bad touch stands out in its residual", "[tcp]") {
   const auto worst = std::max_element(r.residuals_mm.begin(), r.residuals_mm.end()) - r.residuals_mm.begin();
   CHECK(worst == 4);
   bool named = false;
-  for (const auto& w2 : r.warnings) named |= w2.find("pose 5") != std::string::npos;
+  for (const auto& w2 : r.warnings)
+    named |= w2.find("pose 5") != std::string::npos;
   CHECK(named);
 }
