@@ -45,6 +45,8 @@ if(TARGET Qt5::Core)
 endif()
 
 add_subdirectory(core)
+# The synthetic-cell generator serves the tests and the benchmark, so it is built in every configuration.
+add_subdirectory(tests/support)
 add_subdirectory(app)
 
 if(WIRECAL_BUILD_TESTS)

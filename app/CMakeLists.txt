@@ -3,3 +3,7 @@ add_executable(wirecal-cli
   cli/Report.cpp)
 target_link_libraries(wirecal-cli PRIVATE WireCal::session WireCal::calib WireCal::flags)
 install(TARGETS wirecal-cli RUNTIME DESTINATION bin)
+
+add_executable(wirecal-bench bench/main.cpp)
+target_link_libraries(wirecal-bench PRIVATE WireCal::session WireCal::calib WireCal::test_support WireCal::flags)
+target_compile_definitions(wirecal-bench PRIVATE WIRECAL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

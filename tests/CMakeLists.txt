@@ -21,7 +21,6 @@ function(wirecal_add_test name label)
   catch_discover_tests(${name} TEST_PREFIX "${label}: " PROPERTIES LABELS ${label})
 endfunction()
 
-add_subdirectory(support)
 add_subdirectory(core/geometry)
 add_subdirectory(core/calib)
 add_subdirectory(core/session)

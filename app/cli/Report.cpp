@@ -30,7 +30,7 @@ void matrix(std::ostringstream& o, const Eigen::Matrix4d& m, const std::string& 
 }  // namespace
 
 std::string solveReport(const calib::CalibrationResult& res, const calib::Problem& pb,
-                        const std::string& source) {
+                        const std::string& source, const calib::MonteCarloResult* mc) {
   std::ostringstream o;
   const std::string ref = pb.robots[static_cast<size_t>(res.reference)].name;
   o << "WireCal " << WIRECAL_VERSION << " - calibration of " << source << "\n";
@@ -59,6 +59,17 @@ std::string solveReport(const calib::CalibrationResult& res, const calib::Proble
           << ", " << f(rr.sd_translation_mm.z()) << " mm; rotation " << f(rr.sd_rotation_deg.x(), 4) << ", "
           << f(rr.sd_rotation_deg.y(), 4) << ", " << f(rr.sd_rotation_deg.z(), 4) << " deg (about X, Y, Z of "
           << ref << ")\n";
+    }
+    if (rr.has_uncertainty && !rr.is_reference) {
+      o << "  Position uncertainty (1 sigma / 95 % sphere): at the tool " << f(rr.at_tool.sd_mm) << " / "
+        << f(rr.at_tool.r95_mm) << " mm; at " << rr.name << "'s base origin " << f(rr.at_origin.sd_mm)
+        << " / " << f(rr.at_origin.r95_mm) << " mm";
+      if (rr.at_point_of_use)
+        o << "; at the point of use " << f(rr.at_point_of_use->sd_mm) << " / "
+          << f(rr.at_point_of_use->r95_mm) << " mm";
+      o << "\n";
+      for (const auto& a : rr.uncertainty_advice)
+        o << "  " << a << "\n";
     }
     if (rr.has_tool_frame) {
       o << "Calibration tool frame in the " << rr.name << " frame, T_" << rr.name << "_G:\n";
@@ -113,13 +124,51 @@ std::string solveReport(const calib::CalibrationResult& res, const calib::Proble
     else
       o << "Split-half repeatability of " << s.robot << ": not computed (" << s.note << ")\n";
   }
+  if (!res.checks.validation.samples.empty()) {
+    o << "Acceptance check on held-out samples: " << (res.checks.validation.passed ? "PASSED" : "FAILED")
+      << "\n";
+    for (const auto& v : res.checks.validation.samples)
+      o << "  " << v.robot << " point " << v.point << " sample " << v.sample << ": measured "
+        << f(v.measured_mm) << " mm, predicted " << f(v.predicted_mm) << " mm, allowed +-"
+        << f(v.threshold_mm) << " mm  " << (v.pass ? "pass" : "FAIL") << "\n";
+  }
   if (res.frame_method == calib::FrameMethod::Joint)
     o << "Joint solve: " << res.iterations << " iterations, RMS residual " << f(res.rms_mm) << " mm over "
       << (res.dof) << " degrees of freedom\n";
 
+  if (mc) {
+    o << "\n== Monte Carlo (" << mc->runs << " re-solved copies";
+    if (mc->failures) o << ", " << mc->failures << " failed";
+    o << ") ==\n";
+    for (const auto& m : mc->robots) {
+      const auto* rr = res.findRobot(m.name);
+      o << "  " << m.name << ": at the tool " << f(m.sd_tool_mm) << " / " << f(m.r95_tool_mm)
+        << " mm (linearised " << f(rr->at_tool.sd_mm) << " / " << f(rr->at_tool.r95_mm)
+        << "); at the base origin " << f(m.sd_origin_mm) << " / " << f(m.r95_origin_mm) << " mm (linearised "
+        << f(rr->at_origin.sd_mm) << " / " << f(rr->at_origin.r95_mm) << ")   [1 sigma / 95 % sphere]\n";
+    }
+  }
+
   o << "\n== Warnings ==\n";
   if (res.warnings.empty()) o << "  none\n";
   for (const auto& w : res.warnings)
+    o << "  - " << w << "\n";
+  return o.str();
+}
+
+std::string tcpReport(const calib::TcpResult& r, const std::vector<calib::FlangePose>& poses) {
+  std::ostringstream o;
+  o << "Tool offset (flange frame): " << f(r.tool_offset_mm.x()) << ", " << f(r.tool_offset_mm.y()) << ", "
+    << f(r.tool_offset_mm.z()) << " mm\n";
+  o << "Fixed point (base frame):   " << f(r.fixed_point_mm.x()) << ", " << f(r.fixed_point_mm.y()) << ", "
+    << f(r.fixed_point_mm.z()) << " mm\n";
+  o << "RMS residual " << f(r.rms_mm) << " mm over " << poses.size()
+    << " poses; orientations differ by up to " << f(r.max_angle_deg, 1) << " deg\n";
+  for (size_t j = 0; j < poses.size(); ++j)
+    o << "  pose " << poses[j].pose << ": " << f(r.residuals_mm[j]) << " mm\n";
+  o << "Warnings:\n";
+  if (r.warnings.empty()) o << "  none\n";
+  for (const auto& w : r.warnings)
     o << "  - " << w << "\n";
   return o.str();
 }

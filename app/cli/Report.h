@@ -4,11 +4,15 @@
 #include <string>
 
 #include "calib/Calibration.h"
+#include "calib/MonteCarlo.h"
 #include "calib/Problem.h"
+#include "calib/TcpCalibration.h"
 
 namespace wirecal::cli {
 
 std::string solveReport(const calib::CalibrationResult& result, const calib::Problem& problem,
-                        const std::string& source);
+                        const std::string& source, const calib::MonteCarloResult* monte_carlo = nullptr);
+
+std::string tcpReport(const calib::TcpResult& result, const std::vector<calib::FlangePose>& poses);
 
 }  // namespace wirecal::cli

@@ -1,6 +1,8 @@
 // wirecal-cli: the headless command line (interchange contract). Exit codes: 0 success, 2 bad usage
 // or bad input (message on stderr), 1 the computation ran but failed.
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -12,7 +14,10 @@
 
 #include "Report.h"
 #include "calib/Calibration.h"
+#include "calib/MonteCarlo.h"
+#include "calib/TcpCalibration.h"
 #include "session/CsvImport.h"
+#include "session/PoseCsvImport.h"
 #include "session/ResultJson.h"
 
 namespace {
@@ -25,7 +30,8 @@ const char* kUsage =
     "usage:\n"
     "  wirecal-cli --version\n"
     "  wirecal-cli solve --input FILE [--reference ROBOT] [--frame-method joint|register|points|paper]\n"
-    "                    [--estimate-offset] [--json]\n";
+    "                    [--estimate-offset] [--point-of-use X,Y,Z] [--monte-carlo N] [--json]\n"
+    "  wirecal-cli tcp --input POSES.csv --convention kuka|abb|fanuc|ur|staubli|yaskawa [--json]\n";
 
 int usageError(const std::string& message) {
   std::cerr << "wirecal-cli: " << message << "\n" << kUsage;
@@ -75,10 +81,28 @@ std::optional<Args> parse(const std::vector<std::string>& argv, const std::vecto
   return a;
 }
 
+// "X,Y,Z" in the C locale; all three finite.
+std::optional<wirecal::geometry::Vec3> parseXyz(const std::string& text) {
+  wirecal::geometry::Vec3 v;
+  size_t start = 0;
+  for (int k = 0; k < 3; ++k) {
+    const size_t end = k < 2 ? text.find(',', start) : text.size();
+    if (end == std::string::npos) return std::nullopt;
+    const std::string part = text.substr(start, end - start);
+    double d = 0;
+    const auto r = std::from_chars(part.data(), part.data() + part.size(), d);
+    if (part.empty() || r.ec != std::errc() || r.ptr != part.data() + part.size() || !std::isfinite(d))
+      return std::nullopt;
+    v[k] = d;
+    start = end + 1;
+  }
+  return v;
+}
+
 int solve(const std::vector<std::string>& argv) {
   std::string error;
-  auto args =
-      parse(argv, {"--input", "--reference", "--frame-method"}, {"--estimate-offset", "--json"}, error);
+  auto args = parse(argv, {"--input", "--reference", "--frame-method", "--point-of-use", "--monte-carlo"},
+                    {"--estimate-offset", "--json"}, error);
   if (!args) return usageError("solve: " + error);
   if (!args->values.count("--input")) return usageError("solve: --input FILE is required");
   const std::string input = args->values["--input"];
@@ -92,6 +116,12 @@ int solve(const std::vector<std::string>& argv) {
     options.frame_method = *m;
   }
   options.estimate_offset = args->has("--estimate-offset");
+  if (args->values.count("--point-of-use")) {
+    auto q = parseXyz(args->values["--point-of-use"]);
+    if (!q)
+      return usageError("solve: --point-of-use needs X,Y,Z in mm in the reference frame, e.g. 1200,0,300");
+    options.point_of_use_mm = *q;
+  }
   if (!options.isValid(&error)) return usageError("solve: " + error);
 
   auto imported = wirecal::session::importMeasurementCsvFile(input);
@@ -114,16 +144,62 @@ int solve(const std::vector<std::string>& argv) {
     std::cerr << "wirecal-cli: " << input << ": " << bad << "\n";
     return kBadInput;
   }
+  int mc_runs = 0;
+  if (args->values.count("--monte-carlo")) {
+    const std::string& t = args->values["--monte-carlo"];
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), mc_runs);
+    if (r.ec != std::errc() || r.ptr != t.data() + t.size() || mc_runs < 2 || mc_runs > 100000)
+      return usageError("solve: --monte-carlo needs a number of runs from 2 to 100000");
+  }
   const auto result = wirecal::calib::solveCalibration(*problem, options);
+  std::optional<wirecal::calib::MonteCarloResult> mc;
+  if (mc_runs > 0 && result.ok()) {
+    mc = wirecal::calib::monteCarlo(*problem, options, result, mc_runs, 1, [](int done, int total) {
+      if (done % 10 == 0 || done == total) std::cerr << "monte carlo: " << done << "/" << total << "\n";
+      return true;
+    });
+  }
+  const auto* mcp = mc ? &*mc : nullptr;
   if (args->has("--json")) {
-    std::cout << wirecal::session::resultToJson(result, *problem);
+    std::cout << wirecal::session::resultToJson(result, *problem, mcp);
   } else if (result.ok()) {
-    std::cout << wirecal::cli::solveReport(result, *problem,
-                                           std::filesystem::path(input).filename().string());
+    std::cout << wirecal::cli::solveReport(result, *problem, std::filesystem::path(input).filename().string(),
+                                           mcp);
   }
   if (!result.ok()) {
     std::cerr << "wirecal-cli: the calibration failed: " << result.message << "\n";
     return kFailed;
+  }
+  return kOk;
+}
+
+int tcp(const std::vector<std::string>& argv) {
+  std::string error;
+  auto args = parse(argv, {"--input", "--convention"}, {"--json"}, error);
+  if (!args) return usageError("tcp: " + error);
+  if (!args->values.count("--input") || !args->values.count("--convention"))
+    return usageError("tcp: --input POSES.csv and --convention are required");
+  const auto brand = wirecal::geometry::brandFromString(args->values["--convention"]);
+  if (!brand)
+    return usageError("tcp: unknown --convention '" + args->values["--convention"] +
+                      "' (use kuka, abb, fanuc, ur, staubli or yaskawa)");
+  auto imported = wirecal::session::importFlangePosesCsvFile(args->values["--input"], *brand);
+  if (auto* e = std::get_if<wirecal::session::ImportError>(&imported)) {
+    std::cerr << "wirecal-cli: " << e->toString() << "\n";
+    return kBadInput;
+  }
+  std::vector<wirecal::calib::FlangePose> poses;
+  for (const auto& row : std::get<std::vector<wirecal::session::FlangePoseRow>>(imported))
+    poses.push_back({row.pose, row.R, row.position_mm});
+  const auto r = wirecal::calib::calibrateTcp(poses);
+  if (!r.ok) {
+    std::cerr << "wirecal-cli: the TCP calibration failed: " << r.error << "\n";
+    return kFailed;
+  }
+  if (args->has("--json")) {
+    std::cout << wirecal::session::tcpResultToJson(r, poses);
+  } else {
+    std::cout << wirecal::cli::tcpReport(r, poses);
   }
   return kOk;
 }
@@ -145,6 +221,7 @@ int main(int argc, char** argv) {
       return kOk;
     }
     if (cmd == "solve") return solve(args);
+    if (cmd == "tcp") return tcp(args);
     return usageError("unknown command '" + cmd + "'");
   } catch (const std::exception& e) {
     std::cerr << "wirecal-cli: internal error: " << e.what() << "\n";

@@ -5,6 +5,9 @@ add_library(wirecal_calib STATIC
   Registration.cpp
   JointSolver.cpp
   Checks.cpp
+  Uncertainty.cpp
+  TcpCalibration.cpp
+  MonteCarlo.cpp
   Calibration.cpp)
 add_library(WireCal::calib ALIAS wirecal_calib)
 target_include_directories(wirecal_calib PUBLIC ${PROJECT_SOURCE_DIR}/core)

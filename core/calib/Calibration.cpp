@@ -214,6 +214,56 @@ std::optional<Mat4> toolFrameOf(const RobotResult& r, bool paper, std::string* w
   return f.T_robot_G;
 }
 
+// Largest distance between two calibration points of a robot (their spread).
+double toolSpanMm(const RobotResult& r) {
+  double span = 0;
+  for (const auto& a : r.points)
+    for (const auto& b : r.points)
+      span = std::max(span, (a.fit.position_mm - b.fit.position_mm).norm());
+  return span;
+}
+
+// Says what dominates the uncertainty at the far end and what would shrink it, by how much. The
+// rotation part scales with 1 / (spread of the calibration points), the whole with 1 / sqrt(samples).
+std::vector<std::string> uncertaintyAdvice(const RobotResult& rr, const Vec3& tool, double span_mm,
+                                           const std::optional<Vec3>& point_of_use) {
+  std::vector<std::string> out;
+  const Vec3 far = point_of_use ? *point_of_use : Vec3(rr.T_reference_robot.block<3, 1>(0, 3));
+  const PointUncertainty& u = point_of_use ? *rr.at_point_of_use : rr.at_origin;
+  const std::string where = point_of_use ? "the point of use" : rr.name + "'s base origin";
+  const double lever = (far - tool).norm();
+  // Re-centre the covariance at the tool: [error at the tool; rotation]. Spreading the points k times
+  // wider divides the rotation part by k and leaves the error at the tool as it is.
+  const auto spreadBy = [&](double k) {
+    Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Identity();
+    A.block<3, 3>(0, 3) = -geometry::skew(tool - Vec3(rr.T_reference_robot.block<3, 1>(0, 3)));
+    PoseCovariance c = A * rr.covariance * A.transpose();
+    c.block<3, 3>(3, 3) /= k * k;
+    c.block<3, 3>(0, 3) /= k;
+    c.block<3, 3>(3, 0) /= k;
+    Eigen::Matrix<double, 3, 6> J;
+    J.block<3, 3>(0, 0) = Mat3::Identity();
+    J.block<3, 3>(0, 3) = -geometry::skew(far - tool);
+    return std::sqrt(std::max(0.0, (J * c * J.transpose()).trace()));
+  };
+  out.push_back("At the calibration tool the pose of " + rr.name + " is known to " +
+                text::fixed(rr.at_tool.sd_mm) + " mm (1 sigma, r95 " + text::fixed(rr.at_tool.r95_mm) +
+                " mm); at " + where + ", " + text::fixed(lever, 0) + " mm from the tool, to " +
+                text::fixed(u.sd_mm) + " mm (r95 " + text::fixed(u.r95_mm) + " mm).");
+  if (u.sd_mm > 1.5 * rr.at_tool.sd_mm)
+    out.push_back(
+        "The rotation uncertainty (" +
+        text::fixed(geometry::rad2deg(std::sqrt(std::max(0.0, rr.covariance.block<3, 3>(3, 3).trace()))), 3) +
+        " deg) times the lever arm of " + text::fixed(lever, 0) + " mm from the tool to " + where +
+        " dominates: the calibration points span only " + text::fixed(span_mm, 0) + " mm.");
+  if (span_mm > 0)
+    out.push_back("Spreading the calibration points twice as far apart (" + text::fixed(2 * span_mm, 0) +
+                  " mm) would bring it to about " + text::fixed(spreadBy(2.0)) +
+                  " mm; teaching twice as many poses to about " + text::fixed(u.sd_mm / std::sqrt(2.0)) +
+                  " mm.");
+  return out;
+}
+
 }  // namespace
 
 std::optional<FrameMethod> frameMethodFromString(std::string_view name) {
@@ -399,6 +449,7 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
   }
 
   // 5. Joint maximum likelihood.
+  std::vector<Vec3> joint_points_ref;
   if (options.frame_method == FrameMethod::Joint) {
     std::vector<int> ids;
     for (const auto& rr : res.robots)
@@ -449,6 +500,7 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
       res.message = js.error;
       return res;
     }
+    joint_points_ref = js.state.points_ref_mm;
     res.iterations = js.iterations;
     res.chi2 = js.chi2;
     res.dof = js.dof;
@@ -497,12 +549,76 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
       rr.has_uncertainty = false;
   }
 
-  // 6. Checks and warnings.
+  // 6. Uncertainty at the tool, the robot origins and the point of use, with advice.
+  {
+    Vec3 c = Vec3::Zero();
+    int n = 0;
+    if (options.frame_method == FrameMethod::Joint && !joint_points_ref.empty()) {
+      for (const auto& p : joint_points_ref)
+        c += p;
+      n = static_cast<int>(joint_points_ref.size());
+    } else {
+      for (const auto& p : res.robots[ref].points)
+        c += p.fit.position_mm;
+      n = static_cast<int>(res.robots[ref].points.size());
+    }
+    res.tool_centre_ref_mm = c / std::max(n, 1);
+    res.point_of_use_mm = options.point_of_use_mm;
+    for (auto& rr : res.robots) {
+      if (rr.is_reference) {
+        if (options.point_of_use_mm) rr.at_point_of_use = PointUncertainty{};
+        continue;
+      }
+      if (!rr.has_uncertainty) continue;
+      rr.at_tool = uncertaintyAt(rr.covariance, rr.T_reference_robot, res.tool_centre_ref_mm);
+      rr.at_origin =
+          uncertaintyAt(rr.covariance, rr.T_reference_robot, rr.T_reference_robot.block<3, 1>(0, 3));
+      if (options.point_of_use_mm)
+        rr.at_point_of_use = uncertaintyAt(rr.covariance, rr.T_reference_robot, *options.point_of_use_mm);
+      rr.uncertainty_advice =
+          uncertaintyAdvice(rr, res.tool_centre_ref_mm, toolSpanMm(res.robots[ref]), options.point_of_use_mm);
+    }
+  }
+
+  // 7. Checks and warnings.
   res.checks.inter_point_distances = interPointDistances(res.robots);
   res.checks.mapped_residuals = mappedResiduals(res.robots, pb.reference);
   if (options.split_half)
     for (size_t r = 0; r < N; ++r)
       res.checks.split_half.push_back(splitHalf(pb.robots[r], res.robots[r], po, paper));
+
+  // Acceptance gate on the held-out samples.
+  for (size_t r = 0; r < N; ++r) {
+    const auto& rr = res.robots[r];
+    for (size_t k = 0; k < rr.points.size(); ++k) {
+      const PointFit& f = rr.points[k].fit;
+      const PointData& pd = pb.robots[r].points[k];
+      for (size_t j = 0; j < pd.samples.size(); ++j) {
+        if (f.samples[j].status != SampleStatus::Validation) continue;
+        const auto& o = pd.samples[j];
+        ValidationSample v;
+        v.robot = rr.name;
+        v.point = f.point;
+        v.sample = o.sample;
+        v.measured_mm = o.wire_length_mm;
+        const Vec3 d = o.tcp_mm - f.position_mm;
+        v.predicted_mm = d.norm() - res.wire_offset_mm;
+        const Vec3 u = d.normalized();
+        v.sigma_mm = std::sqrt(u.dot(f.covariance_mm2 * u) + f.sigma_mm * f.sigma_mm);
+        v.threshold_mm = std::max(options.validation_sigmas * v.sigma_mm, options.validation_min_mm);
+        v.pass = std::abs(v.measured_mm - v.predicted_mm) <= v.threshold_mm;
+        res.checks.validation.passed = res.checks.validation.passed && v.pass;
+        res.checks.validation.samples.push_back(v);
+      }
+    }
+  }
+  for (const auto& v : res.checks.validation.samples)
+    if (!v.pass)
+      res.warnings.push_back("acceptance check failed: " + v.robot + " point " + std::to_string(v.point) +
+                             " validation sample " + std::to_string(v.sample) + " measured " +
+                             text::fixed(v.measured_mm) + " mm, predicted " + text::fixed(v.predicted_mm) +
+                             " mm (allowed " + text::fixed(v.threshold_mm) +
+                             " mm): do not export; re-check the tool and re-teach that point");
 
   for (size_t r = 0; r < N; ++r) {
     const auto& rr = res.robots[r];

@@ -13,6 +13,7 @@
 
 #include "calib/Multilateration.h"
 #include "calib/Problem.h"
+#include "calib/Uncertainty.h"
 #include "geometry/Transform.h"
 
 namespace wirecal::calib {
@@ -30,9 +31,12 @@ const char* frameMethodName(FrameMethod m);
 
 struct CalibrationOptions {
   FrameMethod frame_method = FrameMethod::Joint;
-  bool estimate_offset = false;  // one common wire zero offset c (joint only)
-  MultilaterationOptions point;  // per-point fit settings (paper mode forces plain least squares)
-  bool split_half = true;        // run the split-half repeatability check
+  bool estimate_offset = false;         // one common wire zero offset c (joint only)
+  MultilaterationOptions point;         // per-point fit settings (paper mode forces plain least squares)
+  bool split_half = true;               // run the split-half repeatability check
+  std::optional<Vec3> point_of_use_mm;  // a point of use (the workpiece) in the reference frame
+  double validation_sigmas = 3.0;       // acceptance gate: |measured - predicted| <= k sigma ...
+  double validation_min_mm = 0.5;       // ... but never tighter than this
 
   bool isValid(std::string* error) const;
 };
@@ -55,6 +59,11 @@ struct RobotResult {
   Vec3 sd_translation_mm = Vec3::Zero();  // in the reference frame
   Vec3 sd_rotation_deg = Vec3::Zero();    // small rotations about the reference frame's axes
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();  // [t mm; rot rad], ref frame
+  // Position uncertainty of T_reference_robot applied at the calibration tool (mean of the points),
+  // at this robot's base origin, and at the point of use (when given). Zero for the reference.
+  PointUncertainty at_tool, at_origin;
+  std::optional<PointUncertainty> at_point_of_use;
+  std::vector<std::string> uncertainty_advice;  // what dominates and what would shrink it, in words
   bool has_tool_frame = false;
   Mat4 T_robot_G = Mat4::Identity();
   std::string tool_frame_note;  // why there is no tool frame
@@ -86,7 +95,25 @@ struct SplitHalf {
   std::vector<std::string> warnings;
 };
 
+// A held-out sample (validation = 1): its wire length predicted from the fit versus measured.
+struct ValidationSample {
+  std::string robot;
+  int point = 0;
+  int sample = 0;
+  double measured_mm = 0;
+  double predicted_mm = 0;
+  double sigma_mm = 0;      // 1-sigma of the prediction (point uncertainty along the wire + sample noise)
+  double threshold_mm = 0;  // max(k * sigma, minimum)
+  bool pass = false;
+};
+
+struct ValidationGate {
+  std::vector<ValidationSample> samples;
+  bool passed = true;  // every held-out sample within its threshold (true when there are none)
+};
+
 struct Checks {
+  ValidationGate validation;
   std::vector<InterPointDistance> inter_point_distances;
   std::vector<MappedResidual> mapped_residuals;
   std::vector<SplitHalf> split_half;
@@ -102,6 +129,8 @@ struct CalibrationResult {
   std::vector<RobotResult> robots;
   Checks checks;
   std::vector<std::string> warnings;
+  Vec3 tool_centre_ref_mm = Vec3::Zero();  // mean of the calibration points in the reference frame
+  std::optional<Vec3> point_of_use_mm;
   // Joint solve statistics (joint method only).
   int iterations = 0;
   double chi2 = 0;

@@ -103,6 +103,14 @@ double jointChi2(const JointProblem& pb, const JointState& s, Eigen::VectorXd* g
   return c;
 }
 
+Eigen::MatrixXd jointInformation(const JointProblem& pb, const JointState& s) {
+  const Layout L{pb.points, pb.robots, pb.reference, pb.estimate_offset};
+  Eigen::MatrixXd JtJ;
+  Eigen::VectorXd Jtr;
+  evaluate(pb, L, s, &JtJ, &Jtr, nullptr);
+  return JtJ;
+}
+
 JointState jointRetract(const JointProblem& pb, const JointState& s, const Eigen::VectorXd& dx) {
   return apply(Layout{pb.points, pb.robots, pb.reference, pb.estimate_offset}, s, dx);
 }

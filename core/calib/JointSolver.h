@@ -74,6 +74,8 @@ JointSolution solveJoint(const JointProblem& problem, const JointState& start);
 // J^T W r (half the derivative of chi2) in the parameter layout above; and the update used by the
 // solver (points += dx, T_ref_i = T_ref_i * Exp([rho; phi]), c += dc).
 double jointChi2(const JointProblem& problem, const JointState& state, Eigen::VectorXd* gradient);
+// Fisher information J^T W J of the weighted residuals at a state (the Cramer-Rao bound is its inverse).
+Eigen::MatrixXd jointInformation(const JointProblem& problem, const JointState& state);
 JointState jointRetract(const JointProblem& problem, const JointState& state, const Eigen::VectorXd& dx);
 
 }  // namespace wirecal::calib

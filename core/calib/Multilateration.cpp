@@ -4,11 +4,15 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <nlopt.hpp>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
@@ -50,6 +54,40 @@ FitSet subset(const FitSet& s, const std::vector<int>& idx) {
     out.range.push_back(s.range[static_cast<size_t>(i)]);
   }
   return out;
+}
+
+// Critical values depend only on (probability, degrees of freedom) and recur for every point and
+// candidate: computed once per thread.
+double tCritical(double p, double df) {
+  thread_local std::map<std::pair<double, double>, double> cache;
+  const auto key = std::make_pair(p, df);
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  return cache[key] = stats::studentTQuantile(p, df);
+}
+
+double fCritical(double p, double d1, double d2) {
+  thread_local std::map<std::tuple<double, double, double>, double> cache;
+  const auto key = std::make_tuple(p, d1, d2);
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  return cache[key] = stats::fQuantile(p, d1, d2);
+}
+
+// Exact solution through 4 samples (the minimal case of the linear start), fixed-size and fast.
+bool linearStart4(const Vec3* t, const double* range, Vec3& p) {
+  const Vec3 c = 0.25 * (t[0] + t[1] + t[2] + t[3]);
+  Eigen::Matrix4d A;
+  Eigen::Vector4d b;
+  for (int i = 0; i < 4; ++i) {
+    const Vec3 d = t[i] - c;
+    A.row(i) << -2 * d.x(), -2 * d.y(), -2 * d.z(), 1.0;
+    b(i) = range[i] * range[i] - d.squaredNorm();
+  }
+  Eigen::FullPivLU<Eigen::Matrix4d> lu(A);
+  // Relative pivot threshold: 4 nearly coplanar samples determine nothing reliable.
+  lu.setThreshold(1e-6);
+  if (!lu.isInvertible()) return false;
+  p = c + lu.solve(b).head<3>();
+  return p.allFinite();
 }
 
 // Bounded global search (NLopt DIRECT-L) over a box around the centroid; returns the best point.
@@ -103,16 +141,19 @@ Layout layoutOf(const std::vector<Vec3>& pts) {
   for (const auto& t : pts)
     l.centroid += t;
   l.centroid /= static_cast<double>(pts.size());
-  Eigen::MatrixXd A(static_cast<Eigen::Index>(pts.size()), 3);
-  for (size_t i = 0; i < pts.size(); ++i)
-    A.row(static_cast<Eigen::Index>(i)) = (pts[i] - l.centroid).transpose();
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinV);
+  // Principal axes of the scatter matrix (its eigenvalues are the squared singular values of the
+  // centred positions): ascending, so column 0 is the normal of the best plane.
+  Mat3 S = Mat3::Zero();
+  for (const auto& t : pts)
+    S += (t - l.centroid) * (t - l.centroid).transpose();
   const double n = static_cast<double>(pts.size());
-  l.extent = svd.singularValues()(0) / std::sqrt(n);
-  l.thickness = svd.singularValues()(2) / std::sqrt(n);
-  l.e1 = svd.matrixV().col(0);
-  l.e2 = svd.matrixV().col(1);
-  l.normal = svd.matrixV().col(2);
+  Eigen::SelfAdjointEigenSolver<Mat3> es(S / n);
+  const Vec3 ev = es.eigenvalues().cwiseMax(0.0);
+  l.extent = std::sqrt(ev(2));
+  l.thickness = std::sqrt(ev(0));
+  l.e1 = es.eigenvectors().col(2);
+  l.e2 = es.eigenvectors().col(1);
+  l.normal = es.eigenvectors().col(0);
   return l;
 }
 
@@ -186,16 +227,16 @@ bool lmedsStart(const FitSet& set, Vec3& best) {
   };
   Vec3 p;
   if (linearStart(set.tcp, set.range, p)) score(p);
-  std::vector<Vec3> t(4);
-  std::vector<double> l(4);
+  Vec3 t[4];
+  double l[4];
   auto trySubset = [&](size_t a, size_t b, size_t c, size_t d) {
     const size_t idx[4] = {a, b, c, d};
     for (int k = 0; k < 4; ++k) {
-      t[static_cast<size_t>(k)] = set.tcp[idx[k]];
-      l[static_cast<size_t>(k)] = set.range[idx[k]];
+      t[k] = set.tcp[idx[k]];
+      l[k] = set.range[idx[k]];
     }
     Vec3 q;
-    if (linearStart(t, l, q)) score(q);
+    if (linearStart4(t, l, q)) score(q);
   };
   if (n <= 12) {
     for (size_t a = 0; a < n; ++a)
@@ -305,8 +346,7 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
     for (int i : idx)
       rss += r[static_cast<size_t>(i)] * r[static_cast<size_t>(i)];
     const double s2 = std::max(rss / (m - 3), o.sensor_noise_mm * o.sensor_noise_mm);
-    const double crit =
-        stats::studentTQuantile(1.0 - o.outlier_alpha / (2.0 * static_cast<double>(n)), df_ext);
+    const double crit = tCritical(1.0 - o.outlier_alpha / (2.0 * static_cast<double>(n)), df_ext);
     // Worst inlier.
     int worst = -1;
     double worst_t = 0;
@@ -325,8 +365,7 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
     }
     // Re-admit rejected samples that the inlier fit predicts well.
     bool changed = false;
-    const double crit_pred =
-        stats::studentTQuantile(1.0 - o.outlier_alpha / (2.0 * static_cast<double>(n)), m - 3);
+    const double crit_pred = tCritical(1.0 - o.outlier_alpha / (2.0 * static_cast<double>(n)), m - 3);
     for (size_t i = 0; i < n; ++i) {
       if (in[i]) continue;
       const Vec3 u = (p - set.tcp[i]).normalized();
@@ -471,7 +510,7 @@ bool refinePoint(const std::vector<Vec3>& tcp, const std::vector<double>& range_
         lambda = std::max(lambda / 10, 1e-12);
         c = eval(p, &JtJ, &Jtr);
         improved = true;
-        if (step.norm() < 1e-10 * (1 + p.norm()) || rel < 1e-15) return p.allFinite();
+        if (step.norm() < 1e-9 || rel < 1e-12) return p.allFinite();  // sub-nanometre, or no progress
         break;
       }
       lambda *= 10;
@@ -606,7 +645,7 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     const PointFit& more = a.used > b.used ? a : b;
     const PointFit& fewer = a.used > b.used ? b : a;
     const double F = s2(more) / s2(fewer);
-    const bool prefer_fewer = F > stats::fQuantile(1.0 - o.outlier_alpha, more.used - 3, fewer.used - 3);
+    const bool prefer_fewer = F > fCritical(1.0 - o.outlier_alpha, more.used - 3, fewer.used - 3);
     return (&a == &fewer) == prefer_fewer;
   };
   size_t bi = 0;

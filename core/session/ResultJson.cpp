@@ -40,7 +40,8 @@ QJsonArray strings(const std::vector<std::string>& v) {
 
 }  // namespace
 
-std::string resultToJson(const calib::CalibrationResult& res, const calib::Problem& pb) {
+std::string resultToJson(const calib::CalibrationResult& res, const calib::Problem& pb,
+                         const calib::MonteCarloResult* mc) {
   QJsonObject root;
   root[QStringLiteral("schema")] = QStringLiteral("wirecal.result/1");
   root[QStringLiteral("status")] = res.ok() ? QStringLiteral("ok") : QStringLiteral("failed");
@@ -50,6 +51,8 @@ std::string resultToJson(const calib::CalibrationResult& res, const calib::Probl
       ref_ok ? qs(pb.robots[static_cast<size_t>(res.reference)].name) : QJsonValue();
   root[QStringLiteral("frame_method")] = QString::fromLatin1(calib::frameMethodName(res.frame_method));
   root[QStringLiteral("wire_offset_mm")] = res.wire_offset_mm;
+  if (res.point_of_use_mm) root[QStringLiteral("point_of_use_mm")] = vec(*res.point_of_use_mm);
+  root[QStringLiteral("tool_centre_mm")] = vec(res.tool_centre_ref_mm);
   root[QStringLiteral("wire_offset_sd_mm")] =
       res.wire_offset_sd_mm ? QJsonValue(*res.wire_offset_sd_mm) : QJsonValue();
 
@@ -64,6 +67,18 @@ std::string resultToJson(const calib::CalibrationResult& res, const calib::Probl
     const bool sd = rr.has_uncertainty || rr.is_reference;
     o[QStringLiteral("sd_translation_mm")] = sd ? QJsonValue(vec(rr.sd_translation_mm)) : QJsonValue();
     o[QStringLiteral("sd_rotation_deg")] = sd ? QJsonValue(vec(rr.sd_rotation_deg)) : QJsonValue();
+    if (sd) {
+      auto at = [](const calib::PointUncertainty& u) {
+        return QJsonObject{{QStringLiteral("sd_mm"), u.sd_mm}, {QStringLiteral("r95_mm"), u.r95_mm}};
+      };
+      QJsonObject unc{{QStringLiteral("tool"), at(rr.at_tool)},
+                      {QStringLiteral("robot_origin"), at(rr.at_origin)}};
+      if (rr.at_point_of_use) unc[QStringLiteral("point_of_use")] = at(*rr.at_point_of_use);
+      o[QStringLiteral("uncertainty")] = unc;
+      o[QStringLiteral("uncertainty_advice")] = strings(rr.uncertainty_advice);
+    } else {
+      o[QStringLiteral("uncertainty")] = QJsonValue();
+    }
     o[QStringLiteral("tool_frame")] = rr.has_tool_frame ? QJsonValue(mat(rr.T_robot_G)) : QJsonValue();
     if (!rr.has_tool_frame) o[QStringLiteral("tool_frame_note")] = qs(rr.tool_frame_note);
     QJsonArray points;
@@ -134,13 +149,59 @@ std::string resultToJson(const calib::CalibrationResult& res, const calib::Probl
     split.append(o);
   }
   checks[QStringLiteral("split_half")] = split;
+  QJsonArray val;
+  for (const auto& v : res.checks.validation.samples)
+    val.append(QJsonObject{{QStringLiteral("robot"), qs(v.robot)},
+                           {QStringLiteral("point"), v.point},
+                           {QStringLiteral("sample"), v.sample},
+                           {QStringLiteral("measured_mm"), v.measured_mm},
+                           {QStringLiteral("predicted_mm"), v.predicted_mm},
+                           {QStringLiteral("sigma_mm"), v.sigma_mm},
+                           {QStringLiteral("threshold_mm"), v.threshold_mm},
+                           {QStringLiteral("pass"), v.pass}});
+  checks[QStringLiteral("validation")] =
+      QJsonObject{{QStringLiteral("samples"), val}, {QStringLiteral("passed"), res.checks.validation.passed}};
   root[QStringLiteral("checks")] = checks;
   if (res.frame_method == calib::FrameMethod::Joint && res.ok())
     root[QStringLiteral("solver")] = QJsonObject{{QStringLiteral("iterations"), res.iterations},
                                                  {QStringLiteral("chi2"), res.chi2},
                                                  {QStringLiteral("dof"), res.dof},
                                                  {QStringLiteral("rms_mm"), res.rms_mm}};
+  if (mc) {
+    QJsonArray robots_mc;
+    for (const auto& m : mc->robots)
+      robots_mc.append(QJsonObject{
+          {QStringLiteral("name"), qs(m.name)},
+          {QStringLiteral("sd_translation_mm"), vec(m.sd_translation_mm)},
+          {QStringLiteral("sd_rotation_deg"), vec(m.sd_rotation_deg)},
+          {QStringLiteral("tool"),
+           QJsonObject{{QStringLiteral("sd_mm"), m.sd_tool_mm}, {QStringLiteral("r95_mm"), m.r95_tool_mm}}},
+          {QStringLiteral("robot_origin"), QJsonObject{{QStringLiteral("sd_mm"), m.sd_origin_mm},
+                                                       {QStringLiteral("r95_mm"), m.r95_origin_mm}}}});
+    root[QStringLiteral("monte_carlo")] = QJsonObject{{QStringLiteral("runs"), mc->runs},
+                                                      {QStringLiteral("failures"), mc->failures},
+                                                      {QStringLiteral("robots"), robots_mc}};
+  }
   root[QStringLiteral("warnings")] = strings(res.warnings);
+  return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
+}
+
+std::string tcpResultToJson(const calib::TcpResult& r, const std::vector<calib::FlangePose>& poses) {
+  QJsonObject root;
+  root[QStringLiteral("tool_offset_mm")] = vec(r.tool_offset_mm);
+  root[QStringLiteral("fixed_point_mm")] = vec(r.fixed_point_mm);
+  root[QStringLiteral("rms_mm")] = r.rms_mm;
+  QJsonArray res;
+  for (double v : r.residuals_mm)
+    res.append(v);
+  root[QStringLiteral("residuals_mm")] = res;
+  QJsonArray ids;
+  for (const auto& p : poses)
+    ids.append(p.pose);
+  root[QStringLiteral("poses")] = ids;
+  root[QStringLiteral("max_angle_deg")] = r.max_angle_deg;
+  root[QStringLiteral("amplification")] = r.amplification;
+  root[QStringLiteral("warnings")] = strings(r.warnings);
   return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
 }
 

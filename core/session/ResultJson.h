@@ -4,12 +4,19 @@
 #include <string>
 
 #include "calib/Calibration.h"
+#include "calib/MonteCarlo.h"
 #include "calib/Problem.h"
+#include "calib/TcpCalibration.h"
 
 namespace wirecal::session {
 
 // Serialises a result. `problem` supplies robot names and sample counts. Indented JSON, C locale,
 // numbers with full double precision.
-std::string resultToJson(const calib::CalibrationResult& result, const calib::Problem& problem);
+// monte_carlo, when given, adds a "monte_carlo" object beside the linearised figures.
+std::string resultToJson(const calib::CalibrationResult& result, const calib::Problem& problem,
+                         const calib::MonteCarloResult* monte_carlo = nullptr);
+
+// The `tcp --json` document: tool_offset_mm, fixed_point_mm, rms_mm, residuals_mm, warnings.
+std::string tcpResultToJson(const calib::TcpResult& result, const std::vector<calib::FlangePose>& poses);
 
 }  // namespace wirecal::session

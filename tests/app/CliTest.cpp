@@ -7,8 +7,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
 #include <string>
 
+#include "geometry/Conventions.h"
 #include "support/SyntheticCell.h"
 
 namespace {
@@ -158,4 +162,99 @@ TEST_CASE("A one-point file solves and says why there is no tool frame", "[cli]"
   CHECK(r.code == 0);
   CHECK_THAT(r.out, Catch::Contains("no tool frame"));
   CHECK_THAT(r.out, Catch::Contains("951"));
+}
+
+namespace {
+// Flange poses touching w with tool offset u, written in a brand's convention.
+std::string posesCsv(const std::string& convention, const wirecal::geometry::Vec3& u,
+                     const wirecal::geometry::Vec3& w, double noise_mm) {
+  using namespace wirecal::geometry;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> uni(-1, 1);
+  std::normal_distribution<double> g;
+  const std::map<std::string, std::string> columns = {{"kuka", "a_deg,b_deg,c_deg"},
+                                                      {"fanuc", "w_deg,p_deg,r_deg"},
+                                                      {"yaskawa", "rx_deg,ry_deg,rz_deg"},
+                                                      {"staubli", "rx_deg,ry_deg,rz_deg"},
+                                                      {"abb", "q1,q2,q3,q4"},
+                                                      {"ur", "rx_rad,ry_rad,rz_rad"}};
+  std::string csv = "pose,x_mm,y_mm,z_mm," + columns.at(convention) + "\n";
+  for (int j = 1; j <= 7; ++j) {
+    const Mat3 R = Eigen::AngleAxisd(0.8 * uni(rng), Vec3(uni(rng), uni(rng), uni(rng)).normalized())
+                       .toRotationMatrix() *
+                   Eigen::AngleAxisd(kPi, Vec3::UnitX()).toRotationMatrix();
+    const Vec3 f = w - R * u + noise_mm * Vec3(g(rng), g(rng), g(rng));
+    char buf[512];
+    std::snprintf(buf, sizeof buf, "%d,%.6f,%.6f,%.6f,", j, f.x(), f.y(), f.z());
+    csv += buf;
+    if (convention == "abb") {
+      const auto q = abbQuaternionFromRotation(R);
+      std::snprintf(buf, sizeof buf, "%.12f,%.12f,%.12f,%.12f\n", q[0], q[1], q[2], q[3]);
+    } else if (convention == "ur") {
+      const Vec3 rv = urRotationVectorFromRotation(R);
+      std::snprintf(buf, sizeof buf, "%.12f,%.12f,%.12f\n", rv.x(), rv.y(), rv.z());
+    } else {
+      const EulerDeg e = convention == "kuka"      ? kukaAbcFromRotation(R)
+                         : convention == "staubli" ? staubliFromRotation(R)
+                         : convention == "fanuc"   ? fanucWprFromRotation(R)
+                                                   : yaskawaFromRotation(R);
+      std::snprintf(buf, sizeof buf, "%.10f,%.10f,%.10f\n", e.a, e.b, e.c);
+    }
+    csv += buf;
+  }
+  return csv;
+}
+
+std::vector<double> jsonArray(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\"");
+  REQUIRE(at != std::string::npos);
+  const auto open = json.find('[', at), close = json.find(']', at);
+  std::vector<double> out;
+  std::stringstream ss(json.substr(open + 1, close - open - 1));
+  std::string item;
+  while (std::getline(ss, item, ','))
+    out.push_back(std::stod(item));
+  return out;
+}
+}  // namespace
+
+TEST_CASE("tcp finds the tool offset in every brand's convention", "[cli][tcp]") {
+  const wirecal::geometry::Vec3 u(8.0, -4.0, 176.5), w(950.0, -120.0, 310.0);
+  for (const std::string conv : {"kuka", "abb", "fanuc", "ur", "staubli", "yaskawa"}) {
+    INFO(conv);
+    const auto r = run("tcp --input " + writeTemp("poses_" + conv + ".csv", posesCsv(conv, u, w, 0.0)) +
+                       " --convention " + conv + " --json");
+    REQUIRE(r.code == 0);
+    const auto off = jsonArray(r.out, "tool_offset_mm");
+    const auto fix = jsonArray(r.out, "fixed_point_mm");
+    REQUIRE(off.size() == 3);
+    for (int k = 0; k < 3; ++k) {
+      CHECK(off[static_cast<size_t>(k)] == Approx(u[k]).margin(1e-4));
+      CHECK(fix[static_cast<size_t>(k)] == Approx(w[k]).margin(1e-4));
+    }
+    CHECK(jsonArray(r.out, "residuals_mm").size() == 7);
+  }
+  // With 0.05 mm of noise the offset is still within a few tenths.
+  const auto r = run("tcp --input " + writeTemp("poses_noisy.csv", posesCsv("kuka", u, w, 0.05)) +
+                     " --convention kuka --json");
+  REQUIRE(r.code == 0);
+  const auto off = jsonArray(r.out, "tool_offset_mm");
+  for (int k = 0; k < 3; ++k)
+    CHECK(off[static_cast<size_t>(k)] == Approx(u[k]).margin(0.3));
+  CHECK(run("tcp --input x.csv --convention nachi").code == 2);
+}
+
+TEST_CASE("solve reports uncertainty, a point of use, validation and a Monte Carlo spread", "[cli]") {
+  const auto r = run("solve --input " + shared("mao2023/dual_robot.csv") +
+                     " --reference KUKA --point-of-use 1500,0,300 --monte-carlo 12 --json");
+  REQUIRE(r.code == 0);
+  for (const char* key : {"\"uncertainty\"", "\"tool\"", "\"robot_origin\"", "\"point_of_use\"", "\"r95_mm\"",
+                          "\"validation\"", "\"monte_carlo\"", "\"uncertainty_advice\""})
+    CHECK_THAT(r.out, Catch::Contains(key));
+  CHECK_THAT(r.out, Catch::Contains("monte carlo: 12/12"));  // progress on stderr
+  const auto text = run("solve --input " + shared("mao2023/dual_robot.csv") + " --reference KUKA");
+  CHECK_THAT(text.out, Catch::Contains("lever arm"));
+  CHECK_THAT(text.out, Catch::Contains("twice as far apart"));
+  CHECK(run("solve --input " + shared("mao2023/dual_robot.csv") + " --point-of-use 1,2").code == 2);
+  CHECK(run("solve --input " + shared("mao2023/dual_robot.csv") + " --monte-carlo abc").code == 2);
 }

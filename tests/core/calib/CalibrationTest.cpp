@@ -207,3 +207,38 @@ TEST_CASE("A single robot yields points and its tool frame", "[calibration]") {
   CHECK(res.robots[0].has_tool_frame);
   CHECK((res.robots[0].T_robot_G.block<3, 1>(0, 3) - cell.T_ref_G.translation()).norm() < 1.5);
 }
+
+TEST_CASE("Validation samples are held out and gate the result", "[calibration][validation]") {
+  CellSpec spec;
+  spec.seed = 61;
+  spec.samples_per_point = 12;
+  Cell cell = testing::makeCell(spec);
+  // Hold out the last sample of every point; corrupt one of them by 4 mm.
+  for (auto& r : cell.problem.robots)
+    for (auto& p : r.points)
+      p.samples.back().validation = true;
+  const auto good = solve(cell);
+  REQUIRE(good.ok());
+  CHECK(good.checks.validation.samples.size() == 6);
+  CHECK(good.checks.validation.passed);
+  for (const auto& v : good.checks.validation.samples) {
+    CHECK(v.threshold_mm >= 0.5);
+    CHECK(std::abs(v.measured_mm - v.predicted_mm) <= v.threshold_mm);
+  }
+  // Held out means held out: the fit uses 11 samples per point.
+  CHECK(good.robots[0].points[0].fit.used == 11);
+  cell.problem.robots[1].points[2].samples.back().wire_length_mm += 4.0;
+  const auto bad = solve(cell);
+  REQUIRE(bad.ok());
+  CHECK_FALSE(bad.checks.validation.passed);
+  int failed = 0;
+  for (const auto& v : bad.checks.validation.samples)
+    failed += !v.pass;
+  CHECK(failed == 1);
+  // The corrupted held-out sample did not move the pose.
+  CHECK((bad.robots[1].T_reference_robot - good.robots[1].T_reference_robot).norm() < 1e-9);
+  bool warned = false;
+  for (const auto& w : bad.warnings)
+    warned |= w.find("acceptance check failed") != std::string::npos;
+  CHECK(warned);
+}

@@ -1,0 +1,220 @@
+// wirecal-bench: speed and accuracy figures of the calibration engine, measured on this machine.
+//   wirecal-bench [--json] [--quick]
+// Entries: solve/paper_dual (the complete default solve of the paper's dual-robot data, reference
+// KUKA), solve/samples_N (a synthetic two-robot cell with N samples per point), accuracy/METHOD (RMS
+// error at the tool of each frame method over seeded synthetic cells, as a ratio to the Cramer-Rao
+// bound), tcp/6_poses.
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <iostream>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "calib/Calibration.h"
+#include "calib/JointSolver.h"
+#include "calib/TcpCalibration.h"
+#include "calib/Uncertainty.h"
+#include "session/CsvImport.h"
+#include "support/SyntheticCell.h"
+
+using namespace wirecal;
+using Clock = std::chrono::steady_clock;
+using geometry::Vec3;
+
+namespace {
+
+struct Entry {
+  std::string name;
+  double median_us = 0;
+  int runs = 0;
+  std::vector<std::pair<std::string, double>> extra;
+};
+
+// Median wall time of fn over `runs` calls after 3 warm-up calls, in microseconds.
+Entry time(const std::string& name, int runs, const std::function<void()>& fn) {
+  for (int i = 0; i < 3; ++i)
+    fn();
+  std::vector<double> us;
+  us.reserve(static_cast<size_t>(runs));
+  for (int i = 0; i < runs; ++i) {
+    const auto t0 = Clock::now();
+    fn();
+    us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+  }
+  std::sort(us.begin(), us.end());
+  return {name, us[us.size() / 2], runs, {}};
+}
+
+std::string sharedDir() {
+  if (const char* env = std::getenv("WIRECAL_SHARED_DIR")) return env;
+  return WIRECAL_SHARED_DIR;
+}
+
+// Fisher information of a synthetic cell at its truth: sigma^2 = wire^2 + robot^2 per residual.
+double crbAtTool(const testing::Cell& cell, const testing::CellSpec& spec) {
+  calib::JointProblem jp;
+  jp.robots = static_cast<int>(cell.problem.robots.size());
+  jp.points = static_cast<int>(cell.points_ref.size());
+  const double sigma =
+      std::sqrt(spec.wire_noise_mm * spec.wire_noise_mm + spec.robot_noise_mm * spec.robot_noise_mm);
+  for (size_t r = 0; r < cell.problem.robots.size(); ++r) {
+    jp.robot_sigma_mm.push_back(sigma);
+    for (size_t k = 0; k < cell.problem.robots[r].points.size(); ++k)
+      for (const auto& s : cell.problem.robots[r].points[k].samples)
+        jp.observations.push_back({static_cast<int>(r), static_cast<int>(k), s.tcp_mm, s.wire_length_mm});
+  }
+  calib::JointState truth;
+  truth.points_ref_mm = cell.points_ref;
+  truth.T_ref_robot = cell.T_ref_robot;
+  const Eigen::MatrixXd crb = calib::jointInformation(jp, truth).inverse();
+  const int ix = calib::JointLayout{jp.points, jp.robots, 0, false}.poseIndex(1);
+  const geometry::Mat3 R = cell.T_ref_robot[1].linear();
+  Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+  A.block<3, 3>(0, 0) = R;
+  A.block<3, 3>(3, 3) = R;
+  const calib::PoseCovariance cov = A * crb.block<6, 6>(ix, ix) * A.transpose();
+  Vec3 tool = Vec3::Zero();
+  for (const auto& p : cell.points_ref)
+    tool += p;
+  tool /= static_cast<double>(cell.points_ref.size());
+  return calib::uncertaintyAt(cov, cell.T_ref_robot[1].matrix(), tool).sd_mm;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool json = false, quick = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--json") {
+      json = true;
+    } else if (a == "--quick") {
+      quick = true;
+    } else {
+      std::cerr << "usage: wirecal-bench [--json] [--quick]\n";
+      return 2;
+    }
+  }
+  std::vector<Entry> entries;
+
+  // The paper's dual-robot data, the complete default solve.
+  {
+    const std::string path = sharedDir() + "/data/mao2023/dual_robot.csv";
+    auto imported = session::importMeasurementCsvFile(path);
+    if (auto* e = std::get_if<session::ImportError>(&imported)) {
+      std::cerr << "wirecal-bench: " << e->toString() << " (set WIRECAL_SHARED_DIR)\n";
+      return 2;
+    }
+    const auto pb = std::get<session::Session>(imported).toProblem("KUKA").value();
+    const calib::CalibrationOptions o;
+    entries.push_back(time("solve/paper_dual", quick ? 20 : 200, [&] {
+      const auto r = calib::solveCalibration(pb, o);
+      if (!r.ok()) std::abort();
+    }));
+  }
+
+  // Cost against samples per point.
+  for (int n : {10, 100, 1000, 10000}) {
+    testing::CellSpec spec;
+    spec.samples_per_point = n;
+    const auto cell = testing::makeCell(spec);
+    calib::CalibrationOptions o;
+    const int runs = quick ? 3 : (n >= 10000 ? 5 : n >= 1000 ? 15 : 50);
+    Entry e = time("solve/samples_" + std::to_string(n), runs, [&] {
+      const auto r = calib::solveCalibration(cell.problem, o);
+      if (!r.ok()) std::abort();
+    });
+    e.extra.emplace_back("us_per_sample", e.median_us / (6.0 * n));
+    entries.push_back(e);
+  }
+
+  // Accuracy at the tool against the Cramer-Rao bound, every frame method, seeded cells.
+  {
+    const int trials = quick ? 20 : 200;
+    const calib::FrameMethod methods[] = {calib::FrameMethod::Joint, calib::FrameMethod::Register,
+                                          calib::FrameMethod::Points, calib::FrameMethod::Paper};
+    std::vector<double> ss(4, 0.0);
+    double crb2 = 0;
+    for (int t = 0; t < trials; ++t) {
+      testing::CellSpec spec;
+      spec.seed = 5000 + static_cast<unsigned>(t);
+      const auto cell = testing::makeCell(spec);
+      crb2 += std::pow(crbAtTool(cell, spec), 2);
+      Vec3 tool = Vec3::Zero();
+      for (const auto& p : cell.points_ref)
+        tool += p;
+      tool /= static_cast<double>(cell.points_ref.size());
+      const Vec3 q = cell.T_ref_robot[1].inverse() * tool;
+      for (size_t m = 0; m < 4; ++m) {
+        calib::CalibrationOptions o;
+        o.frame_method = methods[m];
+        o.split_half = false;
+        const auto r = calib::solveCalibration(cell.problem, o);
+        if (!r.ok()) std::abort();
+        const Eigen::Vector4d x = r.robots[1].T_reference_robot * q.homogeneous();
+        ss[m] += (x.head<3>() - tool).squaredNorm();
+      }
+    }
+    const double crb = std::sqrt(crb2 / trials);
+    for (size_t m = 0; m < 4; ++m) {
+      Entry e{std::string("accuracy/") + calib::frameMethodName(methods[m]), 0, trials, {}};
+      const double rms = std::sqrt(ss[m] / trials);
+      e.extra = {{"rms_tool_mm", rms}, {"crb_tool_mm", crb}, {"ratio_to_crb", rms / crb}};
+      entries.push_back(e);
+    }
+  }
+
+  // TCP calibration from 6 poses.
+  {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1, 1);
+    std::vector<calib::FlangePose> poses;
+    const Vec3 off(10, -5, 180), w(900, 100, 300);
+    for (int j = 0; j < 6; ++j) {
+      calib::FlangePose p;
+      p.pose = j + 1;
+      p.R = Eigen::AngleAxisd(0.7 * u(rng), Vec3(u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+      p.f_mm = w - p.R * off;
+      poses.push_back(p);
+    }
+    entries.push_back(time("tcp/6_poses", quick ? 100 : 2000, [&] {
+      const auto r = calib::calibrateTcp(poses);
+      if (!r.ok) std::abort();
+    }));
+  }
+
+  if (json) {
+    std::ostringstream o;
+    o << "{\"benchmarks\": [";
+    for (size_t i = 0; i < entries.size(); ++i) {
+      const auto& e = entries[i];
+      char buf[128];
+      std::snprintf(buf, sizeof buf, "{\"name\": \"%s\", \"median_us\": %.3f, \"runs\": %d", e.name.c_str(),
+                    e.median_us, e.runs);
+      o << (i ? ", " : "") << buf;
+      for (const auto& [k, v] : e.extra) {
+        std::snprintf(buf, sizeof buf, ", \"%s\": %.6g", k.c_str(), v);
+        o << buf;
+      }
+      o << "}";
+    }
+    o << "]}\n";
+    std::cout << o.str();
+  } else {
+    for (const auto& e : entries) {
+      std::printf("%-24s", e.name.c_str());
+      if (e.median_us > 0) std::printf("  median %10.1f us  (%d runs)", e.median_us, e.runs);
+      for (const auto& [k, v] : e.extra)
+        std::printf("  %s %.4g", k.c_str(), v);
+      std::printf("\n");
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,136 @@
+#include "calib/Uncertainty.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
+namespace wirecal::calib {
+
+PointUncertainty uncertaintyAt(const PoseCovariance& cov, const Mat4& T, const Vec3& q) {
+  PointUncertainty u;
+  const Vec3 lever = q - T.block<3, 1>(0, 3);
+  Eigen::Matrix<double, 3, 6> J;
+  J.block<3, 3>(0, 0) = Mat3::Identity();
+  J.block<3, 3>(0, 3) = -geometry::skew(lever);
+  u.covariance_mm2 = J * cov * J.transpose();
+  u.sd_mm = std::sqrt(std::max(0.0, u.covariance_mm2.trace()));
+  u.r95_mm = sphereRadius(u.covariance_mm2, 0.95);
+  u.translation_sd_mm = std::sqrt(std::max(0.0, cov.block<3, 3>(0, 0).trace()));
+  const Mat3 rot = J.block<3, 3>(0, 3) * cov.block<3, 3>(3, 3) * J.block<3, 3>(0, 3).transpose();
+  u.rotation_sd_mm = std::sqrt(std::max(0.0, rot.trace()));
+  u.lever_arm_mm = lever.norm();
+  return u;
+}
+
+namespace {
+
+// 16-point Gauss-Legendre nodes and weights on [0, 1].
+constexpr double kNodes[16] = {
+    0.0052995325041750, 0.0277124884633837, 0.0671843988060841, 0.1222977958224985,
+    0.1910618777986781, 0.2709916111713863, 0.3591982246103705, 0.4524937450811813,
+    0.5475062549188188, 0.6408017753896295, 0.7290083888286137, 0.8089381222013219,
+    0.8777022041775016, 0.9328156011939159, 0.9722875115366163, 0.9947004674958250};
+constexpr double kWeights[16] = {
+    0.0135762297058770, 0.0311267619693240, 0.0475792558412464, 0.0623144856277669,
+    0.0747979944082884, 0.0845782596975013, 0.0913017075224618, 0.0947253052275342,
+    0.0947253052275342, 0.0913017075224618, 0.0845782596975013, 0.0747979944082884,
+    0.0623144856277669, 0.0475792558412464, 0.0311267619693240, 0.0135762297058770};
+
+// Eigenvalues of the covariance, largest first, floored away from zero.
+Vec3 varianceAxes(const Mat3& cov) {
+  Eigen::SelfAdjointEigenSolver<Mat3> es(cov, Eigen::EigenvaluesOnly);
+  Vec3 lam = es.eigenvalues().cwiseMax(0.0);
+  const double lmax = lam.maxCoeff();
+  lam = lam.cwiseMax(1e-14 * std::max(lmax, 1e-300));
+  return Vec3(lam(2), lam(1), lam(0));
+}
+
+// P(l1 z1^2 + l2 z2^2 + l3 z3^2 <= x), l1 the largest: polar coordinates in (z2, z3) and
+// rho = rho_max sin(tau) make the integrand smooth, erf(sqrt(x / (2 l1)) cos tau). The angle integrand
+// is even and pi-periodic, so a midpoint rule on a quarter turn is exponentially accurate.
+double cdf(const Vec3& lam, double x) {
+  if (!(x > 0)) return 0.0;
+  constexpr int kPhi = 8;
+  const double a = std::sqrt(x / (2 * lam(0)));
+  double total = 0;
+  for (int i = 0; i < kPhi; ++i) {
+    const double phi = geometry::kPi / 2 * (i + 0.5) / kPhi;
+    const double c = lam(1) * std::cos(phi) * std::cos(phi) + lam(2) * std::sin(phi) * std::sin(phi);
+    const double rho_max = std::sqrt(x / c);
+    // Beyond rho = 12 the Gaussian factor is below 1e-31: stop there when the ellipse is wider.
+    const double tau_max = rho_max > 12.0 ? std::asin(12.0 / rho_max) : geometry::kPi / 2;
+    double inner = 0;
+    for (int panel = 0; panel < 2; ++panel)
+      for (int k = 0; k < 16; ++k) {
+        const double tau = tau_max / 2 * (panel + kNodes[k]);
+        const double rho = rho_max * std::sin(tau);
+        inner += kWeights[k] * std::exp(-0.5 * rho * rho) * rho * std::cos(tau) * std::erf(a * std::cos(tau));
+      }
+    total += inner * tau_max / 2 * rho_max;
+  }
+  return std::clamp(total / kPhi, 0.0, 1.0);
+}
+
+}  // namespace
+
+double probabilityInSphere(const Mat3& cov, double r) {
+  if (!(r > 0)) return 0.0;
+  if (!(cov.trace() > 0)) return 1.0;
+  return cdf(varianceAxes(cov), r * r);
+}
+
+double sphereRadius(const Mat3& cov, double p) {
+  if (!(cov.trace() > 0)) return 0.0;
+  const Vec3 lam = varianceAxes(cov);
+  // Start: a scaled chi-square with matched mean and variance (Patnaik), its quantile by
+  // Wilson-Hilferty; then regula falsi (Illinois) on cdf(x) - p within a bracket.
+  const double s1 = lam.sum(), s2 = lam.squaredNorm();
+  const double scale = s2 / s1, nu = s1 * s1 / s2;
+  double guess = scale * nu;  // the mean
+  {
+    // Normal quantile of p by a few Newton steps on erf (p is 0.95 in practice).
+    double q = 1.6;
+    for (int i = 0; i < 20; ++i) {
+      const double f = 0.5 * std::erfc(-q / std::sqrt(2.0)) - p;
+      const double d = std::exp(-0.5 * q * q) / std::sqrt(2 * geometry::kPi);
+      q -= f / d;
+    }
+    const double h = 2.0 / (9.0 * nu);
+    guess = scale * nu * std::pow(std::max(1e-3, 1 - h + q * std::sqrt(h)), 3);
+  }
+  double lo = 0.5 * guess, hi = 1.5 * guess;
+  double flo = cdf(lam, lo) - p, fhi = cdf(lam, hi) - p;
+  while (flo > 0 && lo > 1e-300) {
+    hi = lo;
+    fhi = flo;
+    lo *= 0.5;
+    flo = cdf(lam, lo) - p;
+  }
+  while (fhi < 0 && hi < 1e300) {
+    lo = hi;
+    flo = fhi;
+    hi *= 2.0;
+    fhi = cdf(lam, hi) - p;
+  }
+  int side = 0;
+  for (int i = 0; i < 100 && (hi - lo) > 1e-10 * hi; ++i) {
+    const double x = (lo * fhi - hi * flo) / (fhi - flo);
+    const double fx = cdf(lam, x) - p;
+    if (std::abs(fx) < 1e-12) return std::sqrt(x);
+    if ((fx < 0) == (flo < 0)) {
+      lo = x;
+      flo = fx;
+      if (side == -1) fhi *= 0.5;
+      side = -1;
+    } else {
+      hi = x;
+      fhi = fx;
+      if (side == 1) flo *= 0.5;
+      side = 1;
+    }
+  }
+  return std::sqrt(0.5 * (lo + hi));
+}
+
+}  // namespace wirecal::calib
