@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "calib/Calibration.h"
+#include "calib/Guidance.h"
 #include "calib/JointSolver.h"
 #include "calib/TcpCalibration.h"
 #include "calib/Uncertainty.h"
@@ -85,6 +86,96 @@ double crbAtTool(const testing::Cell& cell, const testing::CellSpec& spec) {
     tool += p;
   tool /= static_cast<double>(cell.points_ref.size());
   return calib::uncertaintyAt(cov, cell.T_ref_robot[1].matrix(), tool).sd_mm;
+}
+
+// Predicted 1-sigma at the tool of robot 1's pose from the Fisher information of the given samples
+// at the truth (sigma per residual from the spec).
+double predictedToolSd(const testing::Cell& cell, const std::vector<std::vector<std::vector<Vec3>>>& tcp,
+                       double sigma) {
+  calib::JointProblem jp;
+  jp.robots = static_cast<int>(tcp.size());
+  jp.points = static_cast<int>(cell.points_ref.size());
+  for (size_t r = 0; r < tcp.size(); ++r) {
+    jp.robot_sigma_mm.push_back(sigma);
+    for (size_t k = 0; k < tcp[r].size(); ++k)
+      for (const auto& t : tcp[r][k])
+        jp.observations.push_back({static_cast<int>(r), static_cast<int>(k), t, 0.0});
+  }
+  calib::JointState truth;
+  truth.points_ref_mm = cell.points_ref;
+  truth.T_ref_robot = cell.T_ref_robot;
+  const Eigen::MatrixXd crb = calib::jointInformation(jp, truth).inverse();
+  const int ix = calib::JointLayout{jp.points, jp.robots, 0, false}.poseIndex(1);
+  const geometry::Mat3 R = cell.T_ref_robot[1].linear();
+  Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+  A.block<3, 3>(0, 0) = R;
+  A.block<3, 3>(3, 3) = R;
+  Vec3 tool = Vec3::Zero();
+  for (const auto& p : cell.points_ref)
+    tool += p;
+  tool /= static_cast<double>(cell.points_ref.size());
+  return calib::uncertaintyAt(A * crb.block<6, 6>(ix, ix) * A.transpose(), cell.T_ref_robot[1].matrix(), tool)
+      .sd_mm;
+}
+
+// Samples added, from 4 random poses per (robot, point), until the predicted sd at the tool reaches
+// target_mm: guided (the worst-determined point gets its A-optimal direction) or random (round robin,
+// a uniform direction of the same reachable cone). Distances are random in the teach shell in both.
+int samplesToTarget(bool guided, unsigned seed, double target_mm) {
+  testing::CellSpec spec;
+  spec.seed = seed;
+  spec.samples_per_point = 4;
+  const auto cell = testing::makeCell(spec);
+  const double sigma = std::hypot(spec.wire_noise_mm, spec.robot_noise_mm);
+  std::vector<std::vector<std::vector<Vec3>>> tcp(cell.problem.robots.size());
+  for (size_t r = 0; r < tcp.size(); ++r)
+    for (const auto& pd : cell.problem.robots[r].points) {
+      tcp[r].emplace_back();
+      for (const auto& s : pd.samples)
+        tcp[r].back().push_back(s.tcp_mm);
+    }
+  std::mt19937 rng(seed * 7 + (guided ? 1 : 2));
+  std::uniform_real_distribution<double> uni(0, 1);
+  int added = 0;
+  size_t turn = 0;
+  while (predictedToolSd(cell, tcp, sigma) > target_mm && added < 2000) {
+    size_t r = 0, k = 0;
+    if (guided) {
+      double worst = -1;
+      for (size_t i = 0; i < tcp.size(); ++i)
+        for (size_t j = 0; j < tcp[i].size(); ++j) {
+          const Vec3 p = cell.pointInRobot(static_cast<int>(i), static_cast<int>(j));
+          geometry::Mat3 N = geometry::Mat3::Zero();
+          for (const auto& t : tcp[i][j])
+            N += (p - t).normalized() * (p - t).normalized().transpose();
+          const double tr = N.inverse().trace();
+          if (tr > worst) {
+            worst = tr;
+            r = i;
+            k = j;
+          }
+        }
+    } else {
+      r = turn % tcp.size();
+      k = (turn / tcp.size()) % tcp[r].size();
+      ++turn;
+    }
+    const Vec3 p = cell.pointInRobot(static_cast<int>(r), static_cast<int>(k));
+    const Vec3 axis = (Vec3(0, 0, 400) - p).normalized();  // the generator's reachable cone
+    const auto dirs = calib::shellDirections(axis, spec.cone_half_angle_deg);
+    Vec3 d;
+    if (guided) {
+      geometry::Mat3 N = geometry::Mat3::Zero();
+      for (const auto& t : tcp[r][k])
+        N += (p - t).normalized() * (p - t).normalized().transpose();
+      d = dirs[calib::bestDirection(N, dirs)];
+    } else {
+      d = dirs[std::min(dirs.size() - 1, static_cast<size_t>(uni(rng) * static_cast<double>(dirs.size())))];
+    }
+    tcp[r][k].push_back(p + (spec.teach_min_mm + (spec.teach_max_mm - spec.teach_min_mm) * uni(rng)) * d);
+    ++added;
+  }
+  return added;
 }
 
 }  // namespace
@@ -169,6 +260,22 @@ int main(int argc, char** argv) {
       e.extra = {{"rms_tool_mm", rms}, {"crb_tool_mm", crb}, {"ratio_to_crb", rms / crb}};
       entries.push_back(e);
     }
+  }
+
+  // Operator time: samples that guided and random poses need to reach a target at the tool.
+  {
+    const int seeds = quick ? 3 : 20;
+    const double target = 0.2;
+    double guided = 0, random = 0;
+    for (int i = 0; i < seeds; ++i) {
+      guided += samplesToTarget(true, 700 + static_cast<unsigned>(i), target);
+      random += samplesToTarget(false, 700 + static_cast<unsigned>(i), target);
+    }
+    Entry e{"guidance/samples_to_0.2mm", 0, seeds, {}};
+    e.extra = {{"guided_samples", guided / seeds},
+               {"random_samples", random / seeds},
+               {"saving_percent", 100.0 * (1.0 - guided / random)}};
+    entries.push_back(e);
   }
 
   // TCP calibration from 6 poses.

@@ -1,5 +1,6 @@
 #include "Report.h"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -153,6 +154,34 @@ std::string solveReport(const calib::CalibrationResult& res, const calib::Proble
   if (res.warnings.empty()) o << "  none\n";
   for (const auto& w : res.warnings)
     o << "  - " << w << "\n";
+  return o.str();
+}
+
+std::string planReport(const calib::Plan& p, const calib::GuidanceOptions& g) {
+  std::ostringstream o;
+  o << "Teaching plan (target: every point to " << f(g.target_point_sd_mm, 2) << " mm, teach poses "
+    << f(g.shell_min_mm, 0) << "-" << f(g.shell_max_mm, 0) << " mm from the cable exit)\n";
+  for (const auto& q : p.points) {
+    o << "  " << q.robot << " point " << q.point << ": " << q.samples << " samples";
+    if (q.fitted)
+      o << ", sd " << f(q.predicted_sd_mm, 2) << " mm, layout thickness/extent " << f(q.thickness_ratio, 2)
+        << ", " << q.more_samples_needed << " more needed";
+    else
+      o << ", not yet solvable";
+    o << "; next pose near " << f(q.next_pose_mm.x(), 0) << ", " << f(q.next_pose_mm.y(), 0) << ", "
+      << f(q.next_pose_mm.z(), 0) << " mm";
+    if (std::isfinite(q.sd_after_next_mm)) o << " (sd then " << f(q.sd_after_next_mm, 2) << " mm)";
+    o << "\n";
+  }
+  for (const auto& r : p.robots) {
+    o << "  " << r.name << ": " << f(r.sd_tool_mm, 2) << " mm at the tool, " << f(r.sd_target_mm, 2)
+      << " mm at the " << r.target << "; with the points spread wider:";
+    for (const auto& w : r.what_if)
+      o << " x" << f(w.spread_factor, 1) << " -> " << f(w.sd_mm, 2) << " mm";
+    o << "\n";
+  }
+  for (const auto& a : p.advice)
+    o << "  - " << a << "\n";
   return o.str();
 }
 

@@ -31,6 +31,7 @@ const char* kUsage =
     "  wirecal-cli --version\n"
     "  wirecal-cli solve --input FILE [--reference ROBOT] [--frame-method joint|register|points|paper]\n"
     "                    [--estimate-offset] [--point-of-use X,Y,Z] [--monte-carlo N] [--json]\n"
+    "  wirecal-cli plan --input FILE [--reference ROBOT] [--point-of-use X,Y,Z] [--json]\n"
     "  wirecal-cli tcp --input POSES.csv --convention kuka|abb|fanuc|ur|staubli|yaskawa [--json]\n";
 
 int usageError(const std::string& message) {
@@ -173,6 +174,45 @@ int solve(const std::vector<std::string>& argv) {
   return kOk;
 }
 
+int plan(const std::vector<std::string>& argv) {
+  std::string error;
+  auto args = parse(argv, {"--input", "--reference", "--point-of-use"}, {"--json"}, error);
+  if (!args) return usageError("plan: " + error);
+  if (!args->values.count("--input")) return usageError("plan: --input FILE is required");
+  wirecal::calib::CalibrationOptions options;
+  if (args->values.count("--point-of-use")) {
+    auto q = parseXyz(args->values["--point-of-use"]);
+    if (!q)
+      return usageError("plan: --point-of-use needs X,Y,Z in mm in the reference frame, e.g. 1200,0,300");
+    options.point_of_use_mm = *q;
+  }
+  auto imported = wirecal::session::importMeasurementCsvFile(args->values["--input"]);
+  if (auto* e = std::get_if<wirecal::session::ImportError>(&imported)) {
+    std::cerr << "wirecal-cli: " << e->toString() << "\n";
+    return kBadInput;
+  }
+  const auto& session = std::get<wirecal::session::Session>(imported);
+  const std::string reference = args->values.count("--reference") ? args->values["--reference"] : "";
+  auto problem = session.toProblem(reference);
+  if (!problem) {
+    std::cerr << "wirecal-cli: --reference '" << reference << "' is not a robot in "
+              << args->values["--input"] << "\n";
+    return kBadInput;
+  }
+  const wirecal::calib::GuidanceOptions g;
+  const auto p = wirecal::calib::plan(*problem, options, g);
+  if (!p.ok) {
+    std::cerr << "wirecal-cli: planning failed: " << p.error << "\n";
+    return kFailed;
+  }
+  if (args->has("--json")) {
+    std::cout << wirecal::session::planToJson(p, g);
+  } else {
+    std::cout << wirecal::cli::planReport(p, g);
+  }
+  return kOk;
+}
+
 int tcp(const std::vector<std::string>& argv) {
   std::string error;
   auto args = parse(argv, {"--input", "--convention"}, {"--json"}, error);
@@ -222,6 +262,7 @@ int main(int argc, char** argv) {
     }
     if (cmd == "solve") return solve(args);
     if (cmd == "tcp") return tcp(args);
+    if (cmd == "plan") return plan(args);
     return usageError("unknown command '" + cmd + "'");
   } catch (const std::exception& e) {
     std::cerr << "wirecal-cli: internal error: " << e.what() << "\n";

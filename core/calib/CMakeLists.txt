@@ -8,6 +8,7 @@ add_library(wirecal_calib STATIC
   Uncertainty.cpp
   TcpCalibration.cpp
   MonteCarlo.cpp
+  Guidance.cpp
   Calibration.cpp)
 add_library(WireCal::calib ALIAS wirecal_calib)
 target_include_directories(wirecal_calib PUBLIC ${PROJECT_SOURCE_DIR}/core)

@@ -232,19 +232,8 @@ std::vector<std::string> uncertaintyAdvice(const RobotResult& rr, const Vec3& to
   const PointUncertainty& u = point_of_use ? *rr.at_point_of_use : rr.at_origin;
   const std::string where = point_of_use ? "the point of use" : rr.name + "'s base origin";
   const double lever = (far - tool).norm();
-  // Re-centre the covariance at the tool: [error at the tool; rotation]. Spreading the points k times
-  // wider divides the rotation part by k and leaves the error at the tool as it is.
   const auto spreadBy = [&](double k) {
-    Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Identity();
-    A.block<3, 3>(0, 3) = -geometry::skew(tool - Vec3(rr.T_reference_robot.block<3, 1>(0, 3)));
-    PoseCovariance c = A * rr.covariance * A.transpose();
-    c.block<3, 3>(3, 3) /= k * k;
-    c.block<3, 3>(0, 3) /= k;
-    c.block<3, 3>(3, 0) /= k;
-    Eigen::Matrix<double, 3, 6> J;
-    J.block<3, 3>(0, 0) = Mat3::Identity();
-    J.block<3, 3>(0, 3) = -geometry::skew(far - tool);
-    return std::sqrt(std::max(0.0, (J * c * J.transpose()).trace()));
+    return sdIfSpread(rr.covariance, rr.T_reference_robot, tool, far, k);
   };
   out.push_back("At the calibration tool the pose of " + rr.name + " is known to " +
                 text::fixed(rr.at_tool.sd_mm) + " mm (1 sigma, r95 " + text::fixed(rr.at_tool.r95_mm) +

@@ -23,6 +23,19 @@ PointUncertainty uncertaintyAt(const PoseCovariance& cov, const Mat4& T, const V
   return u;
 }
 
+double sdIfSpread(const PoseCovariance& cov, const Mat4& T, const Vec3& tool, const Vec3& q, double k) {
+  Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Identity();
+  A.block<3, 3>(0, 3) = -geometry::skew(tool - Vec3(T.block<3, 1>(0, 3)));
+  PoseCovariance c = A * cov * A.transpose();
+  c.block<3, 3>(3, 3) /= k * k;
+  c.block<3, 3>(0, 3) /= k;
+  c.block<3, 3>(3, 0) /= k;
+  Eigen::Matrix<double, 3, 6> J;
+  J.block<3, 3>(0, 0) = Mat3::Identity();
+  J.block<3, 3>(0, 3) = -geometry::skew(q - tool);
+  return std::sqrt(std::max(0.0, (J * c * J.transpose()).trace()));
+}
+
 namespace {
 
 // 16-point Gauss-Legendre nodes and weights on [0, 1].

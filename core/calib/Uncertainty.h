@@ -28,6 +28,12 @@ struct PointUncertainty {
 // dt (translation) and dtheta (rotation about the reference axes), dx = dt + dtheta x (q - t).
 PointUncertainty uncertaintyAt(const PoseCovariance& cov, const Mat4& T_ref_robot, const Vec3& q_ref_mm);
 
+// 1-sigma (sqrt trace) at q_ref if the calibration points were spread k times wider: the covariance is
+// re-centred at the tool (error at the tool; rotation) and its rotation part divided by k, since the
+// rotation is known in proportion to 1 / (spread of the points). An estimate for "what if" advice.
+double sdIfSpread(const PoseCovariance& cov, const Mat4& T_ref_robot, const Vec3& tool_ref_mm,
+                  const Vec3& q_ref_mm, double k);
+
 // P(|e| <= r) for e ~ N(0, cov) in 3-D: exact quadrature, accurate to about 1e-9.
 double probabilityInSphere(const Mat3& cov, double r);
 

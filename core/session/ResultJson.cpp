@@ -1,5 +1,7 @@
 #include "session/ResultJson.h"
 
+#include <cmath>
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -183,6 +185,46 @@ std::string resultToJson(const calib::CalibrationResult& res, const calib::Probl
                                                       {QStringLiteral("robots"), robots_mc}};
   }
   root[QStringLiteral("warnings")] = strings(res.warnings);
+  return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
+}
+
+std::string planToJson(const calib::Plan& plan, const calib::GuidanceOptions& g) {
+  QJsonObject root;
+  root[QStringLiteral("schema")] = QStringLiteral("wirecal.plan/1");
+  root[QStringLiteral("target_point_sd_mm")] = g.target_point_sd_mm;
+  root[QStringLiteral("shell_mm")] = QJsonArray{g.shell_min_mm, g.shell_max_mm};
+  auto num = [](double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); };
+  QJsonArray points;
+  for (const auto& p : plan.points)
+    points.append(QJsonObject{{QStringLiteral("robot"), qs(p.robot)},
+                              {QStringLiteral("point"), p.point},
+                              {QStringLiteral("samples"), p.samples},
+                              {QStringLiteral("fitted"), p.fitted},
+                              {QStringLiteral("position_mm"), vec(p.position_mm)},
+                              {QStringLiteral("thickness_ratio"), p.thickness_ratio},
+                              {QStringLiteral("condition"), num(p.condition)},
+                              {QStringLiteral("sigma_mm"), p.sigma_mm},
+                              {QStringLiteral("predicted_sd_mm"), num(p.predicted_sd_mm)},
+                              {QStringLiteral("more_samples_needed"), p.more_samples_needed},
+                              {QStringLiteral("target_reachable"), p.target_reachable},
+                              {QStringLiteral("next_direction"), vec(p.next_direction)},
+                              {QStringLiteral("next_pose_mm"), vec(p.next_pose_mm)},
+                              {QStringLiteral("sd_after_next_mm"), num(p.sd_after_next_mm)}});
+  root[QStringLiteral("points")] = points;
+  QJsonArray robots;
+  for (const auto& r : plan.robots) {
+    QJsonArray what;
+    for (const auto& w : r.what_if)
+      what.append(QJsonObject{{QStringLiteral("spread_factor"), w.spread_factor},
+                              {QStringLiteral("sd_mm"), w.sd_mm}});
+    robots.append(QJsonObject{{QStringLiteral("name"), qs(r.name)},
+                              {QStringLiteral("sd_tool_mm"), r.sd_tool_mm},
+                              {QStringLiteral("target"), qs(r.target)},
+                              {QStringLiteral("sd_target_mm"), r.sd_target_mm},
+                              {QStringLiteral("what_if_spread"), what}});
+  }
+  root[QStringLiteral("robots")] = robots;
+  root[QStringLiteral("advice")] = strings(plan.advice);
   return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "calib/Calibration.h"
+#include "calib/Guidance.h"
 #include "calib/MonteCarlo.h"
 #include "calib/Problem.h"
 #include "calib/TcpCalibration.h"
@@ -15,6 +16,9 @@ namespace wirecal::session {
 // monte_carlo, when given, adds a "monte_carlo" object beside the linearised figures.
 std::string resultToJson(const calib::CalibrationResult& result, const calib::Problem& problem,
                          const calib::MonteCarloResult* monte_carlo = nullptr);
+
+// The `plan --json` document (schema wirecal.plan/1).
+std::string planToJson(const calib::Plan& plan, const calib::GuidanceOptions& options);
 
 // The `tcp --json` document: tool_offset_mm, fixed_point_mm, rms_mm, residuals_mm, warnings.
 std::string tcpResultToJson(const calib::TcpResult& result, const std::vector<calib::FlangePose>& poses);
