@@ -34,7 +34,7 @@ struct PointGuidance {
   double sigma_mm = 0;                  // residual scale used for predictions
   double predicted_sd_mm = 0;           // now, sqrt(trace(cov)); infinity when not fitted
   int more_samples_needed = 0;          // with guided poses, to reach the target
-  bool target_reachable = true;  // false: even max_extra_samples guided poses do not reach it
+  bool target_reachable = true;         // false: even max_extra_samples guided poses do not reach it
   Vec3 next_direction = Vec3::UnitZ();  // unit vector from the point toward the next teach pose
   Vec3 next_pose_mm = Vec3::Zero();     // suggested TCP position, mid-shell along next_direction
   double sd_after_next_mm = 0;
