@@ -572,7 +572,9 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
   }
   Vec3 rob;
   if (o.robust && lmedsStart(set, rob)) {
-    addWithMirror(rob, false);
+    // When the robust start is the linear one (clean data), plain least squares from it would only
+    // repeat the fits above.
+    if (starts.empty() || (rob - starts.front().first).norm() > 0.5) addWithMirror(rob, false);
     addWithMirror(rob, true);
   }
 
