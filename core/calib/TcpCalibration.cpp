@@ -60,6 +60,11 @@ TcpResult calibrateTcp(const std::vector<FlangePose>& poses, const TcpOptions& o
         text::fixed(res.amplification, 1) +
         " mm of offset error): touch the point from orientations that differ by 30 deg or more "
         "about at least two axes");
+  if (res.rms_mm > options.max_rms_mm)
+    res.warnings.push_back(
+        "the poses do not touch one common point (RMS residual " + text::fixed(res.rms_mm) +
+        " mm): check that the poses are flange poses in the chosen convention and that the "
+        "tool touched the same point every time");
   if (n >= 5) {
     // A pose whose residual stands far out of the rest is probably a bad touch: compared with the
     // median residual, which one bad pose cannot inflate.

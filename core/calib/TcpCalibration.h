@@ -21,6 +21,7 @@ struct FlangePose {
 };
 
 struct TcpOptions {
+  double max_rms_mm = 1.0;         // warn when the poses miss a common point by more than this (RMS)
   double min_spread_deg = 20.0;    // warn when no two orientations differ by more than this
   double max_amplification = 6.0;  // warn when pose noise is amplified more than this into the offset
 };

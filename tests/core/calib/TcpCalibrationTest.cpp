@@ -82,3 +82,18 @@ TEST_CASE("TCP: a bad touch stands out in its residual", "[tcp]") {
     named |= w2.find("pose 5") != std::string::npos;
   CHECK(named);
 }
+
+TEST_CASE("TCP: poses that touch no common point are called out", "[tcp]") {
+  auto poses = makePoses(Vec3(0, 0, 150), Vec3(1000, 0, 200), 6, 45, 0.0, 8);
+  std::mt19937 rng(9);
+  std::normal_distribution<double> g(0, 15);
+  for (auto& p : poses)
+    p.f_mm += Vec3(g(rng), g(rng), g(rng));
+  const auto r = calibrateTcp(poses);
+  REQUIRE(r.ok);
+  CHECK(r.rms_mm > 1.0);
+  bool said = false;
+  for (const auto& w : r.warnings)
+    said |= w.find("do not touch one common point") != std::string::npos;
+  CHECK(said);
+}
