@@ -58,36 +58,6 @@ std::string sharedDir() {
   return WIRECAL_SHARED_DIR;
 }
 
-// Fisher information of a synthetic cell at its truth: sigma^2 = wire^2 + robot^2 per residual.
-double crbAtTool(const testing::Cell& cell, const testing::CellSpec& spec) {
-  calib::JointProblem jp;
-  jp.robots = static_cast<int>(cell.problem.robots.size());
-  jp.points = static_cast<int>(cell.points_ref.size());
-  const double sigma =
-      std::sqrt(spec.wire_noise_mm * spec.wire_noise_mm + spec.robot_noise_mm * spec.robot_noise_mm);
-  for (size_t r = 0; r < cell.problem.robots.size(); ++r) {
-    jp.robot_sigma_mm.push_back(sigma);
-    for (size_t k = 0; k < cell.problem.robots[r].points.size(); ++k)
-      for (const auto& s : cell.problem.robots[r].points[k].samples)
-        jp.observations.push_back({static_cast<int>(r), static_cast<int>(k), s.tcp_mm, s.wire_length_mm});
-  }
-  calib::JointState truth;
-  truth.points_ref_mm = cell.points_ref;
-  truth.T_ref_robot = cell.T_ref_robot;
-  const Eigen::MatrixXd crb = calib::jointInformation(jp, truth).inverse();
-  const int ix = calib::JointLayout{jp.points, jp.robots, 0, false}.poseIndex(1);
-  const geometry::Mat3 R = cell.T_ref_robot[1].linear();
-  Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
-  A.block<3, 3>(0, 0) = R;
-  A.block<3, 3>(3, 3) = R;
-  const calib::PoseCovariance cov = A * crb.block<6, 6>(ix, ix) * A.transpose();
-  Vec3 tool = Vec3::Zero();
-  for (const auto& p : cell.points_ref)
-    tool += p;
-  tool /= static_cast<double>(cell.points_ref.size());
-  return calib::uncertaintyAt(cov, cell.T_ref_robot[1].matrix(), tool).sd_mm;
-}
-
 // Predicted 1-sigma at the tool of robot 1's pose from the Fisher information of the given samples
 // at the truth (sigma per residual from the spec).
 double predictedToolSd(const testing::Cell& cell, const std::vector<std::vector<std::vector<Vec3>>>& tcp,
@@ -116,6 +86,20 @@ double predictedToolSd(const testing::Cell& cell, const std::vector<std::vector<
   tool /= static_cast<double>(cell.points_ref.size());
   return calib::uncertaintyAt(A * crb.block<6, 6>(ix, ix) * A.transpose(), cell.T_ref_robot[1].matrix(), tool)
       .sd_mm;
+}
+
+// Cramer-Rao bound at the tool for a synthetic cell: its samples' Fisher information at the truth.
+double crbAtTool(const testing::Cell& cell, const testing::CellSpec& spec) {
+  std::vector<std::vector<std::vector<Vec3>>> tcp;
+  for (const auto& rd : cell.problem.robots) {
+    tcp.emplace_back();
+    for (const auto& pd : rd.points) {
+      tcp.back().emplace_back();
+      for (const auto& s : pd.samples)
+        tcp.back().back().push_back(s.tcp_mm);
+    }
+  }
+  return predictedToolSd(cell, tcp, std::hypot(spec.wire_noise_mm, spec.robot_noise_mm));
 }
 
 // Samples added, from 4 random poses per (robot, point), until the predicted sd at the tool reaches

@@ -100,6 +100,42 @@ std::optional<wirecal::geometry::Vec3> parseXyz(const std::string& text) {
   return v;
 }
 
+// Imports a measurement file and builds the solver's input; on failure prints why and sets the exit code.
+std::optional<wirecal::calib::Problem> loadProblem(const std::string& input, const std::string& reference,
+                                                   int& code) {
+  auto imported = wirecal::session::importMeasurementCsvFile(input);
+  if (auto* e = std::get_if<wirecal::session::ImportError>(&imported)) {
+    std::cerr << "wirecal-cli: " << e->toString() << "\n";
+    code = kBadInput;
+    return std::nullopt;
+  }
+  const auto& session = std::get<wirecal::session::Session>(imported);
+  auto problem = session.toProblem(reference);
+  if (!problem) {
+    std::string names;
+    for (const auto& r : session.robots)
+      names += (names.empty() ? "" : ", ") + r.name;
+    std::cerr << "wirecal-cli: --reference '" << reference << "' is not a robot in " << input
+              << " (robots: " << names << ")\n";
+    code = kBadInput;
+  }
+  return problem;
+}
+
+// --point-of-use X,Y,Z into the options; false (and the exit code) when it is malformed.
+bool readPointOfUse(const Args& args, const std::string& command, wirecal::calib::CalibrationOptions& options,
+                    int& code) {
+  const auto it = args.values.find("--point-of-use");
+  if (it == args.values.end()) return true;
+  const auto q = parseXyz(it->second);
+  if (!q) {
+    code = usageError(command + ": --point-of-use needs X,Y,Z in mm in the reference frame, e.g. 1200,0,300");
+    return false;
+  }
+  options.point_of_use_mm = *q;
+  return true;
+}
+
 int solve(const std::vector<std::string>& argv) {
   std::string error;
   auto args = parse(argv, {"--input", "--reference", "--frame-method", "--point-of-use", "--monte-carlo"},
@@ -117,30 +153,13 @@ int solve(const std::vector<std::string>& argv) {
     options.frame_method = *m;
   }
   options.estimate_offset = args->has("--estimate-offset");
-  if (args->values.count("--point-of-use")) {
-    auto q = parseXyz(args->values["--point-of-use"]);
-    if (!q)
-      return usageError("solve: --point-of-use needs X,Y,Z in mm in the reference frame, e.g. 1200,0,300");
-    options.point_of_use_mm = *q;
-  }
+  int code = kOk;
+  if (!readPointOfUse(*args, "solve", options, code)) return code;
   if (!options.isValid(&error)) return usageError("solve: " + error);
 
-  auto imported = wirecal::session::importMeasurementCsvFile(input);
-  if (auto* e = std::get_if<wirecal::session::ImportError>(&imported)) {
-    std::cerr << "wirecal-cli: " << e->toString() << "\n";
-    return kBadInput;
-  }
-  const auto& session = std::get<wirecal::session::Session>(imported);
   const std::string reference = args->values.count("--reference") ? args->values["--reference"] : "";
-  auto problem = session.toProblem(reference);
-  if (!problem) {
-    std::string names;
-    for (const auto& r : session.robots)
-      names += (names.empty() ? "" : ", ") + r.name;
-    std::cerr << "wirecal-cli: --reference '" << reference << "' is not a robot in " << input
-              << " (robots: " << names << ")\n";
-    return kBadInput;
-  }
+  auto problem = loadProblem(input, reference, code);
+  if (!problem) return code;
   if (const std::string bad = wirecal::calib::validateProblem(*problem); !bad.empty()) {
     std::cerr << "wirecal-cli: " << input << ": " << bad << "\n";
     return kBadInput;
@@ -180,25 +199,11 @@ int plan(const std::vector<std::string>& argv) {
   if (!args) return usageError("plan: " + error);
   if (!args->values.count("--input")) return usageError("plan: --input FILE is required");
   wirecal::calib::CalibrationOptions options;
-  if (args->values.count("--point-of-use")) {
-    auto q = parseXyz(args->values["--point-of-use"]);
-    if (!q)
-      return usageError("plan: --point-of-use needs X,Y,Z in mm in the reference frame, e.g. 1200,0,300");
-    options.point_of_use_mm = *q;
-  }
-  auto imported = wirecal::session::importMeasurementCsvFile(args->values["--input"]);
-  if (auto* e = std::get_if<wirecal::session::ImportError>(&imported)) {
-    std::cerr << "wirecal-cli: " << e->toString() << "\n";
-    return kBadInput;
-  }
-  const auto& session = std::get<wirecal::session::Session>(imported);
+  int code = kOk;
+  if (!readPointOfUse(*args, "plan", options, code)) return code;
   const std::string reference = args->values.count("--reference") ? args->values["--reference"] : "";
-  auto problem = session.toProblem(reference);
-  if (!problem) {
-    std::cerr << "wirecal-cli: --reference '" << reference << "' is not a robot in "
-              << args->values["--input"] << "\n";
-    return kBadInput;
-  }
+  auto problem = loadProblem(args->values["--input"], reference, code);
+  if (!problem) return code;
   const wirecal::calib::GuidanceOptions g;
   const auto p = wirecal::calib::plan(*problem, options, g);
   if (!p.ok) {
