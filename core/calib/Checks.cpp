@@ -65,6 +65,9 @@ SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const Multi
   out.robot = robot.name;
   Vec3 pts[2][3];
   int lo_first = 0, hi_first = 0, lo_second = 0, hi_second = 0;
+  MultilaterationOptions half_options = options;
+  half_options.robust = false;
+  half_options.detect_stale = false;
   for (int k = 1; k <= 3; ++k) {
     const PointData* pd = robot.findPoint(k);
     const PointResult* pr = full.findPoint(k);
@@ -91,7 +94,8 @@ SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const Multi
         (h == 0 ? lo_first : lo_second) = part.samples.front().sample;
         (h == 0 ? hi_first : hi_second) = part.samples.back().sample;
       }
-      PointFitCandidates c = fitPoint(part, options);
+      // The halves hold only samples the full fit accepted: plain least squares is the right fit.
+      PointFitCandidates c = fitPoint(part, half_options);
       if (!c.candidates[0].ok) {
         out.note = "half " + std::to_string(h + 1) + ": " + c.candidates[0].error;
         return out;

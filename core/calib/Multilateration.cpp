@@ -238,7 +238,9 @@ bool lmedsStart(const FitSet& set, Vec3& best) {
     Vec3 q;
     if (linearStart4(t, l, q)) score(q);
   };
-  if (n <= 12) {
+  // All subsets while there are at most 84 (n <= 9); otherwise a fixed-seed random selection: with
+  // 30 % faulty samples, 100 draws all miss a clean subset with probability below 1e-11.
+  if (n <= 9) {
     for (size_t a = 0; a < n; ++a)
       for (size_t b = a + 1; b < n; ++b)
         for (size_t c = b + 1; c < n; ++c)
@@ -247,7 +249,7 @@ bool lmedsStart(const FitSet& set, Vec3& best) {
   } else {
     std::mt19937 rng(12345);
     std::uniform_int_distribution<size_t> pick(0, n - 1);
-    for (int draw = 0; draw < 400; ++draw) {
+    for (int draw = 0; draw < (n <= 12 ? 100 : 400); ++draw) {
       size_t a = pick(rng), b = pick(rng), c = pick(rng), d = pick(rng);
       if (a == b || a == c || a == d || b == c || b == d || c == d) continue;
       trySubset(a, b, c, d);
