@@ -74,13 +74,12 @@ double cdf(const Vec3& lam, double x) {
     // Beyond rho = 12 the Gaussian factor is below 1e-31: stop there when the ellipse is wider.
     const double tau_max = rho_max > 12.0 ? std::asin(12.0 / rho_max) : geometry::kPi / 2;
     double inner = 0;
-    for (int panel = 0; panel < 2; ++panel)
-      for (int k = 0; k < 16; ++k) {
-        const double tau = tau_max / 2 * (panel + kNodes[k]);
-        const double rho = rho_max * std::sin(tau);
-        inner += kWeights[k] * std::exp(-0.5 * rho * rho) * rho * std::cos(tau) * std::erf(a * std::cos(tau));
-      }
-    total += inner * tau_max / 2 * rho_max;
+    for (int k = 0; k < 16; ++k) {
+      const double tau = tau_max * kNodes[k];
+      const double rho = rho_max * std::sin(tau);
+      inner += kWeights[k] * std::exp(-0.5 * rho * rho) * rho * std::cos(tau) * std::erf(a * std::cos(tau));
+    }
+    total += inner * tau_max * rho_max;
   }
   return std::clamp(total / kPhi, 0.0, 1.0);
 }
@@ -127,10 +126,10 @@ double sphereRadius(const Mat3& cov, double p) {
     fhi = cdf(lam, hi) - p;
   }
   int side = 0;
-  for (int i = 0; i < 100 && (hi - lo) > 1e-10 * hi; ++i) {
+  for (int i = 0; i < 100 && (hi - lo) > 1e-9 * hi; ++i) {
     const double x = (lo * fhi - hi * flo) / (fhi - flo);
     const double fx = cdf(lam, x) - p;
-    if (std::abs(fx) < 1e-12) return std::sqrt(x);
+    if (std::abs(fx) < 1e-10) return std::sqrt(x);
     if ((fx < 0) == (flo < 0)) {
       lo = x;
       flo = fx;
