@@ -145,6 +145,11 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
       A.diagonal().array() += lambda * (JtJ.diagonal().array() + 1e-12);
       const Eigen::VectorXd dx = -A.ldlt().solve(Jtr);
       if (!dx.allFinite()) break;
+      // Converged: the step moves no point by a nanometre and no pose by a nanoradian.
+      if (dx.lpNorm<Eigen::Infinity>() < 1e-9) {
+        converged = true;
+        break;
+      }
       const JointState t = apply(L, s, dx);
       const double c2 = evaluate(pb, L, t, nullptr, nullptr, nullptr);
       if (c2 <= chi2) {
@@ -158,7 +163,7 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
       }
       lambda *= 10;
     }
-    if (!improved || converged) break;
+    if (converged || !improved) break;
   }
   sol.iterations = it;
   chi2 = evaluate(pb, L, s, &JtJ, &Jtr, &sol.residuals_mm);

@@ -502,7 +502,7 @@ bool refinePoint(const std::vector<Vec3>& tcp, const std::vector<double>& range_
     for (int tries = 0; tries < 20; ++tries) {
       Mat3 A = JtJ;
       A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-9).matrix();
-      const Vec3 step = -(A.inverse() * Jtr);  // closed-form 3x3 inverse: A is symmetric positive definite
+      const Vec3 step = -A.ldlt().solve(Jtr);  // pivoted: robust when the layout is (nearly) planar
       if (!step.allFinite()) return false;
       const Vec3 q = p + step;
       const double cq = eval(q, nullptr, nullptr);
