@@ -272,7 +272,7 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
   // faulty samples cannot pull it first.
   Vec3 ls = start;
   bool local_ok = refinePoint(set.tcp, set.range, ls, o.max_iterations);
-  if (!o.robust) p = ls;
+  if (!o.robust || !tukey) p = ls;
   using GS = MultilaterationOptions::GlobalSearch;
   if (o.global_search == GS::Always || (!local_ok && o.global_search == GS::Fallback)) {
     Vec3 g;
@@ -332,12 +332,18 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
       if (in[i]) idx.push_back(static_cast<int>(i));
     return idx;
   };
+  // The least-squares path enters with the fit of every sample already made; the Tukey path must
+  // refit its tentative inliers. After that, only a changed inlier set needs a new fit.
+  bool need_refit = tukey;
   for (size_t guard = 0; guard < 3 * n + 3; ++guard) {
     std::vector<int> idx = indices();
-    Vec3 q = p;
-    const FitSet part = subset(set, idx);
-    if (!refinePoint(part.tcp, part.range, q, o.max_iterations)) break;
-    p = q;
+    if (need_refit) {
+      Vec3 q = p;
+      const FitSet part = subset(set, idx);
+      if (!refinePoint(part.tcp, part.range, q, o.max_iterations)) break;
+      p = q;
+    }
+    need_refit = true;
     residuals(p);
     const int m = static_cast<int>(idx.size());
     const double df_ext = m - 4;
