@@ -39,6 +39,7 @@ target_compile_definitions(wirecal_flags INTERFACE
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
+pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET libmodbus>=3.1)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core)
 if(TARGET Qt5::Core)
   message(FATAL_ERROR "Qt 5 was pulled into the build; WireCal is Qt 6 only")

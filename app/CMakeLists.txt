@@ -1,9 +1,14 @@
 add_executable(wirecal-cli
   cli/main.cpp
-  cli/Report.cpp)
-target_link_libraries(wirecal-cli PRIVATE WireCal::session WireCal::calib WireCal::flags)
+  cli/Report.cpp
+  cli/SensorCommand.cpp)
+target_link_libraries(wirecal-cli PRIVATE WireCal::session WireCal::calib WireCal::sensor WireCal::flags)
 install(TARGETS wirecal-cli RUNTIME DESTINATION bin)
 
 add_executable(wirecal-bench bench/main.cpp)
 target_link_libraries(wirecal-bench PRIVATE WireCal::session WireCal::calib WireCal::test_support WireCal::flags)
 target_compile_definitions(wirecal-bench PRIVATE WIRECAL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+
+add_executable(wirecal-sensor-sim sim/main.cpp)
+target_link_libraries(wirecal-sensor-sim PRIVATE WireCal::sensor WireCal::flags)
+install(TARGETS wirecal-sensor-sim RUNTIME DESTINATION bin)

@@ -2,3 +2,4 @@
 add_subdirectory(geometry)
 add_subdirectory(calib)
 add_subdirectory(session)
+add_subdirectory(sensor)

@@ -12,7 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "Args.h"
 #include "Report.h"
+#include "SensorCommand.h"
 #include "calib/Calibration.h"
 #include "calib/MonteCarlo.h"
 #include "calib/TcpCalibration.h"
@@ -22,9 +24,11 @@
 
 namespace {
 
-constexpr int kOk = 0;
-constexpr int kFailed = 1;
-constexpr int kBadInput = 2;
+using wirecal::cli::Args;
+using wirecal::cli::kBadInput;
+using wirecal::cli::kFailed;
+using wirecal::cli::kOk;
+using wirecal::cli::parse;
 
 const char* kUsage =
     "usage:\n"
@@ -34,52 +38,13 @@ const char* kUsage =
     "  wirecal-cli plan --input FILE [--reference ROBOT] [--point-of-use X,Y,Z] [--json]\n"
     "  wirecal-cli tcp --input POSES.csv --convention kuka|abb|fanuc|ur|staubli|yaskawa [--json]\n";
 
-int usageError(const std::string& message) {
-  std::cerr << "wirecal-cli: " << message << "\n" << kUsage;
-  return kBadInput;
+std::string usageText() {
+  return std::string(kUsage) + wirecal::cli::kSensorUsage;
 }
 
-// Parses --flag VALUE and --switch arguments; unknown flags are errors.
-struct Args {
-  std::map<std::string, std::string> values;
-  std::vector<std::string> switches;
-  bool has(const std::string& s) const {
-    for (const auto& x : switches)
-      if (x == s) return true;
-    return false;
-  }
-};
-
-std::optional<Args> parse(const std::vector<std::string>& argv, const std::vector<std::string>& with_value,
-                          const std::vector<std::string>& switches, std::string& error) {
-  Args a;
-  for (size_t i = 0; i < argv.size(); ++i) {
-    const std::string& s = argv[i];
-    bool known = false;
-    for (const auto& w : with_value)
-      if (s == w) {
-        if (i + 1 >= argv.size()) {
-          error = s + " needs a value";
-          return std::nullopt;
-        }
-        if (a.values.count(s)) {
-          error = s + " is given twice";
-          return std::nullopt;
-        }
-        a.values[s] = argv[++i];
-        known = true;
-      }
-    for (const auto& w : switches)
-      if (s == w) {
-        a.switches.push_back(s);
-        known = true;
-      }
-    if (!known) {
-      error = "unknown argument '" + s + "'";
-      return std::nullopt;
-    }
-  }
-  return a;
+int usageError(const std::string& message) {
+  std::cerr << "wirecal-cli: " << message << "\n" << usageText();
+  return kBadInput;
 }
 
 // "X,Y,Z" in the C locale; all three finite.
@@ -262,11 +227,16 @@ int main(int argc, char** argv) {
       return kOk;
     }
     if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-      std::cout << kUsage;
+      std::cout << usageText();
       return kOk;
     }
     if (cmd == "solve") return solve(args);
     if (cmd == "tcp") return tcp(args);
+    if (cmd == "sensor") {
+      if (args.empty() || args.front() != "read") return usageError("sensor: the command is 'sensor read'");
+      args.erase(args.begin());
+      return wirecal::cli::sensorRead(args);
+    }
     if (cmd == "plan") return plan(args);
     return usageError("unknown command '" + cmd + "'");
   } catch (const std::exception& e) {

@@ -2,3 +2,11 @@ wirecal_add_test(test_cli app.cli
   SOURCES CliTest.cpp
   LIBS WireCal::test_support WireCal::calib)
 add_dependencies(test_cli wirecal-cli)
+
+wirecal_add_test(test_sensor_tools app.sensor
+  SOURCES SensorToolsTest.cpp
+  LIBS WireCal::test_support Qt6::Core)
+add_dependencies(test_sensor_tools wirecal-cli wirecal-sensor-sim)
+target_compile_definitions(test_sensor_tools PRIVATE
+  WIRECAL_SIM_PATH="$<TARGET_FILE:wirecal-sensor-sim>"
+  WIRECAL_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

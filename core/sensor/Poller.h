@@ -1,0 +1,113 @@
+#pragma once
+// Polls a wire sensor on its own thread: timestamped readings, a steady indicator, capture (median of a
+// short window), live stale detection, plausibility limits, fault classes and reconnection with backoff.
+// Callers never block on the device: state() and capture() read a snapshot.
+
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "sensor/WireSensor.h"
+
+namespace wirecal::sensor {
+
+enum class PollState { Stopped, Connecting, Ok, Fault };
+const char* pollStateName(PollState s);
+
+struct SensorStatus {
+  PollState state = PollState::Stopped;
+  std::optional<Reading> last;  // the latest plausible reading
+  bool steady = false;          // the last steady_window readings spread less than the threshold
+  double spread_mm = 0;         // sample standard deviation over the steady window
+  int window = 0;               // readings in the window
+  bool stale = false;           // the raw words have not changed while they should have
+  Fault fault;                  // the current fault (kind None while reading normally)
+  int64_t fault_since_ms = -1;  // when the current fault started (poller time)
+  int64_t reads = 0, failures = 0;
+  int64_t reconnects = 0;
+  // Operator-facing one-liner: "1226.50 mm, steady" / "no reply from ...".
+  std::string summary() const;
+};
+
+struct SensorUpdate {
+  std::optional<Reading> reading;  // set when this poll produced a plausible reading
+  SensorStatus status;
+};
+
+struct Capture {
+  bool ok = false;
+  double length_mm = 0;  // median of the window
+  double spread_mm = 0;  // sample standard deviation of the window
+  int count = 0;
+  Reading reading;    // the window's reading closest to the median (its raw words are stored)
+  std::string error;  // why nothing was captured, and what to do
+};
+
+class SensorPoller {
+ public:
+  // The poller owns the sensor and uses it only from its thread.
+  SensorPoller(std::unique_ptr<WireSensor> sensor, const SensorConfig& config);
+  ~SensorPoller();
+  SensorPoller(const SensorPoller&) = delete;
+  SensorPoller& operator=(const SensorPoller&) = delete;
+
+  void start();
+  // Stops the thread; an in-flight transaction is interrupted where the transport allows (TCP), else
+  // it ends within the response timeout.
+  void stop();
+  bool running() const;
+
+  SensorStatus state() const;
+  // The median of the last capture_window readings. With require_steady, fails unless steady.
+  Capture capture(bool require_steady = true) const;
+  // The robot was moved: the wire length is expected to change. A raw value identical from now on
+  // for stale_after_ms marks the sensor stale (a frozen value, a stuck gateway).
+  void noteMotion();
+
+  // Called on the poller thread after every poll; return quickly (post to your own thread).
+  // Do not subscribe or unsubscribe from inside a callback.
+  int subscribe(std::function<void(const SensorUpdate&)> callback);
+  void unsubscribe(int id);
+
+  // Reconnection backoff (first and maximum delay); defaults 100 ms and 1000 ms.
+  void setBackoff(int first_ms, int max_ms);
+
+ private:
+  void run();
+  void handleReading(Reading r, SensorUpdate& update);
+  void handleFault(const Fault& f, SensorUpdate& update);
+  void publish(const SensorUpdate& u);
+  bool waitFor(int ms);  // false when stopping
+  int64_t nowMs() const;
+  void updateIndicatorsLocked();
+
+  std::unique_ptr<WireSensor> sensor_;
+  SensorConfig config_;
+  std::chrono::steady_clock::time_point start_;
+
+  mutable std::mutex mutex_;  // guards everything below except the subscriber map
+  std::condition_variable wake_;
+  bool stopping_ = false;
+  std::thread thread_;
+  SensorStatus status_;
+  std::deque<Reading> window_;
+  std::optional<Reading> previous_raw_;  // the previous reading, plausible or not (for the jump test)
+  int64_t unchanged_since_ms_ = -1;      // when the raw words last changed
+  int64_t motion_at_ms_ = -1;            // when noteMotion was last called
+  std::vector<uint16_t> raw_at_motion_;
+  int first_backoff_ms_ = 100, max_backoff_ms_ = 1000;
+  int consecutive_failures_ = 0;
+
+  std::mutex subscribers_mutex_;
+  std::map<int, std::function<void(const SensorUpdate&)>> subscribers_;
+  int next_id_ = 1;
+};
+
+}  // namespace wirecal::sensor
