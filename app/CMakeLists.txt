@@ -5,8 +5,8 @@ add_executable(wirecal-cli
 target_link_libraries(wirecal-cli PRIVATE WireCal::session WireCal::calib WireCal::sensor WireCal::flags)
 install(TARGETS wirecal-cli RUNTIME DESTINATION bin)
 
-add_executable(wirecal-bench bench/main.cpp)
-target_link_libraries(wirecal-bench PRIVATE WireCal::session WireCal::calib WireCal::test_support WireCal::flags)
+add_executable(wirecal-bench bench/main.cpp bench/SensorBench.cpp)
+target_link_libraries(wirecal-bench PRIVATE WireCal::session WireCal::calib WireCal::sensor WireCal::test_support WireCal::flags)
 target_compile_definitions(wirecal-bench PRIVATE WIRECAL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 
 add_executable(wirecal-sensor-sim sim/main.cpp)

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "SensorBench.h"
 #include "calib/Calibration.h"
 #include "calib/Guidance.h"
 #include "calib/JointSolver.h"
@@ -280,6 +281,10 @@ int main(int argc, char** argv) {
       if (!r.ok) std::abort();
     }));
   }
+
+  // The live sensor: throughput over TCP loopback and change-to-subscriber latency.
+  for (const auto& s : bench::sensorBenchmarks(quick))
+    entries.push_back({s.name, s.median_us, s.runs, s.extra});
 
   if (json) {
     std::ostringstream o;

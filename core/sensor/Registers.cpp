@@ -118,7 +118,7 @@ double decodeRegisters(std::span<const uint16_t> regs, DataType t, WordOrder o) 
     return t == DataType::U16 ? static_cast<double>(w) : static_cast<double>(static_cast<int16_t>(w));
   }
   const uint16_t r[2] = {regs[0], regs[1]};
-  uint8_t b[4];
+  uint8_t b[4] = {};
   takeBytes(r, o, b);
   const uint32_t u = (uint32_t{b[0]} << 24) | (uint32_t{b[1]} << 16) | (uint32_t{b[2]} << 8) | b[3];
   switch (t) {
@@ -162,7 +162,7 @@ std::vector<uint16_t> encodeRegisters(double value, DataType t, WordOrder o) {
   }
   const uint8_t b[4] = {static_cast<uint8_t>(u >> 24), static_cast<uint8_t>(u >> 16),
                         static_cast<uint8_t>(u >> 8), static_cast<uint8_t>(u)};
-  uint16_t r[2];
+  uint16_t r[2] = {};
   placeBytes(b, o, r);
   return {r[0], r[1]};
 }

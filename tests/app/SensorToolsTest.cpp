@@ -12,7 +12,9 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <regex>
 #include <thread>
 
@@ -222,4 +224,45 @@ TEST_CASE("RTU through socat: the simulator answers mbpoll and wirecal-cli", "[s
             .toArray()[0]
             .toObject()[QStringLiteral("length_mm")]
             .toDouble() == 1500.5);
+}
+
+TEST_CASE("The simulator's scene mode: mbpoll sets robot, point and TCP, the reader gets the wire length",
+          "[sensor-tools]") {
+  const fs::path dir = fs::temp_directory_path() / "wirecal-scene-test";
+  fs::create_directories(dir);
+  const std::string scene = (dir / "scene.json").string();
+  {
+    std::ofstream out(scene);
+    out << R"({"schema": "wirecal.scene/1",
+      "robots": [{"name": "ABB", "T_world_robot": [[1,0,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]},
+                 {"name": "KUKA", "T_world_robot": [[-1,0,0,3170],[0,-1,0,0],[0,0,1,0],[0,0,0,1]]}],
+      "points_world_mm": [[1595, -125, 270], [1595, -125, 185], [1785, -125, 100]],
+      "wire_offset_mm": 0, "noise_mm": 0})";
+  }
+  ChildProcess sim;
+  const std::string p = std::to_string(startSim(sim, {"--scene", scene}));
+  // KUKA (robot 2) at TCP (1000, 200, 700) in its frame = (2170, -200, 700) in the world; point 3.
+  auto r = runCommand("mbpoll -m tcp -p " + p + " -a 1 -0 -r 10 -t 4 -1 127.0.0.1 3 2");
+  REQUIRE(r.code == 0);
+  r = runCommand("mbpoll -m tcp -p " + p + " -a 1 -0 -r 12 -t 4:float -B -1 127.0.0.1 1000 200 700");
+  REQUIRE(r.code == 0);
+  r = runCommand(kCli + " sensor read --tcp 127.0.0.1:" + p + " --json");
+  REQUIRE(r.code == 0);
+  const double expected = std::sqrt(385.0 * 385 + 75.0 * 75 + 600.0 * 600);
+  CHECK(parseJson(r.out)[QStringLiteral("samples")]
+            .toArray()[0]
+            .toObject()[QStringLiteral("length_mm")]
+            .toDouble() == Approx(expected).margin(1e-3));
+}
+
+TEST_CASE("The simulator rejects bad arguments with exit code 2", "[sensor-tools]") {
+  auto r = runCommand(kSim + " --length 5");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains("--tcp"));
+  r = runCommand(kSim + " --tcp 127.0.0.1:0 --fault smoke");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains("unknown fault"));
+  r = runCommand(kSim + " --tcp 127.0.0.1:0 --scene /nonexistent.json");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains("/nonexistent.json"));
 }
