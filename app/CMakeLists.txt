@@ -2,7 +2,7 @@ add_executable(wirecal-cli
   cli/main.cpp
   cli/Report.cpp
   cli/SensorCommand.cpp)
-target_link_libraries(wirecal-cli PRIVATE WireCal::session WireCal::calib WireCal::sensor WireCal::flags)
+target_link_libraries(wirecal-cli PRIVATE WireCal::session WireCal::calib WireCal::sensor WireCal::exporters WireCal::flags)
 install(TARGETS wirecal-cli RUNTIME DESTINATION bin)
 
 add_executable(wirecal-bench bench/main.cpp bench/SensorBench.cpp)

@@ -9,7 +9,7 @@ packages=(
   qt6-l10n-tools qt6-tools-dev
   libeigen3-dev libnlopt-cxx-dev libmodbus-dev libvtk9-dev catch2
   xvfb xauth mbpoll socat poppler-utils clang libclang-rt-14-dev
-  python3 python3-pymodbus python3-serial python3-serial-asyncio
+  python3 python3-numpy python3-pymodbus python3-serial python3-serial-asyncio
 )
 
 missing=()

@@ -12,12 +12,19 @@
 #include <string>
 #include <vector>
 
+#include <QCryptographicHash>
+
+#include <fstream>
+#include <sstream>
 #include "Args.h"
 #include "Report.h"
 #include "SensorCommand.h"
 #include "calib/Calibration.h"
 #include "calib/MonteCarlo.h"
 #include "calib/TcpCalibration.h"
+#include "exporters/Exporters.h"
+#include "exporters/Targets.h"
+#include "session/AtomicFile.h"
 #include "session/CsvImport.h"
 #include "session/PoseCsvImport.h"
 #include "session/ResultJson.h"
@@ -36,7 +43,11 @@ const char* kUsage =
     "  wirecal-cli solve --input FILE [--reference ROBOT] [--frame-method joint|register|points|paper]\n"
     "                    [--estimate-offset] [--point-of-use X,Y,Z] [--monte-carlo N] [--json]\n"
     "  wirecal-cli plan --input FILE [--reference ROBOT] [--point-of-use X,Y,Z] [--json]\n"
-    "  wirecal-cli tcp --input POSES.csv --convention kuka|abb|fanuc|ur|staubli|yaskawa [--json]\n";
+    "  wirecal-cli tcp --input POSES.csv --convention kuka|abb|fanuc|ur|staubli|yaskawa [--json]\n"
+    "  wirecal-cli export --transform FILE.json --format FORMAT [--name NAME] [--output FILE]\n"
+    "  wirecal-cli export --input FILE --reference ROBOT --robot ROBOT --what pose|tool-frame|robot:OTHER\n"
+    "                     --format FORMAT [--frame-method M] [--name NAME] [--output FILE]\n"
+    "      FORMAT: abb-rapid abb-moc kuka fanuc ur staubli yaskawa json csv matrix\n";
 
 std::string usageText() {
   return std::string(kUsage) + wirecal::cli::kSensorUsage;
@@ -216,6 +227,131 @@ int tcp(const std::vector<std::string>& argv) {
 
 }  // namespace
 
+// The first 16 hex digits of the SHA-256 of a file: identifies the exact input of an export.
+std::string fileHash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string data = ss.str();
+  return QCryptographicHash::hash(QByteArrayView(data.data(), static_cast<qsizetype>(data.size())),
+                                  QCryptographicHash::Sha256)
+      .toHex()
+      .left(16)
+      .toStdString();
+}
+
+// export: a transform file or a solved robot, in a controller's format; parsed back before writing.
+int exportCommand(const std::vector<std::string>& argv) {
+  namespace ex = wirecal::exporters;
+  std::string error;
+  auto args = parse(argv,
+                    {"--transform", "--input", "--reference", "--robot", "--what", "--format", "--name",
+                     "--output", "--frame-method"},
+                    {}, error);
+  if (!args) return usageError("export: " + error);
+  auto& v = args->values;
+  if (!v.count("--format")) return usageError("export: --format is required");
+  const auto format = ex::formatFromString(v["--format"]);
+  if (!format) {
+    std::string names;
+    for (auto f : ex::allFormats())
+      names += std::string(names.empty() ? "" : " ") + ex::formatName(f);
+    return usageError("export: unknown --format '" + v["--format"] + "' (use one of: " + names + ")");
+  }
+  if (v.count("--transform") == v.count("--input"))
+    return usageError("export: give either --transform FILE.json or --input FILE with --robot and --what");
+  wirecal::geometry::Mat4 T;
+  ex::ExportMeta meta;
+  if (v.count("--transform")) {
+    const std::string path = v["--transform"];
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+      std::cerr << "wirecal-cli: export: cannot read " << path << "\n";
+      return kBadInput;
+    }
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const auto m = ex::parseFrame(ss.str(), ex::Format::Json, &error);
+    if (!m) {
+      std::cerr << "wirecal-cli: export: " << path << ": " << error << "\n";
+      return kBadInput;
+    }
+    T = *m;
+    meta.title = "Transform from " + std::filesystem::path(path).filename().string();
+    meta.source = path;
+    meta.name = "wirecal_frame";
+  } else {
+    if (!v.count("--robot") || !v.count("--what"))
+      return usageError("export: --input needs --robot ROBOT and --what pose|tool-frame|robot:OTHER");
+    const auto target = ex::targetFromString(v["--what"]);
+    if (!target) return usageError("export: --what must be pose, tool-frame or robot:OTHER");
+    wirecal::calib::CalibrationOptions options;
+    if (v.count("--frame-method")) {
+      auto m = wirecal::calib::frameMethodFromString(v["--frame-method"]);
+      if (!m) return usageError("export: unknown --frame-method '" + v["--frame-method"] + "'");
+      options.frame_method = *m;
+    }
+    int code = kOk;
+    const std::string input = v["--input"];
+    auto problem = loadProblem(input, v.count("--reference") ? v["--reference"] : "", code);
+    if (!problem) return code;
+    if (const std::string bad = wirecal::calib::validateProblem(*problem); !bad.empty()) {
+      std::cerr << "wirecal-cli: " << input << ": " << bad << "\n";
+      return kBadInput;
+    }
+    auto known = [&](const std::string& name) {
+      for (const auto& r : problem->robots)
+        if (r.name == name) return true;
+      return false;
+    };
+    for (const std::string& name : {v["--robot"], target->other}) {
+      if (name.empty() || known(name)) continue;
+      std::cerr << "wirecal-cli: export: '" << name << "' is not a robot in " << input << "\n";
+      return kBadInput;
+    }
+    const auto result = wirecal::calib::solveCalibration(*problem, options);
+    if (!result.ok()) {
+      std::cerr << "wirecal-cli: the calibration failed: " << result.message << "\n";
+      return kFailed;
+    }
+    const auto sel = ex::selectTransform(result, v["--robot"], *target, *format);
+    if (!sel.ok) {
+      std::cerr << "wirecal-cli: export: " << sel.error << "\n";
+      return kFailed;
+    }
+    T = sel.T;
+    meta = sel.meta;
+    meta.source = std::filesystem::path(input).filename().string() + " (sha256 " + fileHash(input) +
+                  "), reference " + problem->robots[static_cast<size_t>(problem->reference)].name +
+                  ", frame method " + wirecal::calib::frameMethodName(options.frame_method);
+  }
+  if (v.count("--name")) {
+    meta.name = v["--name"];
+    for (char c : meta.name)
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_')
+        return usageError("export: --name may hold letters, digits and underscores only");
+  }
+  meta.software = std::string("WireCal ") + WIRECAL_VERSION;
+  const auto res = ex::exportTransform(T, *format, meta);
+  if (!res.ok) {
+    std::cerr << "wirecal-cli: export: " << res.error << "\n";
+    return kFailed;
+  }
+  if (v.count("--output")) {
+    if (!wirecal::session::writeFileAtomic(v["--output"], res.text, &error)) {
+      std::cerr << "wirecal-cli: export: " << error << "\n";
+      return kFailed;
+    }
+    std::cerr << "wrote " << v["--output"] << " (" << ex::formatName(*format) << "; read back within "
+              << ex::fixedC(res.readback_mm, 4) << " mm, " << ex::fixedC(res.readback_deg, 5) << " deg)\n";
+  } else {
+    std::cout << res.text;
+  }
+  for (const auto& n : res.notes)
+    std::cerr << "note: " << n << "\n";
+  return kOk;
+}
+
 int main(int argc, char** argv) {
   try {
     std::vector<std::string> args(argv + 1, argv + argc);
@@ -232,6 +368,7 @@ int main(int argc, char** argv) {
     }
     if (cmd == "solve") return solve(args);
     if (cmd == "tcp") return tcp(args);
+    if (cmd == "export") return exportCommand(args);
     if (cmd == "sensor") {
       if (args.empty() || args.front() != "read") return usageError("sensor: the command is 'sensor read'");
       args.erase(args.begin());

@@ -10,3 +10,9 @@ add_dependencies(test_sensor_tools wirecal-cli wirecal-sensor-sim)
 target_compile_definitions(test_sensor_tools PRIVATE
   WIRECAL_SIM_PATH="$<TARGET_FILE:wirecal-sensor-sim>"
   WIRECAL_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+wirecal_add_test(test_export_cli app.export
+  SOURCES ExportCliTest.cpp
+  LIBS WireCal::test_support Eigen3::Eigen Qt6::Core)
+add_dependencies(test_export_cli wirecal-cli)
+target_compile_definitions(test_export_cli PRIVATE WIRECAL_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,0 +1,5 @@
+add_library(wirecal_exporters STATIC Exporters.cpp Targets.cpp)
+add_library(WireCal::exporters ALIAS wirecal_exporters)
+target_include_directories(wirecal_exporters PUBLIC ${PROJECT_SOURCE_DIR}/core)
+# Qt Core only for the JSON transform file.
+target_link_libraries(wirecal_exporters PUBLIC WireCal::geometry WireCal::calib PRIVATE Qt6::Core WireCal::flags)

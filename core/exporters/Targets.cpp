@@ -1,0 +1,121 @@
+#include "exporters/Targets.h"
+
+namespace wirecal::exporters {
+
+namespace {
+
+const calib::RobotResult* find(const calib::CalibrationResult& r, const std::string& name) {
+  for (const auto& rr : r.robots)
+    if (rr.name == name) return &rr;
+  return nullptr;
+}
+
+std::string usage(Format f, What w) {
+  const bool base = w == What::Pose;
+  switch (f) {
+    case Format::AbbRapid:
+      return base ? "a RAPID work object (wobjdata) of the reference robot whose user frame is this robot's "
+                    "base; "
+                    "for the robot's own base frame use abb-moc"
+                  : "a RAPID work object (wobjdata) of this robot; its user frame is relative to the robot's "
+                    "world "
+                    "frame, which is its base frame unless MOC.cfg moves it";
+    case Format::AbbMoc:
+      return base ? "MOC.cfg, ROBOT instance of this robot: base frame in the world frame (the world being "
+                    "the "
+                    "reference robot's base)"
+                  : "MOC.cfg base frame attributes; for a work object use abb-rapid instead";
+    case Format::Kuka:
+      return base ? "$ROBROOT in $MACHINE.DAT: the robot's base (ROBROOT) in the world frame, the world "
+                    "being the "
+                    "reference robot's base"
+                  : "BASE_DATA[n] in $CONFIG.DAT (Base measurement / numeric input): a base relative to "
+                    "$WORLD, which "
+                    "is the robot's base while $ROBROOT is zero";
+    case Format::Fanuc:
+      return "a user frame: MENU > SETUP > Frames > User Frame > Direct Entry";
+    case Format::Ur:
+      return "a pose in the robot's base frame: a program variable or an Installation feature";
+    case Format::Staubli:
+      return "a VAL3 frame relative to world";
+    case Format::Yaskawa:
+      return "a user frame (user coordinates) of this robot";
+    case Format::Json:
+    case Format::Csv:
+    case Format::Matrix:
+      return "any tool: the 4x4 matrix, millimetres";
+  }
+  return {};
+}
+
+}  // namespace
+
+std::optional<ExportTarget> targetFromString(const std::string& s) {
+  if (s == "pose") return ExportTarget{What::Pose, {}};
+  if (s == "tool-frame") return ExportTarget{What::ToolFrame, {}};
+  if (s.rfind("robot:", 0) == 0 && s.size() > 6) return ExportTarget{What::OtherRobot, s.substr(6)};
+  return std::nullopt;
+}
+
+SelectedTransform selectTransform(const calib::CalibrationResult& result, const std::string& robot,
+                                  const ExportTarget& target, Format format) {
+  SelectedTransform s;
+  const auto* r = find(result, robot);
+  if (!r) {
+    s.error = "no robot named '" + robot + "' in the result";
+    return s;
+  }
+  const std::string ref = result.robots.empty() ? "" : [&] {
+    for (const auto& rr : result.robots)
+      if (rr.is_reference) return rr.name;
+    return std::string();
+  }();
+  s.meta.usage = usage(format, target.what);
+  switch (target.what) {
+    case What::Pose:
+      if (!r->has_pose) {
+        s.error = "robot '" + robot +
+                  "' has no pose in the result (it needs at least the three calibration points)";
+        return s;
+      }
+      s.T = r->T_reference_robot;
+      s.meta.title = "Base of robot " + robot + " in the base frame of the reference robot " + ref;
+      s.meta.direction = "x_" + ref + " = T * x_" + robot;
+      s.meta.name = "base_" + robot;
+      break;
+    case What::ToolFrame:
+      if (!r->has_tool_frame) {
+        s.error = "robot '" + robot + "' has no calibration tool frame" +
+                  (r->tool_frame_note.empty() ? std::string() : ": " + r->tool_frame_note);
+        return s;
+      }
+      s.T = r->T_robot_G;
+      s.meta.title = "Calibration tool frame G in the base frame of robot " + robot;
+      s.meta.direction = "x_" + robot + " = T * x_G";
+      s.meta.name = "wobj_tool_G";
+      break;
+    case What::OtherRobot: {
+      const auto* o = find(result, target.other);
+      if (!o) {
+        s.error = "no robot named '" + target.other + "' in the result";
+        return s;
+      }
+      if (!r->has_pose || !o->has_pose) {
+        s.error = "robots '" + robot + "' and '" + target.other + "' both need a pose in the result";
+        return s;
+      }
+      s.T = r->T_reference_robot.inverse() * o->T_reference_robot;
+      s.meta.title = "Base of robot " + target.other + " in the base frame of robot " + robot;
+      s.meta.direction = "x_" + robot + " = T * x_" + target.other;
+      s.meta.name = "base_" + target.other;
+      break;
+    }
+  }
+  // Controller variable names: letters, digits and underscores.
+  for (char& c : s.meta.name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') c = '_';
+  s.ok = true;
+  return s;
+}
+
+}  // namespace wirecal::exporters

@@ -1,0 +1,197 @@
+// wirecal-cli export as an integrator uses it; every format's files decoded by an independent tool
+// (tests/tools/decode_export.py, numpy) give back the input matrix.
+
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "support/Process.h"
+
+using wirecal::testing::runCommand;
+namespace fs = std::filesystem;
+using Mat4 = Eigen::Matrix4d;
+
+namespace {
+
+const std::string kCli = WIRECAL_CLI_PATH;
+const std::string kDecoder = std::string(WIRECAL_TEST_SOURCE_DIR) + "/../tools/decode_export.py";
+const std::string kDual = std::string(WIRECAL_SHARED_DIR) + "/data/mao2023/dual_robot.csv";
+
+fs::path tempDir() {
+  const auto d = fs::temp_directory_path() / "wirecal-export-test";
+  fs::create_directories(d);
+  return d;
+}
+
+std::string readFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void writeTransform(const fs::path& p, const Mat4& T) {
+  std::ofstream out(p);
+  out.precision(17);
+  out << "{\"name\": \"test\", \"matrix\": [";
+  for (int i = 0; i < 4; ++i) {
+    out << (i ? ", " : "") << "[";
+    for (int j = 0; j < 4; ++j)
+      out << (j ? ", " : "") << T(i, j);
+    out << "]";
+  }
+  out << "]}\n";
+}
+
+void checkClose(const Mat4& a, const Mat4& b) {
+  CHECK((a.topRightCorner<3, 1>() - b.topRightCorner<3, 1>()).norm() <= 0.002);
+  const Eigen::Matrix3d dR = a.topLeftCorner<3, 3>().transpose() * b.topLeftCorner<3, 3>();
+  const Eigen::Vector3d s(dR(2, 1) - dR(1, 2), dR(0, 2) - dR(2, 0), dR(1, 0) - dR(0, 1));
+  CHECK(std::atan2(0.5 * s.norm(), 0.5 * (dR.trace() - 1)) * 180 / M_PI <= 0.002);
+}
+
+Mat4 matrixFromJsonOutput(const std::string& out, const char* key, int robot = -1) {
+  const auto d = QJsonDocument::fromJson(QByteArray::fromStdString(out.substr(out.find('{')))).object();
+  QJsonArray rows =
+      robot < 0 ? d[QLatin1String(key)].toArray()
+                : d[QStringLiteral("robots")].toArray()[robot].toObject()[QLatin1String(key)].toArray();
+  Mat4 T;
+  REQUIRE(rows.size() == 4);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      T(i, j) = rows[i].toArray()[j].toDouble();
+  return T;
+}
+
+}  // namespace
+
+TEST_CASE("Every format's export, decoded by an independent tool, gives back the matrix", "[export]") {
+  if (runCommand("/usr/bin/python3 -c 'import numpy'").code != 0)
+    FAIL("python3-numpy is missing: run packaging/install-deps.sh");
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Mat4> transforms;
+  for (int i = 0; i < 10; ++i) {
+    Mat4 T = Mat4::Identity();
+    T.topLeftCorner<3, 3>() =
+        Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+    T.topRightCorner<3, 1>() = Eigen::Vector3d(4000 * u(rng), 4000 * u(rng), 1500 * u(rng));
+    transforms.push_back(T);
+  }
+  // Gimbal lock of the Z-Y-X conventions and a half turn.
+  Mat4 lock = Mat4::Identity();
+  lock.topLeftCorner<3, 3>() = (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
+                                Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()) *
+                                Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitX()))
+                                   .toRotationMatrix();
+  transforms.push_back(lock);
+  Mat4 half = Mat4::Identity();
+  half.topLeftCorner<3, 3>() =
+      Eigen::AngleAxisd(M_PI, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  half(0, 3) = 3166.4;
+  transforms.push_back(half);
+
+  const fs::path dir = tempDir();
+  for (const std::string format :
+       {"abb-rapid", "abb-moc", "kuka", "fanuc", "ur", "staubli", "yaskawa", "json", "csv", "matrix"}) {
+    INFO("format " << format);
+    std::string files;
+    for (size_t i = 0; i < transforms.size(); ++i) {
+      const fs::path in = dir / ("t" + std::to_string(i) + ".json");
+      const fs::path out = dir / (format + "_" + std::to_string(i) + ".txt");
+      writeTransform(in, transforms[i]);
+      const auto r = runCommand(kCli + " export --transform " + in.string() + " --format " + format +
+                                " --output " + out.string());
+      REQUIRE(r.code == 0);
+      CHECK_THAT(r.out, Catch::Contains("read back within"));
+      files += " " + out.string();
+    }
+    const auto decoded = runCommand("/usr/bin/python3 " + kDecoder + " " + format + files);
+    REQUIRE(decoded.code == 0);
+    std::istringstream lines(decoded.out);
+    for (const Mat4& T : transforms) {
+      Mat4 D;
+      for (int k = 0; k < 16; ++k)
+        lines >> D(k / 4, k % 4);
+      REQUIRE(lines);
+      checkClose(D, T);
+    }
+  }
+}
+
+TEST_CASE("export --input: the pose, the tool frame and another robot's base agree with solve", "[export]") {
+  const auto solved = runCommand(kCli + " solve --input " + kDual + " --reference KUKA --json");
+  REQUIRE(solved.code == 0);
+  // robots[] follows the file's order: ABB first.
+  const Mat4 T_kuka_abb = matrixFromJsonOutput(solved.out, "T_reference_robot", 0);
+  const Mat4 T_abb_G = matrixFromJsonOutput(solved.out, "tool_frame", 0);
+
+  auto r = runCommand(kCli + " export --input " + kDual +
+                      " --reference KUKA --robot ABB --what pose --format json");
+  REQUIRE(r.code == 0);
+  checkClose(matrixFromJsonOutput(r.out, "matrix"), T_kuka_abb);
+  CHECK_THAT(r.out, Catch::Contains("x_KUKA = T * x_ABB"));
+
+  r = runCommand(kCli + " export --input " + kDual +
+                 " --reference KUKA --robot ABB --what tool-frame --format json");
+  REQUIRE(r.code == 0);
+  checkClose(matrixFromJsonOutput(r.out, "matrix"), T_abb_G);
+  CHECK_THAT(r.out, Catch::Contains("x_ABB = T * x_G"));
+
+  r = runCommand(kCli + " export --input " + kDual +
+                 " --reference KUKA --robot ABB --what robot:KUKA --format json");
+  REQUIRE(r.code == 0);
+  checkClose(matrixFromJsonOutput(r.out, "matrix"), T_kuka_abb.inverse());
+
+  r = runCommand(kCli + " export --input " + kDual +
+                 " --reference KUKA --robot ABB --what pose --format kuka");
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("; Base of robot ABB in the base frame of the reference robot KUKA"));
+  CHECK_THAT(r.out, Catch::Contains("DECL FRAME base_ABB={X 3166."));
+  CHECK_THAT(r.out, Catch::Contains("dual_robot.csv"));
+  CHECK_THAT(r.out, Catch::Contains("WireCal " WIRECAL_VERSION));
+}
+
+TEST_CASE("export: errors say what is wrong, and a failed export leaves the target file untouched",
+          "[export]") {
+  const fs::path dir = tempDir();
+  const fs::path target = dir / "keep.dat";
+  { std::ofstream(target) << "previous content\n"; }
+  auto r = runCommand(kCli + " export --input " + kDual +
+                      " --reference KUKA --robot ABB --what pose --format kuka "
+                      "--frame-method paper --output " +
+                      target.string());
+  CHECK(r.code == 1);
+  CHECK_THAT(r.out, Catch::Contains("not rigid"));
+  CHECK(readFile(target) == "previous content\n");
+
+  r = runCommand(kCli + " export --input " + kDual + " --robot ABB --what pose --format kuka --output " +
+                 (dir / "no" / "such" / "dir.dat").string());
+  CHECK(r.code == 1);
+  CHECK_THAT(r.out, Catch::Contains("cannot write"));
+
+  r = runCommand(kCli + " export --input " + kDual + " --robot ABB --what pose --format kawasaki");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains("abb-rapid abb-moc kuka"));
+  r = runCommand(kCli + " export --input " + kDual + " --robot FANUC --what pose --format kuka");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains("'FANUC' is not a robot"));
+  r = runCommand(kCli + " export --input " + kDual + " --robot ABB --what robot:UR --format kuka");
+  CHECK(r.code == 2);
+  r = runCommand(kCli + " export --input " + kDual + " --robot ABB --what everything --format kuka");
+  CHECK(r.code == 2);
+  r = runCommand(kCli + " export --transform " + (dir / "missing.json").string() + " --format kuka");
+  CHECK(r.code == 2);
+  const fs::path bad = dir / "bad.json";
+  std::ofstream(bad) << "{\"matrix\": [[1,0,0]]}";
+  r = runCommand(kCli + " export --transform " + bad.string() + " --format kuka");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains("4 rows"));
+}

@@ -1,0 +1,3 @@
+wirecal_add_test(test_exporters core.exporters
+  SOURCES ExportersTest.cpp
+  LIBS WireCal::exporters WireCal::session)

@@ -1,0 +1,351 @@
+// Controller exports. The decoding side of every test computes the matrix from the written numbers
+// with its own formulas (Eigen angle-axis products written out here), never with the encoders' code.
+
+#include <catch2/catch.hpp>
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <regex>
+#include <sstream>
+
+#include "exporters/Exporters.h"
+#include "session/AtomicFile.h"
+
+using namespace wirecal::exporters;
+using wirecal::geometry::Mat3;
+using wirecal::geometry::Mat4;
+using wirecal::geometry::Vec3;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double rad(double d) {
+  return d * kPi / 180;
+}
+Mat3 Rx(double d) {
+  return Eigen::AngleAxisd(rad(d), Vec3::UnitX()).toRotationMatrix();
+}
+Mat3 Ry(double d) {
+  return Eigen::AngleAxisd(rad(d), Vec3::UnitY()).toRotationMatrix();
+}
+Mat3 Rz(double d) {
+  return Eigen::AngleAxisd(rad(d), Vec3::UnitZ()).toRotationMatrix();
+}
+
+Mat4 make(const Mat3& R, const Vec3& t) {
+  Mat4 T = Mat4::Identity();
+  T.topLeftCorner<3, 3>() = R;
+  T.topRightCorner<3, 1>() = t;
+  return T;
+}
+
+// The numbers of the line that is not a comment, in order.
+std::vector<double> bodyNumbers(const std::string& text, const std::string& comment,
+                                const std::string& after = "") {
+  std::istringstream in(text);
+  std::string line, body;
+  while (std::getline(in, line))
+    if (line.rfind(comment, 0) != 0) body += line + "\n";
+  if (!after.empty()) body = body.substr(body.find(after) + after.size());
+  body = std::regex_replace(body, std::regex("\"[^\"]*\""), "");
+  std::vector<double> v;
+  const std::regex num(R"([-+]?\d+(?:\.\d+)?(?:[eE][-+]?\d+)?)");
+  for (auto it = std::sregex_iterator(body.begin(), body.end(), num); it != std::sregex_iterator(); ++it)
+    v.push_back(std::stod(it->str()));
+  return v;
+}
+
+// Independent decoders: text -> matrix.
+Mat4 decode(const std::string& text, Format f) {
+  switch (f) {
+    case Format::AbbRapid: {
+      const auto v = bodyNumbers(text, "!", ":=");
+      REQUIRE(v.size() == 14);
+      const Eigen::Quaterniond q(v[3], v[4], v[5], v[6]);
+      CHECK(v[3] >= 0);
+      CHECK(std::abs(q.norm() - 1) < 1e-8);
+      return make(q.normalized().toRotationMatrix(), Vec3(v[0], v[1], v[2]));
+    }
+    case Format::AbbMoc: {
+      std::map<std::string, double> kv;
+      const std::regex re(R"(-base_frame_(\w+)\s+([-+0-9.eE]+))");
+      for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it)
+        kv[(*it)[1].str()] = std::stod((*it)[2].str());
+      REQUIRE(kv.size() == 7);
+      const Eigen::Quaterniond q(kv["orient_u0"], kv["orient_u1"], kv["orient_u2"], kv["orient_u3"]);
+      return make(q.normalized().toRotationMatrix(), 1000.0 * Vec3(kv["pos_x"], kv["pos_y"], kv["pos_z"]));
+    }
+    case Format::Kuka: {
+      std::map<char, double> kv;
+      const std::regex re(R"(([XYZABC]) ([-+0-9.]+))");
+      const std::string body = text.substr(text.find('{'));
+      for (auto it = std::sregex_iterator(body.begin(), body.end(), re); it != std::sregex_iterator(); ++it)
+        kv[(*it)[1].str()[0]] = std::stod((*it)[2].str());
+      REQUIRE(kv.size() == 6);
+      CHECK(kv['B'] >= -90.0);
+      CHECK(kv['B'] <= 90.0);
+      return make(Rz(kv['A']) * Ry(kv['B']) * Rx(kv['C']), Vec3(kv['X'], kv['Y'], kv['Z']));
+    }
+    case Format::Fanuc: {
+      std::map<char, double> kv;
+      const std::regex re(R"(([XYZWPR]) = ([-+0-9.]+) (mm|deg))");
+      for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it)
+        kv[(*it)[1].str()[0]] = std::stod((*it)[2].str());
+      REQUIRE(kv.size() == 6);
+      return make(Rz(kv['R']) * Ry(kv['P']) * Rx(kv['W']), Vec3(kv['X'], kv['Y'], kv['Z']));
+    }
+    case Format::Ur: {
+      const auto v = bodyNumbers(text.substr(text.find("p[")), "#");
+      REQUIRE(v.size() == 6);
+      const Vec3 rv(v[3], v[4], v[5]);
+      const double angle = rv.norm();
+      CHECK(angle <= kPi + 1e-9);
+      const Mat3 R = angle > 0 ? Eigen::AngleAxisd(angle, rv / angle).toRotationMatrix() : Mat3::Identity();
+      return make(R, 1000.0 * Vec3(v[0], v[1], v[2]));
+    }
+    case Format::Staubli: {
+      const auto v = bodyNumbers(text.substr(text.find('{')), "//");
+      REQUIRE(v.size() == 6);
+      return make(Rx(v[3]) * Ry(v[4]) * Rz(v[5]), Vec3(v[0], v[1], v[2]));
+    }
+    case Format::Yaskawa: {
+      const auto v = bodyNumbers(text, "'");
+      REQUIRE(v.size() == 6);
+      return make(Rz(v[5]) * Ry(v[4]) * Rx(v[3]), Vec3(v[0], v[1], v[2]));
+    }
+    case Format::Json: {
+      const auto v = bodyNumbers(text.substr(text.find("\"matrix\"")), "#");
+      REQUIRE(v.size() >= 16);
+      Mat4 T;
+      for (int i = 0; i < 16; ++i)
+        T(i / 4, i % 4) = v[static_cast<size_t>(i)];
+      return T;
+    }
+    case Format::Csv:
+    case Format::Matrix: {
+      const auto v = bodyNumbers(text, "#");
+      REQUIRE(v.size() == 16);
+      Mat4 T;
+      for (int i = 0; i < 16; ++i)
+        T(i / 4, i % 4) = v[static_cast<size_t>(i)];
+      return T;
+    }
+  }
+  return Mat4::Identity();
+}
+
+void checkClose(const Mat4& a, const Mat4& b, double mm = 0.002, double deg = 0.002) {
+  const double dt = (a.topRightCorner<3, 1>() - b.topRightCorner<3, 1>()).norm();
+  const Mat3 dR = a.topLeftCorner<3, 3>().transpose() * b.topLeftCorner<3, 3>();
+  // atan2 of the sine and cosine parts: well conditioned at small angles, unlike acos of the trace.
+  const Vec3 s(dR(2, 1) - dR(1, 2), dR(0, 2) - dR(2, 0), dR(1, 0) - dR(0, 1));
+  const double dr = std::atan2(0.5 * s.norm(), 0.5 * (dR.trace() - 1)) * 180 / kPi;
+  CHECK(dt <= mm);
+  CHECK(dr <= deg);
+}
+
+Mat4 randomTransform(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Eigen::Quaterniond q = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized();
+  return make(q.toRotationMatrix(), Vec3(4000 * u(rng), 4000 * u(rng), 2000 * u(rng)));
+}
+
+ExportMeta meta() {
+  ExportMeta m;
+  m.title = "Base of robot KUKA in the base frame of robot ABB";
+  m.direction = "x_ABB = T * x_KUKA";
+  m.source = "test session 7";
+  m.software = "WireCal test";
+  m.date = "2026-12-13T12:00:00Z";
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("The reference vector of the interchange contract in every brand's format", "[exporters]") {
+  const Mat3 R = Rz(30) * Ry(10) * Rx(5);
+  // The documented rotation rows (computed independently).
+  Mat3 doc;
+  doc << 0.852869, -0.484991, 0.193389, 0.492404, 0.870297, 0.011015, -0.173648, 0.085832, 0.981060;
+  CHECK((R - doc).cwiseAbs().maxCoeff() < 1e-6);
+  const Mat4 T = make(R, Vec3(1500, -250, 100));
+
+  const auto kuka = exportTransform(T, Format::Kuka, meta());
+  REQUIRE(kuka.ok);
+  CHECK_THAT(kuka.text,
+             Catch::Contains("{X 1500.0000, Y -250.0000, Z 100.0000, A 30.000000, B 10.000000, C 5.000000}"));
+  const auto abb = exportTransform(T, Format::AbbRapid, meta());
+  REQUIRE(abb.ok);
+  CHECK_THAT(abb.text, Catch::Contains("[[1500.0000,-250.0000,100.0000],[0.962318"));
+  const auto q = bodyNumbers(abb.text, "!", ":=");
+  CHECK(q[3] == Approx(0.96231829).margin(1e-8));
+  CHECK(q[4] == Approx(0.01943667).margin(1e-8));
+  CHECK(q[5] == Approx(0.09535242).margin(1e-8));
+  CHECK(q[6] == Approx(0.25391662).margin(1e-8));
+  const auto fanuc = exportTransform(T, Format::Fanuc, meta());
+  REQUIRE(fanuc.ok);
+  CHECK_THAT(fanuc.text, Catch::Contains("W = 5.000000 deg, P = 10.000000 deg, R = 30.000000 deg"));
+  const auto ur = exportTransform(T, Format::Ur, meta());
+  REQUIRE(ur.ok);
+  const auto u = bodyNumbers(ur.text.substr(ur.text.find("p[")), "#");
+  const double expected[6] = {1.5, -0.25, 0.1, 0.039369, 0.193137, 0.514310};
+  for (int i = 0; i < 6; ++i)
+    CHECK(u[static_cast<size_t>(i)] == Approx(expected[i]).margin(1e-6));
+}
+
+TEST_CASE("Random transforms through every format decode back independently", "[exporters]") {
+  std::mt19937 rng(2026);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Mat4 T = randomTransform(rng);
+    for (Format f : allFormats()) {
+      INFO("format " << formatName(f) << ", trial " << trial);
+      const auto r = exportTransform(T, f, meta());
+      REQUIRE(r.ok);
+      checkClose(decode(r.text, f), T);
+      // And through the module's own read-back parser.
+      std::string error;
+      const auto back = parseFrame(r.text, f, &error);
+      REQUIRE(back);
+      checkClose(*back, T);
+      CHECK(r.readback_mm <= 0.002);
+      CHECK(r.readback_deg <= 0.002);
+    }
+  }
+}
+
+TEST_CASE("Gimbal lock: the middle angle at +-90 deg, the third angle chosen 0 and said so", "[exporters]") {
+  for (double b : {90.0, -90.0}) {
+    const Mat4 T = make(Rz(40) * Ry(b) * Rx(25), Vec3(100, 200, 300));
+    for (Format f : {Format::Kuka, Format::Fanuc, Format::Yaskawa}) {
+      INFO(formatName(f) << " at " << b);
+      const auto r = exportTransform(T, f, meta());
+      REQUIRE(r.ok);
+      checkClose(decode(r.text, f), T);
+      REQUIRE_FALSE(r.notes.empty());
+      CHECK_THAT(r.text, Catch::Contains("gimbal lock"));
+      CHECK_THAT(r.text, Catch::Contains("= 0 was chosen"));
+    }
+    const Mat4 S = make(Rx(40) * Ry(b) * Rz(25), Vec3(100, 200, 300));
+    const auto r = exportTransform(S, Format::Staubli, meta());
+    REQUIRE(r.ok);
+    checkClose(decode(r.text, Format::Staubli), S);
+    CHECK_THAT(r.text, Catch::Contains("gimbal lock"));
+  }
+  // Close to, but not at, the lock: still exact.
+  const Mat4 T = make(Rz(-120) * Ry(89.99) * Rx(70), Vec3(1, 2, 3));
+  for (Format f : allFormats())
+    checkClose(decode(exportTransform(T, f, meta()).text, f), T);
+}
+
+TEST_CASE("180 degree rotations about any axis export correctly", "[exporters]") {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<Vec3> axes = {Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ(), Vec3(1, 1, 0).normalized(),
+                            Vec3(1, -1, 1).normalized()};
+  for (int i = 0; i < 20; ++i)
+    axes.push_back(Vec3(u(rng), u(rng), u(rng)).normalized());
+  for (const Vec3& a : axes) {
+    const Mat4 T = make(Eigen::AngleAxisd(kPi, a).toRotationMatrix(), Vec3(-3170, 25, 0.5));
+    for (Format f : allFormats()) {
+      INFO(formatName(f) << " axis " << a.transpose());
+      const auto r = exportTransform(T, f, meta());
+      REQUIRE(r.ok);
+      checkClose(decode(r.text, f), T);
+    }
+  }
+}
+
+TEST_CASE("Precision: positions and angles carry the contract's decimals", "[exporters]") {
+  const Mat4 T = make(Rz(12.3456789), Vec3(1.23456789, -2.5, 1000.0001));
+  const auto k = exportTransform(T, Format::Kuka, meta());
+  CHECK_THAT(k.text, Catch::Contains("X 1.2346, Y -2.5000, Z 1000.0001, A 12.345679"));
+  const auto m = exportTransform(T, Format::AbbMoc, meta());
+  CHECK_THAT(m.text, Catch::Contains("-base_frame_pos_x 0.0012346 "));  // 7 decimals in metres
+  const auto u = exportTransform(T, Format::Ur, meta());
+  CHECK(std::regex_search(
+      u.text, std::regex(R"(p\[0\.0012346, -0\.0025000, 1\.0000001, 0\.000000000, 0\.000000000, 0\.2154)")));
+  // Numbers never follow a locale: a decimal point, never a comma inside a number.
+  CHECK_FALSE(std::regex_search(k.text, std::regex(R"(\d,\d)")));
+}
+
+TEST_CASE("Headers say what the frame is, where it comes from, the software and the date", "[exporters]") {
+  for (Format f : allFormats()) {
+    INFO(formatName(f));
+    const auto r = exportTransform(Mat4::Identity(), f, meta());
+    REQUIRE(r.ok);
+    CHECK_THAT(r.text, Catch::Contains("Base of robot KUKA in the base frame of robot ABB"));
+    CHECK_THAT(r.text, Catch::Contains("x_ABB = T * x_KUKA"));
+    CHECK_THAT(r.text, Catch::Contains("test session 7"));
+    CHECK_THAT(r.text, Catch::Contains("WireCal test"));
+    CHECK_THAT(r.text, Catch::Contains("2026-12-13T12:00:00Z"));
+  }
+}
+
+TEST_CASE("Non-rigid and non-finite matrices are refused with the reason", "[exporters]") {
+  Mat4 T = Mat4::Identity();
+  T(0, 0) = 1.01;
+  const auto r = exportTransform(T, Format::Kuka, meta());
+  CHECK_FALSE(r.ok);
+  CHECK(r.text.empty());
+  CHECK_THAT(r.error, Catch::Contains("not rigid"));
+  T = Mat4::Identity();
+  T(0, 3) = std::nan("");
+  CHECK_FALSE(exportTransform(T, Format::Json, meta()).ok);
+}
+
+TEST_CASE("Frames pasted from pendants and controller files parse", "[exporters]") {
+  std::string error;
+  const Mat4 T = make(Rz(30) * Ry(10) * Rx(5), Vec3(1500, -250, 100));
+  auto k =
+      parseFrame("BASE_DATA[1]={FRAME: X 1500,Y -250,Z 100,A 30,B 10,C 5} ; cell 3", Format::Kuka, &error);
+  REQUIRE(k);
+  checkClose(*k, T, 1e-9, 1e-7);
+  auto f =
+      parseFrame("X: 1500.000 mm  Y: -250.000 mm  Z: 100.000 mm\nW: 5.000 deg P: 10.000 deg R: 30.000 deg",
+                 Format::Fanuc, &error);
+  REQUIRE(f);
+  checkClose(*f, T, 1e-9, 1e-7);
+  auto a =
+      parseFrame("[[1500,-250,100],[0.96231829,0.01943667,0.09535242,0.25391662]]", Format::AbbRapid, &error);
+  REQUIRE(a);
+  checkClose(*a, T, 1e-9, 1e-5);
+  // wobjdata with an object frame and a mechanical unit name holding a digit.
+  auto w = parseFrame(
+      R"(TASK PERS wobjdata wobj2:=[FALSE,TRUE,"ROB_1",[[1500,-250,100],[1,0,0,0]],[[10,0,0],[1,0,0,0]]];)",
+      Format::AbbRapid, &error);
+  REQUIRE(w);
+  CHECK((*w)(0, 3) == Approx(1510));
+  CHECK_FALSE(parseFrame("{X 1, Y 2, Z 3, A 4, B 5}", Format::Kuka, &error));
+  CHECK_THAT(error, Catch::Contains("C"));
+  CHECK_FALSE(parseFrame("p[1, 2]", Format::Ur, &error));
+  CHECK_THAT(error, Catch::Contains("6 numbers"));
+  CHECK_FALSE(parseFrame("[[1,2,3],[0,0,0,0]]", Format::AbbRapid, &error));
+  CHECK_FALSE(parseFrame("1 2 3\n4 5 6", Format::Matrix, &error));
+  CHECK_THAT(error, Catch::Contains("12 or 16"));
+}
+
+TEST_CASE("Files are written atomically: a failed write leaves the old file untouched", "[exporters]") {
+  const auto dir = std::filesystem::temp_directory_path() / "wirecal-atomic-test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "frame.dat").string();
+  std::string error;
+  REQUIRE(wirecal::session::writeFileAtomic(path, "first\n", &error));
+  REQUIRE(wirecal::session::writeFileAtomic(path, "second\n", &error));
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  CHECK(line == "second");
+  // A target in a folder that does not exist: an error naming it, nothing written.
+  CHECK_FALSE(wirecal::session::writeFileAtomic((dir / "missing" / "x.dat").string(), "x", &error));
+  CHECK_THAT(error, Catch::Contains("missing"));
+  // No temporary files are left behind.
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    files += e.is_regular_file();
+  CHECK(files == 1);
+}
