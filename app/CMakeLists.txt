@@ -12,3 +12,9 @@ target_compile_definitions(wirecal-bench PRIVATE WIRECAL_SHARED_DIR="${PROJECT_S
 add_executable(wirecal-sensor-sim sim/main.cpp)
 target_link_libraries(wirecal-sensor-sim PRIVATE WireCal::sensor WireCal::flags)
 install(TARGETS wirecal-sensor-sim RUNTIME DESTINATION bin)
+
+if(WIRECAL_BUILD_GUI)
+  add_executable(wirecal gui/main.cpp)
+  target_link_libraries(wirecal PRIVATE WireCal::ui_wizard WireCal::flags)
+  install(TARGETS wirecal RUNTIME DESTINATION bin)
+endif()

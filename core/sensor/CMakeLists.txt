@@ -3,7 +3,8 @@ add_library(wirecal_sensor STATIC
   SensorConfig.cpp
   ModbusSensor.cpp
   Poller.cpp
-  SimServer.cpp)
+  SimServer.cpp
+  DemoCell.cpp)
 add_library(WireCal::sensor ALIAS wirecal_sensor)
 target_include_directories(wirecal_sensor PUBLIC ${PROJECT_SOURCE_DIR}/core)
 # libmodbus stays inside this layer (no libmodbus type in a public header); Qt Core only for the JSON

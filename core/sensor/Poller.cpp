@@ -148,6 +148,7 @@ double sampleSd(const std::deque<Reading>& w, size_t count) {
 void SensorPoller::updateIndicatorsLocked() {
   const auto steady_n = static_cast<size_t>(config_.steady_window);
   status_.window = static_cast<int>(std::min(window_.size(), steady_n));
+  status_.window_needed = config_.steady_window;
   status_.spread_mm = sampleSd(window_, steady_n);
   status_.steady = window_.size() >= steady_n && status_.spread_mm < config_.steady_threshold_mm;
 }
@@ -300,10 +301,14 @@ Capture SensorPoller::capture(bool require_steady) const {
     return c;
   }
   const auto n = static_cast<size_t>(config_.capture_window);
-  if (window_.size() < n) {
+  // Only readings taken after the robot last moved describe the new pose.
+  size_t fresh = 0;
+  for (const auto& r : window_)
+    fresh += r.t_ms > motion_at_ms_;
+  if (window_.size() < n || fresh < n) {
     std::snprintf(buf, sizeof buf,
-                  "cannot capture yet: %zu of %zu readings since the last fault or jump; wait",
-                  window_.size(), n);
+                  "cannot capture yet: %zu of %zu readings since the robot moved or the last fault; wait",
+                  std::min(window_.size(), fresh), n);
     c.error = buf;
     return c;
   }

@@ -27,6 +27,7 @@ struct SensorStatus {
   bool steady = false;          // the last steady_window readings spread less than the threshold
   double spread_mm = 0;         // sample standard deviation over the steady window
   int window = 0;               // readings in the window
+  int window_needed = 0;        // readings the steady judgement needs
   bool stale = false;           // the raw words have not changed while they should have
   Fault fault;                  // the current fault (kind None while reading normally)
   int64_t fault_since_ms = -1;  // when the current fault started (poller time)
@@ -65,7 +66,8 @@ class SensorPoller {
   bool running() const;
 
   SensorStatus state() const;
-  // The median of the last capture_window readings. With require_steady, fails unless steady.
+  // The median of the last capture_window readings, all taken after the last noteMotion(). With
+  // require_steady, fails unless steady.
   Capture capture(bool require_steady = true) const;
   // The robot was moved: the wire length is expected to change. A raw value identical from now on
   // for stale_after_ms marks the sensor stale (a frozen value, a stuck gateway).

@@ -19,11 +19,11 @@ int Session::robotIndex(const std::string& robot_name) const {
 
 std::optional<calib::Problem> Session::toProblem(const std::string& reference_robot) const {
   if (robots.empty()) return std::nullopt;
-  const int reference = reference_robot.empty() ? 0 : robotIndex(reference_robot);
-  if (reference < 0) return std::nullopt;
+  const int ref_index = reference_robot.empty() ? 0 : robotIndex(reference_robot);
+  if (ref_index < 0) return std::nullopt;
 
   calib::Problem problem;
-  problem.reference = reference;
+  problem.reference = ref_index;
   problem.robots.reserve(robots.size());
   for (const auto& robot : robots) {
     // Point number -> the robot's samples at that point, in session order (std::map: ascending points).

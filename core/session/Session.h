@@ -41,9 +41,14 @@ struct Sample {
 };
 
 struct Session {
+  std::string id;  // unique, stable across saves (the wizard makes one; imports may leave it empty)
   std::string name;
   std::string cell;
   std::string operator_name;
+  std::string created;    // ISO 8601
+  std::string reference;  // the reference robot's name; empty: the first robot
+  std::string sensor;     // the sensor settings as a wirecal.sensor-presets/1 preset object (JSON), or empty
+  std::string status;     // "teaching", "solved" or "exported"
   std::vector<Robot> robots;             // in order of first appearance
   std::vector<CalibrationPoint> points;  // sorted by number
   std::vector<Sample> samples;           // in input order

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <thread>
 
+#include "sensor/DemoCell.h"
 #include "sensor/SimServer.h"
 #include "sensor/WireSensor.h"
 
@@ -270,4 +271,34 @@ TEST_CASE("TCP: a fault rate hits about that fraction of requests", "[sensor][tc
   // Binomial(400, 0.3): sd 9.2; 4 sd either side.
   CHECK(failed > 120 - 37);
   CHECK(failed < 120 + 37);
+}
+
+TEST_CASE("The demo cell's teach poses lie 300-950 mm from the exit on the robot's side", "[sensor]") {
+  const DemoCell c = makeDemoCell(1);
+  REQUIRE(c.scene.robots.size() == 2);
+  REQUIRE(c.scene.points_world_mm.size() == 3);
+  for (int r = 0; r < 2; ++r) {
+    const auto& T = c.scene.robots[static_cast<size_t>(r)].T_world_robot;
+    for (int p = 0; p < 3; ++p) {
+      const auto& P = c.scene.points_world_mm[static_cast<size_t>(p)];
+      for (int j = 0; j < 20; ++j) {
+        const auto t = c.teachPose(r, p, j);
+        // The wire length the simulator serves is the distance from the TCP (in the world) to the exit.
+        const double l = c.scene.length(r, p, t);
+        CHECK(l >= 300 - 1e-9);
+        CHECK(l <= 950 + 1e-9);
+        // On the robot's side: closer to its base than the exit is.
+        std::array<double, 3> w{};
+        for (int i = 0; i < 3; ++i)
+          w[static_cast<size_t>(i)] = T[static_cast<size_t>(i)][0] * t[0] +
+                                      T[static_cast<size_t>(i)][1] * t[1] +
+                                      T[static_cast<size_t>(i)][2] * t[2] + T[static_cast<size_t>(i)][3];
+        const double dw = std::hypot(w[0] - T[0][3], w[1] - T[1][3]);
+        const double dp = std::hypot(P[0] - T[0][3], P[1] - T[1][3]);
+        CHECK(dw < dp);
+        CHECK(w[2] > P[2]);  // above the exit: never through the table
+      }
+    }
+  }
+  CHECK(c.teachPose(1, 2, 3) == makeDemoCell(1).teachPose(1, 2, 3));  // deterministic
 }

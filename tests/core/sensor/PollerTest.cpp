@@ -313,3 +313,23 @@ TEST_CASE("Poller: stopping while a read is in flight returns promptly and clean
     CHECK_FALSE(p.running());
   }
 }
+
+TEST_CASE("Poller: a capture uses only readings taken after the robot moved", "[sensor][poller]") {
+  std::atomic<double> level{1000.0};
+  auto sensor = std::make_unique<ScriptedSensor>(
+      [&](int call, Fault&) -> std::optional<double> { return level.load() + 0.001 * (call % 3); });
+  SensorConfig c = fastConfig();
+  c.poll_interval_ms = 20;
+  SensorPoller p(std::move(sensor), c);
+  p.start();
+  REQUIRE(waitUntil([&] { return p.capture().ok; }, 2s));
+  // The robot moves; its new wire length arrives with the next readings.
+  p.noteMotion();
+  level = 1000.05;  // a small move: no jump, the window stays steady
+  const Capture right_after = p.capture();
+  CHECK_FALSE(right_after.ok);
+  CHECK_THAT(right_after.error, Catch::Contains("since the robot moved"));
+  REQUIRE(waitUntil([&] { return p.capture().ok; }, 2s));
+  CHECK(p.capture().length_mm == Approx(1000.05).margin(0.005));
+  p.stop();
+}

@@ -1,3 +1,3 @@
 wirecal_add_test(test_session core.session
-  SOURCES SessionTest.cpp CsvImportTest.cpp CsvTableTest.cpp PoseCsvImportTest.cpp
+  SOURCES SessionTest.cpp CsvImportTest.cpp CsvTableTest.cpp PoseCsvImportTest.cpp SessionFileTest.cpp
   LIBS WireCal::session)

@@ -1,0 +1,70 @@
+// wirecal: the calibration wizard. `wirecal --demo` runs the whole flow on a simulated sensor and cell.
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QLocale>
+#include <QMessageBox>
+#include <QStandardPaths>
+#include <QTimer>
+#include <iostream>
+
+#include "ui/wizard/WizardWindow.h"
+
+#if __has_include("ui/scene/VtkWidget.h")
+#include "ui/scene/VtkWidget.h"
+#define WIRECAL_HAVE_SCENE 1
+#endif
+
+int main(int argc, char** argv) {
+  QElapsedTimer started;
+  started.start();
+#ifdef WIRECAL_HAVE_SCENE
+  wirecal::ui::VtkWidget::setDefaultFormat();
+#endif
+  QApplication app(argc, argv);
+  // Numbers on screen follow the locale, without thousands separators (coordinates read badly with them).
+  QLocale locale;
+  locale.setNumberOptions(QLocale::OmitGroupSeparator);
+  QLocale::setDefault(locale);
+  QApplication::setApplicationName(QStringLiteral("WireCal"));
+  QApplication::setApplicationVersion(QStringLiteral(WIRECAL_VERSION));
+  QApplication::setOrganizationName(QStringLiteral("WireCal"));
+  QCommandLineParser cli;
+  cli.setApplicationDescription(
+      QStringLiteral("WireCal: calibrate robots against each other with a draw-wire sensor"));
+  cli.addHelpOption();
+  cli.addVersionOption();
+  const QCommandLineOption demo(QStringLiteral("demo"),
+                                QStringLiteral("Start the demo: a simulated sensor and cell"));
+  const QCommandLineOption data(QStringLiteral("data-dir"), QStringLiteral("Folder of the saved sessions"),
+                                QStringLiteral("DIR"));
+  const QCommandLineOption timing(QStringLiteral("print-startup-time"),
+                                  QStringLiteral("Print the time from start to the interactive window"));
+  cli.addOptions({demo, data, timing});
+  cli.process(app);
+
+  QString dir = cli.value(data);
+  if (dir.isEmpty()) dir = qEnvironmentVariable("WIRECAL_DATA_DIR");
+  if (dir.isEmpty())
+    dir = QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+              .filePath(QStringLiteral("sessions"));
+  wirecal::ui::SessionController controller(dir);
+  wirecal::ui::WizardWindow window(&controller);
+  window.resize(1280, 800);
+  window.show();
+  if (cli.isSet(demo)) {
+    QString error;
+    if (controller.startDemo(&error)) {
+      window.goTo(wirecal::ui::WizardWindow::Setup);
+    } else {
+      QMessageBox::warning(&window, QStringLiteral("WireCal demo"),
+                           QStringLiteral("The demo could not start: ") + error);
+    }
+  }
+  if (cli.isSet(timing))
+    QTimer::singleShot(0, &window,
+                       [&] { std::cout << "interactive after " << started.elapsed() << " ms" << std::endl; });
+  return QApplication::exec();
+}

@@ -1,0 +1,192 @@
+#include "session/SessionFile.h"
+
+#include <QDateTime>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QRandomGenerator>
+#include <cmath>
+
+#include "session/AtomicFile.h"
+
+namespace wirecal::session {
+
+namespace {
+
+constexpr const char* kSchema = "wirecal.session/1";
+
+QString q(const std::string& s) {
+  return QString::fromStdString(s);
+}
+std::string s(const QJsonValue& v) {
+  return v.toString().toStdString();
+}
+QJsonArray vec(const Vec3& v) {
+  return QJsonArray{v.x(), v.y(), v.z()};
+}
+QLatin1String k(const char* key) {
+  return QLatin1String(key);
+}
+
+}  // namespace
+
+std::string nowIso8601() {
+  return QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
+}
+
+std::string newSessionId() {
+  const QString t = QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss"));
+  const quint32 r = QRandomGenerator::global()->generate() & 0xFFFF;
+  return (t + QStringLiteral("-%1").arg(r, 4, 16, QLatin1Char('0'))).toStdString();
+}
+
+std::string sessionToJson(const Session& ss) {
+  QJsonObject root;
+  root[k("schema")] = QString::fromLatin1(kSchema);
+  root[k("id")] = q(ss.id);
+  root[k("name")] = q(ss.name);
+  root[k("cell")] = q(ss.cell);
+  root[k("operator")] = q(ss.operator_name);
+  root[k("created")] = q(ss.created);
+  root[k("reference")] = q(ss.reference);
+  root[k("status")] = q(ss.status);
+  if (!ss.sensor.empty()) {
+    const QJsonDocument d = QJsonDocument::fromJson(QByteArray::fromStdString(ss.sensor));
+    if (d.isObject()) root[k("sensor")] = d.object();
+  }
+  QJsonArray robots;
+  for (const auto& r : ss.robots)
+    robots.append(QJsonObject{{QStringLiteral("name"), q(r.name)}, {QStringLiteral("brand"), q(r.brand)}});
+  root[k("robots")] = robots;
+  QJsonArray points;
+  for (const auto& p : ss.points) {
+    QJsonObject o{{QStringLiteral("number"), p.number}, {QStringLiteral("instruction"), q(p.instruction)}};
+    if (p.nominal_G_mm) o[k("nominal_G_mm")] = vec(*p.nominal_G_mm);
+    points.append(o);
+  }
+  root[k("points")] = points;
+  QJsonArray samples;
+  for (const auto& x : ss.samples) {
+    QJsonObject o{
+        {QStringLiteral("robot"), q(x.robot)},       {QStringLiteral("point"), x.point},
+        {QStringLiteral("sample"), x.sample},        {QStringLiteral("wire_length_mm"), x.wire_length_mm},
+        {QStringLiteral("tcp_mm"), vec(x.tcp_mm)},   {QStringLiteral("enabled"), x.enabled},
+        {QStringLiteral("validation"), x.validation}};
+    if (!x.reason.empty()) o[k("reason")] = q(x.reason);
+    if (!x.timestamp.empty()) o[k("timestamp")] = q(x.timestamp);
+    if (!x.raw.empty()) o[k("raw")] = q(x.raw);
+    if (!x.notes.empty()) {
+      QJsonObject n;
+      for (const auto& [key, value] : x.notes)
+        n[q(key)] = q(value);
+      o[k("notes")] = n;
+    }
+    samples.append(o);
+  }
+  root[k("samples")] = samples;
+  return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
+}
+
+std::optional<Session> sessionFromJson(const std::string& json, std::string* error) {
+  auto fail = [error](const std::string& m) -> std::optional<Session> {
+    if (error) *error = m;
+    return std::nullopt;
+  };
+  QJsonParseError pe;
+  const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(json), &pe);
+  if (doc.isNull())
+    return fail("not a session file: " + pe.errorString().toStdString() + " at byte " +
+                std::to_string(pe.offset));
+  const QJsonObject root = doc.object();
+  if (root[k("schema")].toString() != QLatin1String(kSchema))
+    return fail("not a session file: schema is '" + s(root[k("schema")]) + "', expected " + kSchema);
+  Session ss;
+  ss.id = s(root[k("id")]);
+  ss.name = s(root[k("name")]);
+  ss.cell = s(root[k("cell")]);
+  ss.operator_name = s(root[k("operator")]);
+  ss.created = s(root[k("created")]);
+  ss.reference = s(root[k("reference")]);
+  ss.status = s(root[k("status")]);
+  if (root[k("sensor")].isObject())
+    ss.sensor = QJsonDocument(root[k("sensor")].toObject()).toJson(QJsonDocument::Compact).toStdString();
+  auto readVec = [](const QJsonValue& v, Vec3& out) {
+    const QJsonArray a = v.toArray();
+    if (a.size() != 3) return false;
+    for (int i = 0; i < 3; ++i) {
+      if (!a[i].isDouble() || !std::isfinite(a[i].toDouble())) return false;
+      out[i] = a[i].toDouble();
+    }
+    return true;
+  };
+  for (const auto& v : root[k("robots")].toArray()) {
+    const QJsonObject o = v.toObject();
+    Robot r{s(o[k("name")]), s(o[k("brand")])};
+    if (r.name.empty()) return fail("a robot has no name");
+    if (ss.findRobot(r.name)) return fail("robot '" + r.name + "' appears twice");
+    ss.robots.push_back(r);
+  }
+  for (const auto& v : root[k("points")].toArray()) {
+    const QJsonObject o = v.toObject();
+    CalibrationPoint p;
+    p.number = o[k("number")].toInt();
+    if (p.number < 1) return fail("a calibration point has no valid number");
+    p.instruction = s(o[k("instruction")]);
+    if (o.contains(k("nominal_G_mm"))) {
+      Vec3 n;
+      if (!readVec(o[k("nominal_G_mm")], n))
+        return fail("point " + std::to_string(p.number) + ": nominal_G_mm must be [x, y, z] in mm");
+      p.nominal_G_mm = n;
+    }
+    ss.points.push_back(p);
+  }
+  int index = 0;
+  for (const auto& v : root[k("samples")].toArray()) {
+    ++index;
+    const QJsonObject o = v.toObject();
+    Sample x;
+    x.robot = s(o[k("robot")]);
+    x.point = o[k("point")].toInt();
+    x.sample = o[k("sample")].toInt();
+    const std::string where = "sample " + std::to_string(index) + " (robot '" + x.robot + "', point " +
+                              std::to_string(x.point) + ", sample " + std::to_string(x.sample) + ")";
+    if (!ss.findRobot(x.robot)) return fail(where + ": the robot is not in the session");
+    if (x.point < 1 || x.sample < 1) return fail(where + ": point and sample must be >= 1");
+    if (!o[k("wire_length_mm")].isDouble() || !std::isfinite(o[k("wire_length_mm")].toDouble()))
+      return fail(where + ": wire_length_mm must be a number");
+    x.wire_length_mm = o[k("wire_length_mm")].toDouble();
+    if (!readVec(o[k("tcp_mm")], x.tcp_mm)) return fail(where + ": tcp_mm must be [x, y, z] in mm");
+    x.enabled = o[k("enabled")].toBool(true);
+    x.validation = o[k("validation")].toBool(false);
+    x.reason = s(o[k("reason")]);
+    x.timestamp = s(o[k("timestamp")]);
+    x.raw = s(o[k("raw")]);
+    const QJsonObject notes = o[k("notes")].toObject();
+    for (auto it = notes.begin(); it != notes.end(); ++it)
+      x.notes.emplace_back(it.key().toStdString(), it.value().toString().toStdString());
+    for (const auto& other : ss.samples)
+      if (other.robot == x.robot && other.point == x.point && other.sample == x.sample)
+        return fail(where + ": the sample number is used twice");
+    ss.samples.push_back(x);
+  }
+  return ss;
+}
+
+std::optional<Session> readSessionFile(const std::string& path, std::string* error) {
+  QFile f(QString::fromStdString(path));
+  if (!f.open(QIODevice::ReadOnly)) {
+    if (error) *error = "cannot read " + path + ": " + f.errorString().toStdString();
+    return std::nullopt;
+  }
+  std::string e;
+  auto ss = sessionFromJson(f.readAll().toStdString(), &e);
+  if (!ss && error) *error = path + ": " + e;
+  return ss;
+}
+
+bool writeSessionFile(const std::string& path, const Session& session, std::string* error) {
+  return writeFileAtomic(path, sessionToJson(session), error);
+}
+
+}  // namespace wirecal::session

@@ -1,0 +1,27 @@
+#pragma once
+// The session file (schema wirecal.session/1, JSON): a whole session, setup and every sample with its
+// raw words, for moving sessions between PCs and for the wizard's crash-safe autosave. Lossless: a
+// session written and read back is identical.
+
+#include <optional>
+#include <string>
+
+#include "session/Session.h"
+
+namespace wirecal::session {
+
+std::string sessionToJson(const Session& session);
+// nullopt with `error` naming the field (and sample) that is wrong.
+std::optional<Session> sessionFromJson(const std::string& json, std::string* error);
+
+// Reads a file; nullopt with `error` (naming the file) when it cannot be read or parsed.
+std::optional<Session> readSessionFile(const std::string& path, std::string* error);
+// Atomic: the old file stays intact if anything fails.
+bool writeSessionFile(const std::string& path, const Session& session, std::string* error);
+
+// A new unique session id (time-based, e.g. "20261213-211530-4f2a").
+std::string newSessionId();
+// The current UTC time as ISO 8601 ("2026-12-13T21:15:30Z").
+std::string nowIso8601();
+
+}  // namespace wirecal::session

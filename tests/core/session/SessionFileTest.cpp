@@ -1,0 +1,165 @@
+// The session file (wirecal.session/1), pasted TCP text and the 3D scene model.
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+#include "calib/Calibration.h"
+#include "session/SceneModel.h"
+#include "session/SessionFile.h"
+#include "session/TcpText.h"
+
+using namespace wirecal;
+using namespace wirecal::session;
+
+namespace {
+Session sample() {
+  Session s;
+  s.id = "20261213-120000-00ff";
+  s.name = "Cell 4, Zelle 4 \xe2\x80\x94 \xe6\xa0\xa1\xe5\x87\x86";  // UTF-8 survives
+  s.cell = "Cell 4";
+  s.operator_name = "Ana";
+  s.created = "2026-12-13T12:00:00Z";
+  s.reference = "KUKA";
+  s.status = "teaching";
+  s.sensor = R"({"name":"x","port":1502})";
+  s.robots = {{"ABB", "abb"}, {"KUKA", "kuka"}};
+  s.points = {{1, Vec3(0, 0, 170), "upper"}, {2, std::nullopt, "lower"}, {3, Vec3(190, 0, 0), ""}};
+  for (int i = 1; i <= 5; ++i) {
+    Sample x;
+    x.robot = i % 2 ? "ABB" : "KUKA";
+    x.point = 1 + i % 3;
+    x.sample = i;
+    x.wire_length_mm = 500.123456789 + i;
+    x.tcp_mm = Vec3(1295.78 + i, -46.49, 1042.7412345678);
+    x.enabled = i != 3;
+    x.reason = i == 3 ? "bumped the tool" : "";
+    x.validation = i == 5;
+    x.timestamp = "2026-12-13T12:00:0" + std::to_string(i) + "Z";
+    x.raw = "4499 5000";
+    x.notes = {{"comment", "ok"}};
+    s.samples.push_back(x);
+  }
+  return s;
+}
+}  // namespace
+
+TEST_CASE("A session survives its file without loss", "[session]") {
+  const Session s = sample();
+  std::string error;
+  const auto back = sessionFromJson(sessionToJson(s), &error);
+  REQUIRE(back);
+  CHECK(back->id == s.id);
+  CHECK(back->name == s.name);
+  CHECK(back->cell == s.cell);
+  CHECK(back->operator_name == s.operator_name);
+  CHECK(back->created == s.created);
+  CHECK(back->reference == s.reference);
+  CHECK(back->status == s.status);
+  CHECK(back->sensor == s.sensor);
+  REQUIRE(back->robots.size() == 2);
+  CHECK(back->robots[1].brand == "kuka");
+  REQUIRE(back->points.size() == 3);
+  CHECK(back->points[0].nominal_G_mm == s.points[0].nominal_G_mm);
+  CHECK_FALSE(back->points[1].nominal_G_mm);
+  CHECK(back->points[0].instruction == "upper");
+  REQUIRE(back->samples.size() == s.samples.size());
+  for (size_t i = 0; i < s.samples.size(); ++i) {
+    const auto &a = s.samples[i], &b = back->samples[i];
+    CHECK(a.robot == b.robot);
+    CHECK(a.point == b.point);
+    CHECK(a.sample == b.sample);
+    CHECK(a.wire_length_mm == b.wire_length_mm);  // bit-exact
+    CHECK(a.tcp_mm == b.tcp_mm);
+    CHECK(a.enabled == b.enabled);
+    CHECK(a.reason == b.reason);
+    CHECK(a.validation == b.validation);
+    CHECK(a.timestamp == b.timestamp);
+    CHECK(a.raw == b.raw);
+    CHECK(a.notes == b.notes);
+  }
+  CHECK(sessionToJson(*back) == sessionToJson(s));
+}
+
+TEST_CASE("Bad session files say what is wrong", "[session]") {
+  std::string error;
+  CHECK_FALSE(sessionFromJson("{", &error));
+  CHECK_THAT(error, Catch::Contains("not a session file"));
+  CHECK_FALSE(sessionFromJson(R"({"schema":"wirecal.result/1"})", &error));
+  CHECK_THAT(error, Catch::Contains("schema"));
+  CHECK_FALSE(sessionFromJson(
+      R"({"schema":"wirecal.session/1","robots":[{"name":"A"}],"samples":[{"robot":"B","point":1,"sample":1,"wire_length_mm":1,"tcp_mm":[0,0,0]}]})",
+      &error));
+  CHECK_THAT(error, Catch::Contains("robot 'B'") && Catch::Contains("not in the session"));
+  CHECK_FALSE(sessionFromJson(
+      R"({"schema":"wirecal.session/1","robots":[{"name":"A"}],"samples":[{"robot":"A","point":1,"sample":1,"wire_length_mm":1,"tcp_mm":[0,0]}]})",
+      &error));
+  CHECK_THAT(error, Catch::Contains("tcp_mm"));
+  const auto dir = std::filesystem::temp_directory_path() / "wirecal-session-file-test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "s.wirecal.json").string();
+  REQUIRE(writeSessionFile(path, sample(), &error));
+  REQUIRE(readSessionFile(path, &error));
+  CHECK_FALSE(readSessionFile((dir / "none.json").string(), &error));
+  CHECK_THAT(error, Catch::Contains("none.json"));
+}
+
+TEST_CASE("TCP text pasted from pendants and spreadsheets", "[session]") {
+  const Vec3 want(1295.78, -46.49, 1042.74);
+  for (const std::string t : {"X 1295.78 Y -46.49 Z 1042.74", "x: 1295.78, y: -46.49, z: 1042.74",
+                              "X=1295.78 Y=-46.49 Z=1042.74 A=10 B=20 C=30", "[1295.78, -46.49, 1042.74]",
+                              "1295.78\t-46.49\t1042.74", "1295,78\t-46,49\t1042,74",
+                              "1295.78 -46.49 1042.74", "[[1295.78,-46.49,1042.74],[1,0,0,0]]"}) {
+    INFO(t);
+    const auto v = parseTcpText(t);
+    REQUIRE(v);
+    CHECK((*v - want).norm() < 1e-9);
+  }
+  CHECK_FALSE(parseTcpText("1295.78 -46.49"));
+  CHECK_FALSE(parseTcpText("hello 1 2 3"));
+  CHECK_FALSE(parseTcpText(""));
+}
+
+TEST_CASE("The scene model maps every teach point and wire into the reference frame", "[session]") {
+  Session s = sample();
+  s.samples.clear();
+  // Robot B is robot A translated by (1000, 0, 0) and turned 90 deg about Z.
+  calib::CalibrationResult r;
+  r.status = calib::Status::Success;
+  calib::RobotResult a, b;
+  a.name = "ABB";
+  a.is_reference = true;
+  a.has_pose = true;
+  b.name = "KUKA";
+  b.has_pose = true;
+  b.T_reference_robot << 0, -1, 0, 1000, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1;
+  calib::PointResult pb;
+  pb.fit.ok = true;
+  pb.fit.point = 1;
+  pb.fit.position_mm = Vec3(10, 20, 30);
+  pb.fit.samples = {{1, calib::SampleStatus::Outlier, 4.5, 0}};
+  b.points = {pb};
+  r.robots = {a, b};
+  Sample x;
+  x.robot = "KUKA";
+  x.point = 1;
+  x.sample = 1;
+  x.tcp_mm = Vec3(100, 0, 0);
+  s.samples = {x};
+  const SceneData d = buildScene(s, "ABB", &r);
+  REQUIRE(d.robots.size() == 2);
+  CHECK(d.robots[1].located);
+  REQUIRE(d.teach_points.size() == 1);
+  CHECK((d.teach_points[0].p_ref_mm - Vec3(1000, 100, 0)).norm() < 1e-12);
+  REQUIRE(d.wires.size() == 1);
+  CHECK((d.wires[0].point_ref_mm - Vec3(980, 10, 30)).norm() < 1e-12);
+  CHECK(d.wires[0].residual_mm == 4.5);
+  CHECK(d.wires[0].rejected);
+  // Without a result, nothing is located except the reference, and no wire can be drawn.
+  const SceneData e = buildScene(s, "ABB", nullptr);
+  CHECK(e.robots[0].located);
+  CHECK_FALSE(e.robots[1].located);
+  CHECK(e.wires.empty());
+  CHECK((e.teach_points[0].p_ref_mm - Vec3(100, 0, 0)).norm() < 1e-12);
+}

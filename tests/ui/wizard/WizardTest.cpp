@@ -1,0 +1,244 @@
+// The wizard as an operator drives it, on the demo: setup, 10 captures x 3 points x 2 robots over
+// Modbus TCP from the simulator, solve, review, export; then a sensor that dies mid-teach and returns.
+// Screenshots of every page go to the test-artifacts folder.
+
+#include <catch2/catch.hpp>
+
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QTabBar>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextBrowser>
+#include <cmath>
+
+#include "ui/wizard/WizardWindow.h"
+
+using namespace wirecal;
+using namespace wirecal::ui;
+
+namespace {
+
+template <class Pred>
+bool waitUntil(Pred p, int ms) {
+  QElapsedTimer t;
+  t.start();
+  while (!p()) {
+    if (t.elapsed() > ms) return false;
+    QTest::qWait(10);
+  }
+  return true;
+}
+
+void screenshot(QWidget* w, const QString& name) {
+  QDir().mkpath(QStringLiteral(WIRECAL_ARTIFACT_DIR));
+  QApplication::processEvents();
+  const QString path = QDir(QStringLiteral(WIRECAL_ARTIFACT_DIR)).filePath(name + QStringLiteral(".png"));
+  CHECK(w->grab().save(path));
+}
+
+template <class T>
+T* find(QWidget* w, const char* name) {
+  T* x = w->findChild<T*>(QString::fromLatin1(name));
+  REQUIRE(x);
+  return x;
+}
+
+geometry::Vec3 apply(const sensor::Matrix4& T, const geometry::Vec3& p) {
+  geometry::Vec3 out;
+  for (int i = 0; i < 3; ++i)
+    out[i] = T[static_cast<size_t>(i)][0] * p[0] + T[static_cast<size_t>(i)][1] * p[1] +
+             T[static_cast<size_t>(i)][2] * p[2] + T[static_cast<size_t>(i)][3];
+  return out;
+}
+
+// Sets the teach page to (point, robot) as an operator does, with the tab bar and the combo box.
+void select(QWidget* w, int point, int robot) {
+  find<QTabBar>(w, "pointTabs")->setCurrentIndex(point - 1);
+  find<QComboBox>(w, "teachRobot")->setCurrentIndex(robot);
+  QApplication::processEvents();
+}
+
+// One demo teach step: the virtual pendant moves the robot, then capture once the value is steady.
+bool teachOne(QWidget* w, bool with_enter) {
+  QTest::mouseClick(find<QPushButton>(w, "nextDemoPose"), Qt::LeftButton);
+  auto* capture = find<QPushButton>(w, "captureButton");
+  auto* feedback = find<QLabel>(w, "captureFeedback");
+  QElapsedTimer t;
+  t.start();
+  while (t.elapsed() < 8000) {
+    QTest::qWait(30);
+    if (!capture->isEnabled()) continue;
+    if (with_enter) {
+      // As at the pendant: the TCP was typed into its fields, then Enter.
+      auto* z = find<QWidget>(w, "tcpZ");
+      z->setFocus();
+      QTest::keyClick(z, Qt::Key_Return);
+    } else {
+      QTest::mouseClick(capture, Qt::LeftButton);
+    }
+    if (feedback->text().startsWith(QStringLiteral("Captured"))) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("The demo flow end to end: teach 3 points x 2 robots over Modbus TCP, solve, review, export",
+          "[gui]") {
+  QTemporaryDir data;
+  SessionController c(data.path());
+  WizardWindow w(&c);
+  w.resize(1366, 768);
+  w.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  w.activateWindow();
+  CHECK(w.windowTitle().contains(QStringLiteral("WireCal")));
+  screenshot(&w, QStringLiteral("1-start"));
+
+  QTest::mouseClick(find<QPushButton>(&w, "startDemoButton"), Qt::LeftButton);
+  REQUIRE(w.step() == WizardWindow::Setup);
+  REQUIRE(c.demoRunning());
+  REQUIRE(waitUntil([&] { return c.sensorStatus().state == sensor::PollState::Ok; }, 5000));
+  screenshot(&w, QStringLiteral("2-setup"));
+
+  QTest::mouseClick(find<QPushButton>(&w, "nextButton"), Qt::LeftButton);
+  REQUIRE(w.step() == WizardWindow::Teach);
+  int captures = 0;
+  for (int point = 1; point <= 3; ++point) {
+    for (int robot = 0; robot < 2; ++robot) {
+      select(&w, point, robot);
+      for (int j = 0; j < 10; ++j) {
+        INFO("point " << point << " robot " << robot << " sample " << j + 1 << ": "
+                      << find<QLabel>(&w, "captureFeedback")->text().toStdString());
+        REQUIRE(teachOne(&w, j % 2 == 0));
+        ++captures;
+      }
+      if (point == 2 && robot == 1) {
+        REQUIRE(waitUntil([&] { return !c.solving(); }, 5000));
+        QTest::qWait(200);
+        screenshot(&w, QStringLiteral("3-teach"));
+      }
+    }
+  }
+  CHECK(captures == 60);
+  CHECK(c.session().samples.size() == 60);
+  for (const auto& s : c.session().samples)
+    CHECK_FALSE(s.raw.empty());  // the raw register words are kept with every capture
+
+  // Every capture was saved at once.
+  std::string error;
+  QTest::qWait(50);
+  REQUIRE(waitUntil([&] { return !c.solving(); }, 10000));
+  QTest::mouseClick(find<QPushButton>(&w, "nextButton"), Qt::LeftButton);
+  REQUIRE(w.step() == WizardWindow::Review);
+  REQUIRE(waitUntil([&] { return c.result() && !c.solving(); }, 10000));
+  const auto res = c.result();
+  REQUIRE(res->ok());
+  // The pose against the simulated truth at the tool: the world is the ABB's base (the reference).
+  const auto* demo = c.demoCell();
+  REQUIRE(demo);
+  const auto& truth = demo->scene.robots[1].T_world_robot;
+  geometry::Vec3 tool = geometry::Vec3::Zero();
+  for (const auto& p : demo->scene.points_world_mm)
+    tool += geometry::Vec3(p[0], p[1], p[2]) / 3.0;
+  // tool in KUKA's frame: invert the truth.
+  geometry::Mat4 T = geometry::Mat4::Identity();
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      T(i, j) = truth[static_cast<size_t>(i)][static_cast<size_t>(j)];
+  const geometry::Vec3 q = T.inverse().topLeftCorner<3, 3>() * tool + T.inverse().topRightCorner<3, 1>();
+  const geometry::Mat4& est = res->robots[1].T_reference_robot;
+  const geometry::Vec3 at_tool = est.topLeftCorner<3, 3>() * q + est.topRightCorner<3, 1>();
+  INFO("error at the tool " << (at_tool - tool).norm() << " mm");
+  CHECK((at_tool - tool).norm() < 1.0);
+  CHECK((apply(truth, q) - tool).norm() < 1e-9);  // the test's own geometry is consistent
+  QTest::qWait(300);
+  CHECK(find<QTextBrowser>(&w, "reviewSummary")->toPlainText().contains(QStringLiteral("KUKA")));
+  screenshot(&w, QStringLiteral("4-review"));
+
+  QTest::mouseClick(find<QPushButton>(&w, "nextButton"), Qt::LeftButton);
+  REQUIRE(w.step() == WizardWindow::Export);
+  QApplication::processEvents();
+  CHECK(find<QComboBox>(&w, "exportRobot")->currentText() == QStringLiteral("KUKA"));
+  const QString preview = find<QPlainTextEdit>(&w, "exportPreview")->toPlainText();
+  CHECK(preview.contains(QStringLiteral("DECL FRAME")));  // KUKA's own format by default
+  CHECK(preview.contains(QStringLiteral("Base of robot KUKA in the base frame of the reference robot ABB")));
+  CHECK(find<QPushButton>(&w, "exportCopy")->isEnabled());
+  QTest::mouseClick(find<QPushButton>(&w, "exportCopy"), Qt::LeftButton);
+  CHECK(QApplication::clipboard() != nullptr);
+  screenshot(&w, QStringLiteral("5-export"));
+  CHECK(c.session().status == "exported");
+
+  // Back keeps everything.
+  QTest::mouseClick(find<QPushButton>(&w, "backButton"), Qt::LeftButton);
+  QTest::mouseClick(find<QPushButton>(&w, "backButton"), Qt::LeftButton);
+  CHECK(w.step() == WizardWindow::Teach);
+  CHECK(c.session().samples.size() == 60);
+}
+
+TEST_CASE("A sensor that dies mid-teach: the fault is shown, Capture is disabled, and it recovers", "[gui]") {
+  QTemporaryDir data;
+  SessionController c(data.path());
+  WizardWindow w(&c);
+  w.resize(1366, 768);
+  w.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  w.activateWindow();
+  QString error;
+  REQUIRE(c.startDemo(&error));
+  w.goTo(WizardWindow::Teach);
+  select(&w, 1, 0);
+  REQUIRE(teachOne(&w, false));
+  REQUIRE(teachOne(&w, true));
+  c.stopDemoSimulator();  // the sensor goes away
+  auto* state = find<QLabel>(w.teachPage(), "sensorState");
+  REQUIRE(waitUntil(
+      [&] {
+        return state->text().contains(QStringLiteral("FAULT")) ||
+               state->text().contains(QStringLiteral("CONNECTING"));
+      },
+      5000));
+  CHECK_FALSE(find<QPushButton>(&w, "captureButton")->isEnabled());
+  CHECK_FALSE(find<QLabel>(w.teachPage(), "sensorDetail")->text().isEmpty());
+  screenshot(&w, QStringLiteral("6-sensor-fault"));
+  // Enter does nothing harmful while the sensor is down.
+  find<QWidget>(&w, "tcpZ")->setFocus();
+  QTest::keyClick(find<QWidget>(&w, "tcpZ"), Qt::Key_Return);
+  CHECK(c.session().samples.size() == 2);
+  // The sensor comes back on the same port: reading resumes by itself.
+  REQUIRE(c.restartDemoSimulator(&error));
+  REQUIRE(waitUntil([&] { return find<QPushButton>(&w, "captureButton")->isEnabled(); }, 5000));
+  REQUIRE(teachOne(&w, false));
+  CHECK(c.session().samples.size() == 3);
+}
+
+TEST_CASE("Resume: a session saved by one window opens in the next with every sample", "[gui]") {
+  QTemporaryDir data;
+  QString path;
+  {
+    SessionController c(data.path());
+    QString error;
+    REQUIRE(c.startDemo(&error));
+    WizardWindow w(&c);
+    w.show();
+    w.goTo(WizardWindow::Teach);
+    REQUIRE(teachOne(&w, false));
+    REQUIRE(teachOne(&w, false));
+    path = c.autosavePath();
+  }
+  SessionController c2(data.path());
+  const auto list = c2.listSessions();
+  REQUIRE(list.size() == 1);
+  CHECK(list[0].samples == 2);
+  QString error;
+  REQUIRE(c2.openSession(list[0].path, &error));
+  CHECK(c2.session().samples.size() == 2);
+  CHECK(c2.session().robots.size() == 2);
+}

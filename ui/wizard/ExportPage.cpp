@@ -1,0 +1,188 @@
+#include <QApplication>
+#include <QCheckBox>
+#include <QClipboard>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFontDatabase>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QVBoxLayout>
+
+#include "session/AtomicFile.h"
+#include "ui/wizard/Pages.h"
+
+namespace wirecal::ui {
+
+namespace {
+QString qs(const std::string& s) {
+  return QString::fromStdString(s);
+}
+exporters::Format defaultFormat(const std::string& brand) {
+  if (brand == "abb") return exporters::Format::AbbRapid;
+  if (brand == "kuka") return exporters::Format::Kuka;
+  if (brand == "fanuc") return exporters::Format::Fanuc;
+  if (brand == "ur") return exporters::Format::Ur;
+  if (brand == "staubli") return exporters::Format::Staubli;
+  if (brand == "yaskawa") return exporters::Format::Yaskawa;
+  return exporters::Format::Json;
+}
+}  // namespace
+
+ExportPage::ExportPage(SessionController* c, QWidget* parent) : QWidget(parent), c_(c) {
+  auto* lay = new QVBoxLayout(this);
+  auto* form = new QFormLayout;
+  robot_ = new QComboBox(this);
+  robot_->setObjectName(QStringLiteral("exportRobot"));
+  what_ = new QComboBox(this);
+  what_->setObjectName(QStringLiteral("exportWhat"));
+  format_ = new QComboBox(this);
+  format_->setObjectName(QStringLiteral("exportFormat"));
+  for (auto f : exporters::allFormats())
+    format_->addItem(QStringLiteral("%1 - %2").arg(QString::fromLatin1(exporters::formatName(f)),
+                                                   QString::fromLatin1(exporters::formatDescription(f))),
+                     static_cast<int>(f));
+  form->addRow(tr("For &robot"), robot_);
+  form->addRow(tr("&What"), what_);
+  form->addRow(tr("&Format"), format_);
+  lay->addLayout(form);
+  gate_ = new QLabel(this);
+  gate_->setObjectName(QStringLiteral("exportGate"));
+  gate_->setWordWrap(true);
+  lay->addWidget(gate_);
+  auto* ov = new QHBoxLayout;
+  override_ = new QCheckBox(tr("Export anyway, because:"), this);
+  reason_ = new QLineEdit(this);
+  reason_->setPlaceholderText(tr("state the reason (it is written into the file's header)"));
+  ov->addWidget(override_);
+  ov->addWidget(reason_, 1);
+  lay->addLayout(ov);
+  preview_ = new QPlainTextEdit(this);
+  preview_->setObjectName(QStringLiteral("exportPreview"));
+  preview_->setReadOnly(true);
+  preview_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  preview_->setLineWrapMode(QPlainTextEdit::NoWrap);
+  lay->addWidget(preview_, 1);
+  auto* buttons = new QHBoxLayout;
+  copy_ = new QPushButton(tr("&Copy to clipboard"), this);
+  copy_->setObjectName(QStringLiteral("exportCopy"));
+  save_ = new QPushButton(tr("&Save to file..."), this);
+  save_->setObjectName(QStringLiteral("exportSave"));
+  buttons->addWidget(copy_);
+  buttons->addWidget(save_);
+  buttons->addStretch();
+  lay->addLayout(buttons);
+
+  auto update = [this] { updatePreview(); };
+  connect(robot_, &QComboBox::currentIndexChanged, this, [this] {
+    // The export format follows the robot's brand.
+    for (const auto& r : c_->session().robots)
+      if (qs(r.name) == robot_->currentText()) {
+        const int i = format_->findData(static_cast<int>(defaultFormat(r.brand)));
+        if (i >= 0) format_->setCurrentIndex(i);
+      }
+    what_->blockSignals(true);
+    what_->clear();
+    what_->addItem(tr("its base pose in the reference robot's frame"), QStringLiteral("pose"));
+    what_->addItem(tr("the calibration tool frame G as its work object / user frame"),
+                   QStringLiteral("tool-frame"));
+    for (const auto& r : c_->session().robots)
+      if (qs(r.name) != robot_->currentText())
+        what_->addItem(tr("robot %1's base as its user frame").arg(qs(r.name)),
+                       QStringLiteral("robot:") + qs(r.name));
+    what_->blockSignals(false);
+    updatePreview();
+  });
+  connect(what_, &QComboBox::currentIndexChanged, this, update);
+  connect(format_, &QComboBox::currentIndexChanged, this, update);
+  connect(override_, &QCheckBox::toggled, this, update);
+  connect(reason_, &QLineEdit::textChanged, this, update);
+  connect(copy_, &QPushButton::clicked, this, [this] {
+    QApplication::clipboard()->setText(text_);
+    c_->recordExport(tr("%1 (clipboard)").arg(format_->currentText().section(QLatin1Char(' '), 0, 0)));
+    gate_->setText(tr("Copied to the clipboard."));
+  });
+  connect(save_, &QPushButton::clicked, this, [this] {
+    const auto f = static_cast<exporters::Format>(format_->currentData().toInt());
+    const QString suggested = QStringLiteral("%1_%2%3").arg(
+        robot_->currentText(), what_->currentData().toString().replace(QLatin1Char(':'), QLatin1Char('_')),
+        QString::fromLatin1(exporters::fileExtension(f)));
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save the export"), suggested);
+    if (path.isEmpty()) return;
+    std::string error;
+    if (!session::writeFileAtomic(path.toStdString(), text_.toStdString(), &error)) {
+      gate_->setText(qs(error));
+      return;
+    }
+    c_->recordExport(path);
+    gate_->setText(tr("Saved %1").arg(path));
+  });
+  connect(c_, &SessionController::solved, this, [this] {
+    if (isVisible()) refresh();
+  });
+}
+
+void ExportPage::refresh() {
+  const QString current = robot_->currentText();
+  robot_->blockSignals(true);
+  robot_->clear();
+  for (const auto& r : c_->session().robots)
+    robot_->addItem(qs(r.name));
+  robot_->blockSignals(false);
+  const int i = robot_->findText(current);
+  robot_->setCurrentIndex(-1);
+  robot_->setCurrentIndex(i >= 0 ? i : (robot_->count() > 1 ? 1 : 0));
+}
+
+void ExportPage::updatePreview() {
+  text_.clear();
+  const auto res = c_->result();
+  const bool gate_failed = res && res->ok() && !res->checks.validation.passed;
+  const bool overridden = override_->isChecked() && !reason_->text().trimmed().isEmpty();
+  override_->setVisible(gate_failed);
+  reason_->setVisible(gate_failed);
+  const auto target = exporters::targetFromString(what_->currentData().toString().toStdString());
+  if (!target) {
+    preview_->clear();
+    copy_->setEnabled(false);
+    save_->setEnabled(false);
+    return;
+  }
+  QString error;
+  auto r = c_->exportText(robot_->currentText().toStdString(), *target,
+                          static_cast<exporters::Format>(format_->currentData().toInt()), &error);
+  if (!r.ok) {
+    preview_->setPlainText(error);
+    gate_->setText(tr("Nothing to export: %1").arg(error));
+    copy_->setEnabled(false);
+    save_->setEnabled(false);
+    return;
+  }
+  text_ = QString::fromStdString(r.text);
+  if (gate_failed && overridden) {
+    // The stated reason goes into the file, under the header's comment marker.
+    const QString marker = text_.section(QLatin1Char(' '), 0, 0);
+    if (!text_.startsWith(QLatin1Char('{')))
+      text_.prepend(QStringLiteral("%1 OVERRIDE of the failed acceptance gate: %2\n")
+                        .arg(marker, reason_->text().trimmed()));
+  }
+  preview_->setPlainText(text_);
+  const bool allowed = !gate_failed || overridden;
+  gate_->setText(
+      gate_failed
+          ? (overridden ? tr("The acceptance gate failed; exporting with the stated reason.")
+                        : tr("Blocked: the acceptance gate failed (validation samples do not agree "
+                             "with the result). Teach more or better poses, or state a reason to "
+                             "export anyway."))
+          : tr("Read back from the text within %1 mm and %2 deg.")
+                .arg(QLocale().toString(r.readback_mm, 'f', 4), QLocale().toString(r.readback_deg, 'f', 5)));
+  gate_->setStyleSheet(gate_failed && !overridden ? QStringLiteral("color: #b91c1c; font-weight: bold;")
+                                                  : QString());
+  copy_->setEnabled(allowed);
+  save_->setEnabled(allowed);
+}
+
+}  // namespace wirecal::ui

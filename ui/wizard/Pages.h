@@ -1,0 +1,144 @@
+#pragma once
+// The wizard's pages. Each binds widgets to the SessionController; none computes.
+
+#include <QWidget>
+#include <optional>
+
+#include "ui/wizard/SessionController.h"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QLineEdit;
+class QPlainTextEdit;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+class QTabBar;
+class QTableWidget;
+class QTextBrowser;
+
+class QChartView;
+
+namespace wirecal::ui {
+
+// The live wire length in large digits, with the steady / moving / fault state.
+class LiveReadout : public QWidget {
+  Q_OBJECT
+ public:
+  explicit LiveReadout(QWidget* parent = nullptr);
+  void show(const sensor::SensorStatus& s, bool running);
+  void showManual();
+
+ private:
+  QLabel* value_;
+  QLabel* state_;
+  QLabel* detail_;
+};
+
+class StartPage : public QWidget {
+  Q_OBJECT
+ public:
+  StartPage(SessionController* c, QWidget* parent = nullptr);
+  void refresh();
+ Q_SIGNALS:
+  void started();  // a session is ready: go to Setup
+ private:
+  SessionController* c_;
+  QTableWidget* sessions_;
+  QPushButton* open_;
+  QLabel* info_;
+};
+
+class SetupPage : public QWidget {
+  Q_OBJECT
+ public:
+  SetupPage(SessionController* c, QWidget* parent = nullptr);
+  void load();                 // from the controller
+  bool apply(QString* error);  // to the controller; false with the reason
+ private:
+  void updateSensorFields();
+  sensor::SensorConfig configFromFields() const;
+  SessionController* c_;
+  QLineEdit *name_, *cell_, *operator_;
+  QTableWidget* robots_;
+  QComboBox* reference_;
+  QLineEdit* nominal_[3];
+  QComboBox *mode_, *preset_;
+  QLineEdit *host_, *device_;
+  QSpinBox *port_, *baud_, *unit_, *register_, *timeout_, *interval_;
+  QComboBox *parity_, *stop_, *function_, *type_, *order_;
+  QDoubleSpinBox *scale_, *offset_;
+  QPushButton* test_;
+  LiveReadout* live_;
+  QLabel* sensor_note_;
+};
+
+class SceneWidget;
+
+class TeachPage : public QWidget {
+  Q_OBJECT
+ public:
+  TeachPage(SessionController* c, QWidget* parent = nullptr);
+  void enter();  // the page becomes visible
+  std::string robot() const;
+  int point() const;
+  void setTcp(const geometry::Vec3& tcp);
+  bool captureNow();  // what Enter and the Capture button do; false when refused (message shown)
+ private:
+  void refreshSamples();
+  void refreshGuidance();
+  void refreshSensor();
+  void selectedSample(int& sample) const;
+  SessionController* c_;
+  QTabBar* points_;
+  QComboBox* robot_;
+  QLabel* instruction_;
+  LiveReadout* live_;
+  QDoubleSpinBox* tcp_[3];
+  QLineEdit* paste_;
+  QDoubleSpinBox* manual_;
+  QLabel* manual_label_;
+  QPushButton *capture_, *demo_pose_, *reject_, *delete_, *undo_;
+  QLabel* feedback_;
+  QTableWidget* table_;
+  QProgressBar* quality_;
+  QLabel* guidance_;
+  SceneWidget* scene_ = nullptr;
+};
+
+class ReviewPage : public QWidget {
+  Q_OBJECT
+ public:
+  ReviewPage(SessionController* c, QWidget* parent = nullptr);
+  void refresh();
+
+ private:
+  SessionController* c_;
+  QTextBrowser* summary_;
+  QTableWidget* points_;
+  QChartView* chart_;
+  QLineEdit* point_of_use_;
+  SceneWidget* scene_ = nullptr;
+};
+
+class ExportPage : public QWidget {
+  Q_OBJECT
+ public:
+  ExportPage(SessionController* c, QWidget* parent = nullptr);
+  void refresh();
+
+ private:
+  void updatePreview();
+  SessionController* c_;
+  QComboBox *robot_, *what_, *format_;
+  QPlainTextEdit* preview_;
+  QLabel* gate_;
+  QCheckBox* override_;
+  QLineEdit* reason_;
+  QPushButton *copy_, *save_;
+  QString text_;
+};
+
+}  // namespace wirecal::ui

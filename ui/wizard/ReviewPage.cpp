@@ -1,0 +1,250 @@
+#include <QChart>
+#include <QChartView>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLegendMarker>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QScatterSeries>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QTextBrowser>
+#include <QVBoxLayout>
+#include <QValueAxis>
+#include <cmath>
+
+#include "geometry/Conventions.h"
+#include "session/TcpText.h"
+#include "ui/wizard/Pages.h"
+#include "ui/wizard/SceneWidget.h"
+
+namespace wirecal::ui {
+
+namespace {
+QString qs(const std::string& s) {
+  return QString::fromStdString(s).toHtmlEscaped();
+}
+QString num(double v, int d = 2) {
+  return QLocale().toString(v, 'f', d);
+}
+}  // namespace
+
+ReviewPage::ReviewPage(SessionController* c, QWidget* parent) : QWidget(parent), c_(c) {
+  auto* lay = new QVBoxLayout(this);
+  auto* top = new QHBoxLayout;
+  top->addWidget(new QLabel(tr("Point of use (reference frame, mm)"), this));
+  point_of_use_ = new QLineEdit(this);
+  point_of_use_->setObjectName(QStringLiteral("pointOfUse"));
+  point_of_use_->setPlaceholderText(tr("x, y, z, e.g. 1200, 0, 300"));
+  auto* apply = new QPushButton(tr("&Apply"), this);
+  top->addWidget(point_of_use_);
+  top->addWidget(apply);
+  top->addStretch();
+  lay->addLayout(top);
+  auto* split = new QSplitter(Qt::Horizontal, this);
+  lay->addWidget(split, 1);
+  auto* left = new QSplitter(Qt::Vertical, split);
+  summary_ = new QTextBrowser(left);
+  summary_->setObjectName(QStringLiteral("reviewSummary"));
+  points_ = new QTableWidget(0, 7, left);
+  points_->setObjectName(QStringLiteral("reviewPoints"));
+  points_->setHorizontalHeaderLabels({tr("Robot"), tr("Point"), tr("Position (mm, robot frame)"),
+                                      tr("RMS (mm)"), tr("sd (mm)"), tr("Used"), tr("Rejected samples")});
+  points_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  points_->horizontalHeader()->setStretchLastSection(true);
+  points_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  auto* right = new QSplitter(Qt::Vertical, split);
+  chart_ = new QChartView(right);
+  chart_->setObjectName(QStringLiteral("residualChart"));
+  chart_->setRenderHint(QPainter::Antialiasing);
+  chart_->setMinimumHeight(260);
+  chart_->setMinimumWidth(420);
+  scene_ = new SceneWidget(right);
+  split->setStretchFactor(0, 1);
+  split->setStretchFactor(1, 1);
+  connect(apply, &QPushButton::clicked, this, [this] {
+    const QString t = point_of_use_->text().trimmed();
+    if (t.isEmpty()) {
+      c_->setPointOfUse(std::nullopt);
+      return;
+    }
+    if (const auto p = session::parseTcpText(t.toStdString())) {
+      c_->setPointOfUse(*p);
+      point_of_use_->setStyleSheet(QString());
+    } else {
+      point_of_use_->setStyleSheet(QStringLiteral("QLineEdit { background: #fee2e2; }"));
+    }
+  });
+  connect(c_, &SessionController::solved, this, [this] {
+    if (isVisible()) refresh();
+  });
+}
+
+void ReviewPage::refresh() {
+  const auto res = c_->result();
+  scene_->setScene(c_->scene());
+  if (!res) {
+    summary_->setHtml(c_->solving()
+                          ? tr("<p>Solving ...</p>")
+                          : tr("<p>Nothing to review yet: every robot needs at least 4 samples at each of "
+                               "the three points.</p>"));
+    points_->setRowCount(0);
+    QChart* old = chart_->chart();
+    chart_->setChart(new QChart);
+    delete old;
+    return;
+  }
+  QString h;
+  if (!res->ok()) {
+    h += tr("<h3 style='color:#b91c1c'>The calibration failed</h3><p>%1</p>").arg(qs(res->message));
+  } else {
+    h += tr("<h3>Robot bases in the frame of %1</h3>").arg(c_->reference().toHtmlEscaped());
+    for (const auto& r : res->robots) {
+      if (r.is_reference) continue;
+      if (!r.has_pose) {
+        h += tr("<p><b>%1</b>: not located.</p>").arg(qs(r.name));
+        continue;
+      }
+      const geometry::Mat3 R = r.T_reference_robot.topLeftCorner<3, 3>();
+      const auto e = geometry::kukaAbcFromRotation(R);
+      const geometry::Vec3 t = r.T_reference_robot.topRightCorner<3, 1>();
+      h += tr("<p><b>%1</b>: X %2, Y %3, Z %4 mm; A %5, B %6, C %7 deg (Rz Ry Rx)<br>")
+               .arg(qs(r.name), num(t.x()), num(t.y()), num(t.z()), num(e.a, 3), num(e.b, 3), num(e.c, 3));
+      h += tr("1 sd: translation %1, %2, %3 mm; rotation %4, %5, %6 deg<br>")
+               .arg(num(r.sd_translation_mm.x(), 3), num(r.sd_translation_mm.y(), 3),
+                    num(r.sd_translation_mm.z(), 3), num(r.sd_rotation_deg.x(), 4),
+                    num(r.sd_rotation_deg.y(), 4), num(r.sd_rotation_deg.z(), 4));
+      h += tr("Uncertainty: at the tool sd %1 mm (95 %: %2 mm); at the robot's base sd %3 mm (95 %: %4 mm)")
+               .arg(num(r.at_tool.sd_mm, 3), num(r.at_tool.r95_mm, 3), num(r.at_origin.sd_mm, 3),
+                    num(r.at_origin.r95_mm, 3));
+      if (r.at_point_of_use)
+        h += tr("; at the point of use sd %1 mm (95 %: %2 mm)")
+                 .arg(num(r.at_point_of_use->sd_mm, 3), num(r.at_point_of_use->r95_mm, 3));
+      h += QStringLiteral("</p>");
+      for (const auto& a : r.uncertainty_advice)
+        h += QStringLiteral("<p style='color:#374151'>%1</p>").arg(qs(a));
+    }
+    h += tr("<h3>Checks</h3><ul>");
+    for (const auto& d : res->checks.inter_point_distances) {
+      QString per;
+      for (const auto& [robot, v] : d.per_robot_mm)
+        per += QStringLiteral("%1 %2 mm; ").arg(qs(robot), num(v, 3));
+      h += tr("<li>Distance P%1-P%2: %3spread %4 mm</li>")
+               .arg(d.point_a)
+               .arg(d.point_b)
+               .arg(per, num(d.spread_mm, 3));
+    }
+    for (const auto& s : res->checks.split_half) {
+      if (s.ok)
+        h += tr("<li>Split-half repeatability %1 (%2): %3 mm, %4 deg</li>")
+                 .arg(qs(s.robot), qs(s.halves), num(s.delta_position_mm, 3), num(s.rotation_angle_deg, 4));
+      else
+        h += tr("<li>Split-half %1: %2</li>").arg(qs(s.robot), qs(s.note));
+    }
+    const auto& v = res->checks.validation;
+    if (v.samples.empty()) {
+      h += tr(
+          "<li>Acceptance gate: no validation samples (mark some captures as validation to check the result "
+          "independently)</li>");
+    } else {
+      int failed = 0;
+      for (const auto& s : v.samples)
+        failed += !s.pass;
+      h += tr("<li>Acceptance gate: %1 of %2 validation samples within their threshold: <b>%3</b></li>")
+               .arg(static_cast<int>(v.samples.size()) - failed)
+               .arg(v.samples.size())
+               .arg(v.passed ? tr("passed") : tr("FAILED"));
+    }
+    h += QStringLiteral("</ul>");
+  }
+  QStringList warnings;
+  for (const auto& w : res->warnings)
+    warnings << qs(w);
+  for (const auto& r : res->robots)
+    for (const auto& p : r.points)
+      for (const auto& w : p.fit.warnings)
+        warnings << qs(w);
+  if (!warnings.isEmpty())
+    h += tr("<h3>Warnings</h3><ul><li>%1</li></ul>").arg(warnings.join(QStringLiteral("</li><li>")));
+  summary_->setHtml(h);
+
+  int rows = 0;
+  for (const auto& r : res->robots)
+    rows += static_cast<int>(r.points.size());
+  points_->setRowCount(rows);
+  int i = 0;
+  auto* chart = new QChart;
+  chart->setTitle(tr("Residual per sample (mm)"));
+  double ymax = 0.5;
+  int xmax = 1;
+  for (const auto& r : res->robots) {
+    for (const auto& p : r.points) {
+      const auto& f = p.fit;
+      QStringList rej;
+      for (int s : f.rejected())
+        rej << QString::number(s);
+      points_->setItem(i, 0, new QTableWidgetItem(QString::fromStdString(r.name)));
+      points_->setItem(i, 1, new QTableWidgetItem(QString::number(f.point)));
+      points_->setItem(i, 2,
+                       new QTableWidgetItem(f.ok ? QStringLiteral("%1, %2, %3")
+                                                       .arg(num(f.position_mm.x()), num(f.position_mm.y()),
+                                                            num(f.position_mm.z()))
+                                                 : QString::fromStdString(f.error)));
+      points_->setItem(i, 3, new QTableWidgetItem(num(f.rms_mm, 3)));
+      points_->setItem(i, 4, new QTableWidgetItem(num(f.sd_mm(), 3)));
+      points_->setItem(i, 5, new QTableWidgetItem(QString::number(f.used)));
+      points_->setItem(i, 6, new QTableWidgetItem(rej.join(QStringLiteral(", "))));
+      ++i;
+      auto* used = new QScatterSeries;
+      used->setName(QStringLiteral("%1 P%2").arg(QString::fromStdString(r.name).left(8)).arg(f.point));
+      used->setMarkerSize(8);
+      auto* out = new QScatterSeries;
+      out->setName(tr("rejected"));
+      out->setMarkerSize(11);
+      out->setColor(QColor(0xb9, 0x1c, 0x1c));
+      out->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
+      for (const auto& s : f.samples) {
+        if (!std::isfinite(s.residual_mm)) continue;
+        const bool rejected =
+            s.status == calib::SampleStatus::Outlier || s.status == calib::SampleStatus::Stale;
+        (rejected ? out : used)->append(s.sample, s.residual_mm);
+        if (!rejected) ymax = std::max(ymax, std::abs(s.residual_mm));
+        xmax = std::max(xmax, s.sample);
+      }
+      chart->addSeries(used);
+      if (out->count() > 0) {
+        chart->addSeries(out);
+      } else {
+        delete out;
+      }
+    }
+  }
+  chart->createDefaultAxes();
+  for (auto* a : chart->axes(Qt::Vertical)) {
+    static_cast<QValueAxis*>(a)->setRange(-1.2 * ymax, 1.2 * ymax);
+    a->setTitleText(tr("residual (mm)"));
+  }
+  for (auto* a : chart->axes(Qt::Horizontal)) {
+    auto* x = static_cast<QValueAxis*>(a);
+    x->setRange(0, xmax + 1);
+    x->setLabelFormat(QStringLiteral("%d"));
+    x->setTickType(QValueAxis::TicksDynamic);
+    x->setTickAnchor(0);
+    x->setTickInterval(xmax > 20 ? 5 : 1);
+    a->setTitleText(tr("sample"));
+  }
+  chart->legend()->setAlignment(Qt::AlignBottom);
+  // One "rejected" entry is enough in the legend.
+  bool seen = false;
+  for (auto* m : chart->legend()->markers())
+    if (m->label() == tr("rejected")) {
+      m->setVisible(!seen);
+      seen = true;
+    }
+  QChart* old = chart_->chart();
+  chart_->setChart(chart);
+  delete old;
+}
+
+}  // namespace wirecal::ui

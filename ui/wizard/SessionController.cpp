@@ -1,0 +1,523 @@
+#include "ui/wizard/SessionController.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QFutureWatcher>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QStandardPaths>
+#include <QtConcurrent/QtConcurrentRun>
+#include <algorithm>
+
+#include "session/SessionFile.h"
+
+namespace wirecal::ui {
+
+namespace {
+
+QString qs(const std::string& s) {
+  return QString::fromStdString(s);
+}
+
+const char* kDefaultInstructions[3] = {
+    "Point 1: fit the cable exit to the upper position on the tool's Z axis",
+    "Point 2: move the cable exit to the lower position on the tool's Z axis",
+    "Point 3: move the cable exit to the position on the tool's X axis",
+};
+
+// The sensor settings as stored in the session (one preset object).
+std::string configToJson(const sensor::SensorConfig& c) {
+  const std::string doc = sensor::presetsToJson({c});
+  const auto d = QJsonDocument::fromJson(QByteArray::fromStdString(doc)).object();
+  const auto first = d[QLatin1String("presets")].toArray().first().toObject();
+  return QJsonDocument(first).toJson(QJsonDocument::Compact).toStdString();
+}
+
+std::optional<sensor::SensorConfig> configFromJson(const std::string& json) {
+  if (json.empty()) return std::nullopt;
+  const std::string doc = R"({"schema":"wirecal.sensor-presets/1","presets":[)" + json + "]}";
+  std::string error;
+  const auto p = sensor::presetsFromJson(doc, &error);
+  if (!p || p->empty()) return std::nullopt;
+  return p->front();
+}
+
+}  // namespace
+
+SessionController::SessionController(const QString& data_dir, QObject* parent)
+    : QObject(parent), data_dir_(data_dir) {
+  QDir().mkpath(data_dir_);
+  config_ = *sensor::builtInPreset("generic-float32");
+  newSession();
+}
+
+SessionController::~SessionController() {
+  stopSensor();
+  stopDemoSimulator();
+}
+
+// ---- sessions ----
+
+void SessionController::newSession() {
+  stopSensor();
+  session_ = {};
+  session_.id = session::newSessionId();
+  session_.created = session::nowIso8601();
+  session_.name = "Calibration " + session_.created.substr(0, 10);
+  session_.status = "teaching";
+  session_.robots = {{"Robot 1", "abb"}, {"Robot 2", "kuka"}};
+  session_.reference = "Robot 1";
+  for (int k = 1; k <= 3; ++k)
+    session_.points.push_back({k, std::nullopt, kDefaultInstructions[k - 1]});
+  read_only_ = false;
+  deleted_.clear();
+  result_.reset();
+  plan_.reset();
+  Q_EMIT sessionChanged();
+  Q_EMIT solved();
+}
+
+bool SessionController::openSession(const QString& path, QString* error) {
+  std::string e;
+  auto s = session::readSessionFile(path.toStdString(), &e);
+  if (!s) {
+    if (error) *error = qs(e);
+    return false;
+  }
+  stopSensor();
+  session_ = std::move(*s);
+  if (session_.id.empty()) session_.id = session::newSessionId();
+  if (const auto c = configFromJson(session_.sensor)) config_ = *c;
+  deleted_.clear();
+  result_.reset();
+  plan_.reset();
+  read_only_ = false;
+  Q_EMIT sessionChanged();
+  solveAsync();
+  return true;
+}
+
+std::vector<SessionSummary> SessionController::listSessions() const {
+  std::vector<SessionSummary> out;
+  const QDir dir(data_dir_);
+  for (const QFileInfo& fi : dir.entryInfoList({QStringLiteral("*.wirecal.json")}, QDir::Files, QDir::Time)) {
+    std::string e;
+    const auto s = session::readSessionFile(fi.absoluteFilePath().toStdString(), &e);
+    if (!s) continue;
+    SessionSummary m;
+    m.path = fi.absoluteFilePath();
+    m.id = qs(s->id);
+    m.name = qs(s->name);
+    m.cell = qs(s->cell);
+    m.operator_name = qs(s->operator_name);
+    m.status = qs(s->status);
+    m.created = qs(s->created);
+    m.samples = static_cast<int>(s->samples.size());
+    out.push_back(m);
+  }
+  return out;
+}
+
+QString SessionController::autosavePath() const {
+  return QDir(data_dir_).filePath(qs(session_.id) + QStringLiteral(".wirecal.json"));
+}
+
+void SessionController::autosave() {
+  if (read_only_) return;
+  session_.sensor = configToJson(config_);
+  std::string error;
+  if (!session::writeSessionFile(autosavePath().toStdString(), session_, &error))
+    Q_EMIT message(tr("Could not save the session: %1").arg(qs(error)));
+}
+
+void SessionController::changed(bool resolve) {
+  autosave();
+  Q_EMIT sessionChanged();
+  if (resolve) solveAsync();
+}
+
+// ---- setup ----
+
+void SessionController::setInfo(const QString& name, const QString& cell, const QString& op) {
+  session_.name = name.toStdString();
+  session_.cell = cell.toStdString();
+  session_.operator_name = op.toStdString();
+  changed(false);
+}
+
+void SessionController::setRobots(const std::vector<session::Robot>& robots, const QString& reference) {
+  // Samples of a renamed robot follow it (robots are matched by position in the list).
+  for (size_t i = 0; i < robots.size() && i < session_.robots.size(); ++i)
+    if (robots[i].name != session_.robots[i].name)
+      for (auto& s : session_.samples)
+        if (s.robot == session_.robots[i].name) s.robot = robots[i].name;
+  session_.robots = robots;
+  session_.reference = reference.toStdString();
+  changed();
+}
+
+void SessionController::setNominal(int point, const std::optional<geometry::Vec3>& n) {
+  for (auto& p : session_.points)
+    if (p.number == point) p.nominal_G_mm = n;
+  changed();
+}
+
+QString SessionController::reference() const {
+  if (!session_.reference.empty()) return qs(session_.reference);
+  return session_.robots.empty() ? QString() : qs(session_.robots.front().name);
+}
+
+// ---- sensor ----
+
+void SessionController::setSensorMode(SensorMode m) {
+  mode_ = m;
+  if (m == SensorMode::Manual) stopSensor();
+}
+
+void SessionController::setSensorConfig(const sensor::SensorConfig& c) {
+  config_ = c;
+  autosave();
+}
+
+void SessionController::startSensor() {
+  stopSensor();
+  if (mode_ == SensorMode::Manual) return;
+  poller_ = std::make_unique<sensor::SensorPoller>(sensor::makeModbusSensor(config_), config_);
+  poller_->subscribe([this](const sensor::SensorUpdate& u) {
+    // From the poller's thread to the GUI thread; dropped if this object is gone.
+    QMetaObject::invokeMethod(
+        this,
+        [this, st = u.status] {
+          status_ = st;
+          Q_EMIT sensorUpdated();
+        },
+        Qt::QueuedConnection);
+  });
+  poller_->start();
+}
+
+void SessionController::stopSensor() {
+  if (!poller_) return;
+  poller_->stop();
+  poller_.reset();
+  status_ = {};
+  Q_EMIT sensorUpdated();
+}
+
+bool SessionController::sensorRunning() const {
+  return poller_ && poller_->running();
+}
+
+void SessionController::noteMotion() {
+  if (poller_) poller_->noteMotion();
+}
+
+// ---- demo ----
+
+bool SessionController::startDemo(QString* error) {
+  stopSensor();
+  stopDemoSimulator();
+  demo_ = sensor::makeDemoCell(1);
+  demo_dir_ = std::make_unique<QTemporaryDir>();
+  const QString scene = demo_dir_->filePath(QStringLiteral("demo-scene.json"));
+  {
+    QFile f(scene);
+    if (!f.open(QIODevice::WriteOnly) ||
+        f.write(QByteArray::fromStdString(sensor::sceneToJson(demo_->scene))) < 0) {
+      if (error) *error = tr("cannot write the demo scene to %1").arg(scene);
+      return false;
+    }
+  }
+  sim_port_ = 0;
+  if (!restartDemoSimulator(error)) return false;
+  session_ = {};
+  session_.id = session::newSessionId();
+  session_.created = session::nowIso8601();
+  session_.name = "Demo " + session_.created.substr(0, 16);
+  session_.cell = "Demo cell";
+  session_.operator_name = "Demo";
+  session_.status = "teaching";
+  for (size_t r = 0; r < demo_->scene.robots.size(); ++r)
+    session_.robots.push_back({demo_->scene.robots[r].name, demo_->brands[r]});
+  session_.reference = session_.robots.front().name;
+  for (int k = 1; k <= 3; ++k) {
+    const auto& n = demo_->nominal_G_mm[static_cast<size_t>(k - 1)];
+    session_.points.push_back({k, geometry::Vec3(n[0], n[1], n[2]), kDefaultInstructions[k - 1]});
+  }
+  deleted_.clear();
+  demo_next_.clear();
+  result_.reset();
+  plan_.reset();
+  read_only_ = false;
+  mode_ = SensorMode::Demo;
+  config_ = *sensor::builtInPreset("wirecal-sim");
+  config_.port = sim_port_;
+  config_.name = "demo simulator";
+  autosave();
+  startSensor();
+  Q_EMIT sessionChanged();
+  Q_EMIT solved();
+  return true;
+}
+
+bool SessionController::demoRunning() const {
+  return sim_ && sim_->state() == QProcess::Running;
+}
+
+void SessionController::stopDemoSimulator() {
+  if (!sim_) return;
+  sim_->terminate();
+  if (!sim_->waitForFinished(2000)) sim_->kill();
+  sim_->waitForFinished(1000);
+  sim_.reset();
+}
+
+bool SessionController::restartDemoSimulator(QString* error) {
+  if (!demo_dir_) {
+    if (error) *error = tr("the demo is not running");
+    return false;
+  }
+  stopDemoSimulator();
+  QString program =
+      QDir(QCoreApplication::applicationDirPath()).filePath(QStringLiteral("wirecal-sensor-sim"));
+  if (!QFileInfo::exists(program)) {
+    const QString found = QStandardPaths::findExecutable(QStringLiteral("wirecal-sensor-sim"));
+    if (!found.isEmpty()) program = found;
+  }
+  if (const QByteArray env = qgetenv("WIRECAL_SENSOR_SIM"); !env.isEmpty())
+    program = QString::fromLocal8Bit(env);
+  sim_ = std::make_unique<QProcess>();
+  sim_->setProcessChannelMode(QProcess::SeparateChannels);
+  sim_->start(program, {QStringLiteral("--tcp"), QStringLiteral("127.0.0.1:%1").arg(sim_port_),
+                        QStringLiteral("--scene"), demo_dir_->filePath(QStringLiteral("demo-scene.json")),
+                        QStringLiteral("--seed"), QStringLiteral("7")});
+  if (!sim_->waitForStarted(3000)) {
+    if (error) *error = tr("cannot start the sensor simulator %1: %2").arg(program, sim_->errorString());
+    sim_.reset();
+    return false;
+  }
+  QByteArray out;
+  QElapsedTimer t;
+  t.start();
+  while (!out.contains('\n') && t.elapsed() < 5000 && sim_->waitForReadyRead(200))
+    out += sim_->readAllStandardOutput();
+  const QString line = QString::fromUtf8(out);
+  const int colon = line.lastIndexOf(QLatin1Char(':'), line.indexOf(QLatin1String(" (unit")));
+  const int port = line.mid(colon + 1, line.indexOf(QLatin1String(" (unit")) - colon - 1).toInt();
+  if (port <= 0) {
+    if (error)
+      *error =
+          tr("the sensor simulator did not start: %1").arg(QString::fromUtf8(sim_->readAllStandardError()));
+    stopDemoSimulator();
+    return false;
+  }
+  sim_port_ = port;
+  return true;
+}
+
+std::optional<geometry::Vec3> SessionController::nextDemoPose(const std::string& robot, int point,
+                                                              QString* error) {
+  if (!demo_) {
+    if (error) *error = tr("the demo is not running");
+    return std::nullopt;
+  }
+  int r = -1;
+  for (size_t i = 0; i < demo_->scene.robots.size(); ++i)
+    if (demo_->scene.robots[i].name == robot) r = static_cast<int>(i);
+  if (r < 0 || point < 1 || point > 3) {
+    if (error) *error = tr("robot %1 is not part of the demo cell").arg(qs(robot));
+    return std::nullopt;
+  }
+  int& j = demo_next_[{robot, point}];
+  const auto tcp = demo_->teachPose(r, point - 1, j++);
+  std::string e;
+  if (!sensor::writeSimPose("127.0.0.1", sim_port_, 1, r + 1, point, tcp, &e)) {
+    if (error) *error = qs(e);
+    return std::nullopt;
+  }
+  noteMotion();
+  return geometry::Vec3(tcp[0], tcp[1], tcp[2]);
+}
+
+// ---- teaching ----
+
+std::vector<const session::Sample*> SessionController::samples(const std::string& robot, int point) const {
+  std::vector<const session::Sample*> out;
+  for (const auto& s : session_.samples)
+    if (s.robot == robot && s.point == point) out.push_back(&s);
+  std::sort(out.begin(), out.end(), [](auto* a, auto* b) { return a->sample < b->sample; });
+  return out;
+}
+
+CaptureOutcome SessionController::capture(const std::string& robot, int point, const geometry::Vec3& tcp,
+                                          std::optional<double> manual_length, bool validation) {
+  CaptureOutcome o;
+  if (read_only_) {
+    o.message = tr("This session is open read-only: start a new revision to add samples.");
+    return o;
+  }
+  if (!session_.findRobot(robot)) {
+    o.message = tr("Unknown robot %1.").arg(qs(robot));
+    return o;
+  }
+  if (!tcp.allFinite()) {
+    o.message = tr("Enter the TCP position (X, Y, Z in mm) from the pendant first.");
+    return o;
+  }
+  session::Sample s;
+  s.robot = robot;
+  s.point = point;
+  s.tcp_mm = tcp;
+  s.validation = validation;
+  s.timestamp = session::nowIso8601();
+  if (mode_ == SensorMode::Manual || manual_length) {
+    if (!manual_length || !(*manual_length > 0)) {
+      o.message = tr("Enter the wire length in mm.");
+      return o;
+    }
+    s.wire_length_mm = *manual_length;
+  } else {
+    if (!poller_) {
+      o.message = tr("The sensor is not connected: go back to Setup and test the connection.");
+      return o;
+    }
+    const sensor::Capture c = poller_->capture(true);
+    if (!c.ok) {
+      o.message = qs(c.error);
+      return o;
+    }
+    s.wire_length_mm = c.length_mm;
+    s.raw = c.reading.rawHex();
+  }
+  int next = 1;
+  for (const auto& x : session_.samples)
+    if (x.robot == robot && x.point == point) next = std::max(next, x.sample + 1);
+  s.sample = next;
+  session_.samples.push_back(s);
+  o.ok = true;
+  o.sample = next;
+  o.message = tr("Captured sample %1 of point %2 for %3: %4 mm")
+                  .arg(next)
+                  .arg(point)
+                  .arg(qs(robot))
+                  .arg(QString::number(s.wire_length_mm, 'f', 2));
+  changed();
+  return o;
+}
+
+void SessionController::setSampleEnabled(const std::string& robot, int point, int sample, bool enabled,
+                                         const QString& reason) {
+  for (auto& s : session_.samples)
+    if (s.robot == robot && s.point == point && s.sample == sample) {
+      s.enabled = enabled;
+      s.reason = enabled ? std::string() : reason.toStdString();
+    }
+  changed();
+}
+
+bool SessionController::deleteSample(const std::string& robot, int point, int sample) {
+  const auto it = std::find_if(
+      session_.samples.begin(), session_.samples.end(),
+      [&](const session::Sample& s) { return s.robot == robot && s.point == point && s.sample == sample; });
+  if (it == session_.samples.end()) return false;
+  deleted_.push_back(*it);
+  session_.samples.erase(it);
+  changed();
+  return true;
+}
+
+bool SessionController::undoDelete() {
+  if (deleted_.empty()) return false;
+  session_.samples.push_back(deleted_.back());
+  deleted_.pop_back();
+  changed();
+  return true;
+}
+
+// ---- results ----
+
+void SessionController::setPointOfUse(const std::optional<geometry::Vec3>& p) {
+  point_of_use_ = p;
+  solveAsync();
+}
+
+calib::CalibrationOptions SessionController::options() const {
+  calib::CalibrationOptions o;
+  o.point_of_use_mm = point_of_use_;
+  return o;
+}
+
+void SessionController::solveAsync() {
+  if (solving_) {
+    solve_again_ = true;
+    return;
+  }
+  auto problem = session_.toProblem(reference().toStdString());
+  if (!problem) return;
+  solving_ = true;
+  const calib::CalibrationOptions o = options();
+  struct Out {
+    std::shared_ptr<const calib::CalibrationResult> result;
+    std::shared_ptr<const calib::Plan> plan;
+  };
+  auto* watcher = new QFutureWatcher<Out>(this);
+  connect(watcher, &QFutureWatcher<Out>::finished, this, [this, watcher] {
+    const Out out = watcher->result();
+    watcher->deleteLater();
+    result_ = out.result;
+    plan_ = out.plan;
+    solving_ = false;
+    Q_EMIT solved();
+    if (solve_again_) {
+      solve_again_ = false;
+      solveAsync();
+    }
+  });
+  watcher->setFuture(QtConcurrent::run([p = *problem, o]() {
+    Out out;
+    if (calib::validateProblem(p).empty())
+      out.result = std::make_shared<const calib::CalibrationResult>(calib::solveCalibration(p, o));
+    out.plan = std::make_shared<const calib::Plan>(calib::plan(p, o));
+    return out;
+  }));
+}
+
+session::SceneData SessionController::scene() const {
+  return session::buildScene(session_, reference().toStdString(),
+                             result_ && result_->ok() ? result_.get() : nullptr);
+}
+
+// ---- export ----
+
+exporters::ExportResult SessionController::exportText(const std::string& robot,
+                                                      const exporters::ExportTarget& target,
+                                                      exporters::Format format, QString* error) const {
+  exporters::ExportResult r;
+  if (!result_ || !result_->ok()) {
+    if (error) *error = tr("Solve the calibration first (Review page).");
+    return r;
+  }
+  const auto sel = exporters::selectTransform(*result_, robot, target, format);
+  if (!sel.ok) {
+    if (error) *error = qs(sel.error);
+    return r;
+  }
+  exporters::ExportMeta meta = sel.meta;
+  meta.source = "session " + session_.name + " (" + session_.id + "), cell " + session_.cell + ", operator " +
+                session_.operator_name;
+  meta.software = std::string("WireCal ") + WIRECAL_VERSION;
+  r = exporters::exportTransform(sel.T, format, meta);
+  if (!r.ok && error) *error = qs(r.error);
+  return r;
+}
+
+void SessionController::recordExport(const QString& what) {
+  session_.status = "exported";
+  autosave();
+  Q_EMIT message(tr("Exported %1").arg(what));
+}
+
+}  // namespace wirecal::ui

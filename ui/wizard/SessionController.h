@@ -1,0 +1,139 @@
+#pragma once
+// Sequences the session for the wizard: the model (core/session), the live sensor (core/sensor
+// poller on its own thread), solving and guidance on a worker thread, the demo simulator, autosave.
+// The pages bind widgets to this object; it computes nothing itself but calls core.
+
+#include <QObject>
+#include <QProcess>
+#include <QString>
+#include <QTemporaryDir>
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "calib/Calibration.h"
+#include "calib/Guidance.h"
+#include "exporters/Exporters.h"
+#include "exporters/Targets.h"
+#include "sensor/DemoCell.h"
+#include "sensor/Poller.h"
+#include "sensor/SensorConfig.h"
+#include "session/SceneModel.h"
+#include "session/Session.h"
+
+namespace wirecal::ui {
+
+enum class SensorMode { Modbus, Manual, Demo };
+
+struct SessionSummary {
+  QString path;
+  QString id, name, cell, operator_name, status, created;
+  int samples = 0;
+};
+
+struct CaptureOutcome {
+  bool ok = false;
+  QString message;  // what was captured, or why not and what to do
+  int sample = 0;
+};
+
+class SessionController : public QObject {
+  Q_OBJECT
+
+ public:
+  // data_dir holds the autosaved sessions (one wirecal.session/1 file each).
+  explicit SessionController(const QString& data_dir, QObject* parent = nullptr);
+  ~SessionController() override;
+
+  // ---- sessions ----
+  void newSession();
+  bool openSession(const QString& path, QString* error);
+  std::vector<SessionSummary> listSessions() const;
+  const session::Session& session() const { return session_; }
+  QString autosavePath() const;
+  bool readOnly() const { return read_only_; }
+  void setReadOnly(bool ro) { read_only_ = ro; }
+
+  // ---- setup ----
+  void setInfo(const QString& name, const QString& cell, const QString& operator_name);
+  void setRobots(const std::vector<session::Robot>& robots, const QString& reference);
+  void setNominal(int point, const std::optional<geometry::Vec3>& nominal_G_mm);
+  QString reference() const;
+
+  // ---- sensor ----
+  SensorMode sensorMode() const { return mode_; }
+  void setSensorMode(SensorMode m);
+  const sensor::SensorConfig& sensorConfig() const { return config_; }
+  void setSensorConfig(const sensor::SensorConfig& c);
+  void startSensor();  // (re)starts polling with the current settings (not in manual mode)
+  void stopSensor();
+  sensor::SensorStatus sensorStatus() const { return status_; }
+  bool sensorRunning() const;
+  void noteMotion();
+
+  // ---- demo ----
+  bool startDemo(QString* error);  // starts wirecal-sensor-sim, sets up the demo cell and the sensor
+  bool demoRunning() const;
+  void stopDemoSimulator();  // as if the sensor died
+  bool restartDemoSimulator(QString* error);
+  // Moves the simulated robot to its next demo pose for (robot, point) and returns the TCP to type.
+  std::optional<geometry::Vec3> nextDemoPose(const std::string& robot, int point, QString* error);
+  const sensor::DemoCell* demoCell() const { return demo_ ? &*demo_ : nullptr; }
+
+  // ---- teaching ----
+  // Captures the live reading (median of the steady window) or, in manual mode, manual_length_mm.
+  CaptureOutcome capture(const std::string& robot, int point, const geometry::Vec3& tcp_mm,
+                         std::optional<double> manual_length_mm = std::nullopt, bool validation = false);
+  void setSampleEnabled(const std::string& robot, int point, int sample, bool enabled, const QString& reason);
+  bool deleteSample(const std::string& robot, int point, int sample);
+  bool undoDelete();
+  bool canUndoDelete() const { return !deleted_.empty(); }
+  std::vector<const session::Sample*> samples(const std::string& robot, int point) const;
+
+  // ---- results ----
+  void setPointOfUse(const std::optional<geometry::Vec3>& p);
+  std::optional<geometry::Vec3> pointOfUse() const { return point_of_use_; }
+  void solveAsync();
+  bool solving() const { return solving_; }
+  std::shared_ptr<const calib::CalibrationResult> result() const { return result_; }
+  std::shared_ptr<const calib::Plan> plan() const { return plan_; }
+  session::SceneData scene() const;
+
+  // ---- export ----
+  exporters::ExportResult exportText(const std::string& robot, const exporters::ExportTarget& target,
+                                     exporters::Format format, QString* error) const;
+  void recordExport(const QString& what);
+
+ Q_SIGNALS:
+  void sessionChanged();
+  void sensorUpdated();
+  void solved();
+  void message(const QString& text);
+
+ private:
+  void autosave();
+  void changed(bool resolve = true);
+  calib::CalibrationOptions options() const;
+
+  QString data_dir_;
+  session::Session session_;
+  bool read_only_ = false;
+  SensorMode mode_ = SensorMode::Modbus;
+  sensor::SensorConfig config_;
+  std::unique_ptr<sensor::SensorPoller> poller_;
+  sensor::SensorStatus status_;
+  std::vector<session::Sample> deleted_;
+  std::optional<geometry::Vec3> point_of_use_;
+  std::shared_ptr<const calib::CalibrationResult> result_;
+  std::shared_ptr<const calib::Plan> plan_;
+  bool solving_ = false, solve_again_ = false;
+  // demo
+  std::optional<sensor::DemoCell> demo_;
+  std::unique_ptr<QProcess> sim_;
+  std::unique_ptr<QTemporaryDir> demo_dir_;
+  int sim_port_ = 0;
+  std::map<std::pair<std::string, int>, int> demo_next_;
+};
+
+}  // namespace wirecal::ui

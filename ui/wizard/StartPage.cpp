@@ -1,0 +1,105 @@
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+
+#include "ui/wizard/Pages.h"
+
+namespace wirecal::ui {
+
+StartPage::StartPage(SessionController* c, QWidget* parent) : QWidget(parent), c_(c) {
+  auto* lay = new QVBoxLayout(this);
+  auto* title =
+      new QLabel(tr("<h2>Calibrate robots against each other</h2>"
+                    "<p>Teach every robot's TCP to ten or more poses around each of the three cable-exit "
+                    "positions of the calibration tool while WireCal reads the wire length. WireCal then "
+                    "finds where every robot's base is.</p>"),
+                 this);
+  title->setWordWrap(true);
+  lay->addWidget(title);
+  auto* buttons = new QHBoxLayout;
+  auto* fresh = new QPushButton(tr("&New calibration"), this);
+  fresh->setObjectName(QStringLiteral("newSessionButton"));
+  auto* demo = new QPushButton(tr("&Demo (no hardware)"), this);
+  demo->setObjectName(QStringLiteral("startDemoButton"));
+  demo->setToolTip(
+      tr("Starts a simulated sensor and cell with two robots: click through the whole calibration."));
+  for (auto* b : {fresh, demo}) {
+    b->setMinimumHeight(48);
+    buttons->addWidget(b);
+  }
+  buttons->addStretch();
+  lay->addLayout(buttons);
+  lay->addWidget(new QLabel(tr("<b>Earlier sessions</b> (unfinished ones can be resumed)"), this));
+  sessions_ = new QTableWidget(0, 5, this);
+  sessions_->setObjectName(QStringLiteral("sessionsTable"));
+  sessions_->setHorizontalHeaderLabels({tr("Name"), tr("Cell"), tr("Operator"), tr("Status"), tr("Samples")});
+  sessions_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  sessions_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  sessions_->setSelectionMode(QAbstractItemView::SingleSelection);
+  sessions_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  lay->addWidget(sessions_, 1);
+  auto* row = new QHBoxLayout;
+  open_ = new QPushButton(tr("&Resume / open selected"), this);
+  open_->setObjectName(QStringLiteral("openSessionButton"));
+  row->addWidget(open_);
+  row->addStretch();
+  lay->addLayout(row);
+  info_ = new QLabel(this);
+  info_->setWordWrap(true);
+  lay->addWidget(info_);
+
+  connect(fresh, &QPushButton::clicked, this, [this] {
+    c_->newSession();
+    Q_EMIT started();
+  });
+  connect(demo, &QPushButton::clicked, this, [this] {
+    QString error;
+    if (!c_->startDemo(&error)) {
+      QMessageBox::warning(this, tr("WireCal demo"), tr("The demo could not start: %1").arg(error));
+      return;
+    }
+    Q_EMIT started();
+  });
+  auto openSelected = [this] {
+    const int r = sessions_->currentRow();
+    if (r < 0) {
+      info_->setText(tr("Select a session in the list first."));
+      return;
+    }
+    QString error;
+    if (!c_->openSession(sessions_->item(r, 0)->data(Qt::UserRole).toString(), &error)) {
+      info_->setText(tr("Cannot open the session: %1").arg(error));
+      return;
+    }
+    if (c_->session().status == "exported") {
+      c_->setReadOnly(true);
+      info_->setText(tr("This session was exported: it is open read-only."));
+    }
+    Q_EMIT started();
+  };
+  connect(open_, &QPushButton::clicked, this, openSelected);
+  connect(sessions_, &QTableWidget::cellDoubleClicked, this, openSelected);
+}
+
+void StartPage::refresh() {
+  const auto list = c_->listSessions();
+  sessions_->setRowCount(static_cast<int>(list.size()));
+  for (int i = 0; i < static_cast<int>(list.size()); ++i) {
+    const auto& s = list[static_cast<size_t>(i)];
+    auto* name = new QTableWidgetItem(s.name);
+    name->setData(Qt::UserRole, s.path);
+    sessions_->setItem(i, 0, name);
+    sessions_->setItem(i, 1, new QTableWidgetItem(s.cell));
+    sessions_->setItem(i, 2, new QTableWidgetItem(s.operator_name));
+    sessions_->setItem(i, 3, new QTableWidgetItem(s.status));
+    sessions_->setItem(i, 4, new QTableWidgetItem(QLocale().toString(s.samples)));
+  }
+  open_->setEnabled(!list.empty());
+  info_->setText(list.empty() ? tr("No earlier sessions yet.") : QString());
+}
+
+}  // namespace wirecal::ui

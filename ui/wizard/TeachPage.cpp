@@ -1,0 +1,348 @@
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QInputDialog>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QShortcut>
+#include <QSplitter>
+#include <QTabBar>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "session/TcpText.h"
+#include "ui/wizard/Pages.h"
+#include "ui/wizard/SceneWidget.h"
+
+namespace wirecal::ui {
+
+namespace {
+QString qs(const std::string& s) {
+  return QString::fromStdString(s);
+}
+QString mm(double v, int decimals = 2) {
+  return QLocale().toString(v, 'f', decimals);
+}
+}  // namespace
+
+TeachPage::TeachPage(SessionController* c, QWidget* parent) : QWidget(parent), c_(c) {
+  auto* lay = new QVBoxLayout(this);
+  auto* top = new QHBoxLayout;
+  points_ = new QTabBar(this);
+  points_->setObjectName(QStringLiteral("pointTabs"));
+  for (int k = 1; k <= 3; ++k)
+    points_->addTab(tr("Point %1").arg(k));
+  robot_ = new QComboBox(this);
+  robot_->setObjectName(QStringLiteral("teachRobot"));
+  top->addWidget(points_);
+  top->addSpacing(16);
+  top->addWidget(new QLabel(tr("Robot"), this));
+  top->addWidget(robot_);
+  top->addStretch();
+  lay->addLayout(top);
+  instruction_ = new QLabel(this);
+  instruction_->setObjectName(QStringLiteral("instruction"));
+  instruction_->setWordWrap(true);
+  QFont f = instruction_->font();
+  f.setPointSizeF(f.pointSizeF() * 1.15);
+  instruction_->setFont(f);
+  lay->addWidget(instruction_);
+
+  auto* split = new QSplitter(Qt::Horizontal, this);
+  lay->addWidget(split, 1);
+  auto* left = new QWidget(split);
+  auto* ll = new QVBoxLayout(left);
+  live_ = new LiveReadout(left);
+  ll->addWidget(live_);
+  auto* tcpBox = new QGroupBox(tr("TCP position from the pendant (robot base frame)"), left);
+  auto* tf = new QFormLayout(tcpBox);
+  const char* axes[3] = {"X", "Y", "Z"};
+  for (int i = 0; i < 3; ++i) {
+    tcp_[i] = new QDoubleSpinBox(tcpBox);
+    tcp_[i]->setObjectName(QStringLiteral("tcp%1").arg(QLatin1String(axes[i])));
+    tcp_[i]->setRange(-20000, 20000);
+    tcp_[i]->setDecimals(3);
+    tcp_[i]->setSuffix(tr(" mm"));
+    tcp_[i]->setKeyboardTracking(false);
+    tf->addRow(QString::fromLatin1(axes[i]), tcp_[i]);
+  }
+  paste_ = new QLineEdit(tcpBox);
+  paste_->setObjectName(QStringLiteral("tcpPaste"));
+  paste_->setPlaceholderText(tr("or paste: X 1295.78 Y -46.49 Z 1042.74"));
+  paste_->setToolTip(
+      tr("Accepts 'X 1295.78 Y -46.49 Z 1042.74', '[1295.78, -46.49, 1042.74]' and spreadsheet cells"));
+  tf->addRow(tr("Paste"), paste_);
+  manual_label_ = new QLabel(tr("Wire length"), tcpBox);
+  manual_ = new QDoubleSpinBox(tcpBox);
+  manual_->setObjectName(QStringLiteral("manualLength"));
+  manual_->setRange(0, 20000);
+  manual_->setDecimals(3);
+  manual_->setSuffix(tr(" mm"));
+  tf->addRow(manual_label_, manual_);
+  ll->addWidget(tcpBox);
+  auto* buttons = new QHBoxLayout;
+  demo_pose_ = new QPushButton(tr("Next &demo pose"), left);
+  demo_pose_->setObjectName(QStringLiteral("nextDemoPose"));
+  demo_pose_->setToolTip(tr("The virtual pendant moves the simulated robot and fills in its TCP"));
+  capture_ = new QPushButton(tr("&Capture (Enter)"), left);
+  capture_->setObjectName(QStringLiteral("captureButton"));
+  capture_->setMinimumHeight(56);
+  QFont bf = capture_->font();
+  bf.setPointSizeF(bf.pointSizeF() * 1.3);
+  bf.setBold(true);
+  capture_->setFont(bf);
+  buttons->addWidget(demo_pose_);
+  buttons->addWidget(capture_, 1);
+  ll->addLayout(buttons);
+  feedback_ = new QLabel(left);
+  feedback_->setObjectName(QStringLiteral("captureFeedback"));
+  feedback_->setWordWrap(true);
+  ll->addWidget(feedback_);
+  ll->addStretch();
+
+  auto* right = new QWidget(split);
+  auto* rl = new QVBoxLayout(right);
+  table_ = new QTableWidget(0, 7, right);
+  table_->setObjectName(QStringLiteral("samplesTable"));
+  table_->setHorizontalHeaderLabels({tr("#"), tr("Wire (mm)"), tr("X (mm)"), tr("Y (mm)"), tr("Z (mm)"),
+                                     tr("Residual (mm)"), tr("Status")});
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::SingleSelection);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  rl->addWidget(table_, 2);
+  auto* tb = new QHBoxLayout;
+  reject_ = new QPushButton(tr("&Reject / restore"), right);
+  delete_ = new QPushButton(tr("De&lete"), right);
+  undo_ = new QPushButton(tr("&Undo delete"), right);
+  for (auto* b : {reject_, delete_, undo_})
+    tb->addWidget(b);
+  tb->addStretch();
+  rl->addLayout(tb);
+  auto* gbox = new QGroupBox(tr("Guidance"), right);
+  auto* gl = new QVBoxLayout(gbox);
+  quality_ = new QProgressBar(gbox);
+  quality_->setObjectName(QStringLiteral("qualityMeter"));
+  quality_->setRange(0, 100);
+  quality_->setFormat(tr("quality %p %"));
+  guidance_ = new QLabel(gbox);
+  guidance_->setObjectName(QStringLiteral("guidance"));
+  guidance_->setWordWrap(true);
+  gl->addWidget(quality_);
+  gl->addWidget(guidance_);
+  rl->addWidget(gbox);
+  scene_ = new SceneWidget(right);
+  rl->addWidget(scene_, 3);
+  split->addWidget(left);
+  split->addWidget(right);
+  split->setStretchFactor(1, 2);
+
+  connect(points_, &QTabBar::currentChanged, this, [this] { enter(); });
+  connect(robot_, &QComboBox::currentIndexChanged, this, [this] { enter(); });
+  connect(paste_, &QLineEdit::textChanged, this, [this](const QString& t) {
+    if (const auto v = session::parseTcpText(t.toStdString())) {
+      setTcp(*v);
+      paste_->setStyleSheet(QString());
+    } else if (!t.trimmed().isEmpty()) {
+      paste_->setStyleSheet(QStringLiteral("QLineEdit { background: #fee2e2; }"));
+    }
+  });
+  connect(capture_, &QPushButton::clicked, this, [this] { captureNow(); });
+  auto* enterKey = new QShortcut(QKeySequence(Qt::Key_Return), this, [this] { captureNow(); });
+  enterKey->setContext(Qt::WidgetWithChildrenShortcut);
+  auto* enterKey2 = new QShortcut(QKeySequence(Qt::Key_Enter), this, [this] { captureNow(); });
+  enterKey2->setContext(Qt::WidgetWithChildrenShortcut);
+  connect(demo_pose_, &QPushButton::clicked, this, [this] {
+    QString error;
+    if (const auto tcp = c_->nextDemoPose(robot(), point(), &error)) {
+      setTcp(*tcp);
+      feedback_->setText(tr("The demo robot moved: wait for STEADY, then capture."));
+    } else {
+      feedback_->setText(error);
+    }
+  });
+  for (auto* sb : tcp_)
+    connect(sb, &QDoubleSpinBox::valueChanged, this, [this] { c_->noteMotion(); });
+  connect(reject_, &QPushButton::clicked, this, [this] {
+    int s = 0;
+    selectedSample(s);
+    if (!s) return;
+    for (const auto* x : c_->samples(robot(), point()))
+      if (x->sample == s)
+        c_->setSampleEnabled(robot(), point(), s, !x->enabled, tr("rejected by the operator"));
+  });
+  connect(delete_, &QPushButton::clicked, this, [this] {
+    int s = 0;
+    selectedSample(s);
+    if (s && c_->deleteSample(robot(), point(), s))
+      feedback_->setText(tr("Sample %1 deleted. Undo brings it back.").arg(s));
+  });
+  connect(undo_, &QPushButton::clicked, this, [this] { c_->undoDelete(); });
+  connect(c_, &SessionController::sensorUpdated, this, [this] {
+    if (isVisible()) refreshSensor();
+  });
+  connect(c_, &SessionController::sessionChanged, this, [this] {
+    if (isVisible()) refreshSamples();
+  });
+  connect(c_, &SessionController::solved, this, [this] {
+    if (!isVisible()) return;
+    refreshSamples();
+    refreshGuidance();
+    scene_->setScene(c_->scene());
+  });
+}
+
+std::string TeachPage::robot() const {
+  return robot_->currentText().toStdString();
+}
+
+int TeachPage::point() const {
+  return points_->currentIndex() + 1;
+}
+
+void TeachPage::setTcp(const geometry::Vec3& t) {
+  for (int i = 0; i < 3; ++i) {
+    tcp_[i]->blockSignals(true);
+    tcp_[i]->setValue(t[i]);
+    tcp_[i]->blockSignals(false);
+  }
+}
+
+void TeachPage::enter() {
+  const auto& s = c_->session();
+  const QString current = robot_->currentText();
+  robot_->blockSignals(true);
+  robot_->clear();
+  for (const auto& r : s.robots)
+    robot_->addItem(qs(r.name));
+  if (!current.isEmpty()) robot_->setCurrentText(current);
+  robot_->blockSignals(false);
+  for (const auto& p : s.points)
+    if (p.number == point())
+      instruction_->setText(
+          tr("<b>%1</b> &mdash; then teach %2 to ten or more poses 300-950 mm from the cable exit, "
+             "spread in all directions, and capture each while the value is steady.")
+              .arg(qs(p.instruction).toHtmlEscaped(), robot_->currentText().toHtmlEscaped()));
+  const bool manual = c_->sensorMode() == SensorMode::Manual;
+  manual_->setVisible(manual);
+  manual_label_->setVisible(manual);
+  demo_pose_->setVisible(c_->sensorMode() == SensorMode::Demo);
+  if (!manual && !c_->sensorRunning()) c_->startSensor();
+  refreshSensor();
+  refreshSamples();
+  refreshGuidance();
+  scene_->setScene(c_->scene());
+}
+
+void TeachPage::refreshSensor() {
+  if (c_->sensorMode() == SensorMode::Manual) {
+    live_->showManual();
+    capture_->setEnabled(!c_->readOnly());
+    return;
+  }
+  const auto st = c_->sensorStatus();
+  live_->show(st, c_->sensorRunning());
+  const bool ok = c_->sensorRunning() && st.state == sensor::PollState::Ok && !st.stale && st.last;
+  capture_->setEnabled(ok && !c_->readOnly());
+  capture_->setToolTip(ok ? tr("Capture the median of the last readings (Enter)")
+                          : tr("Capture is disabled while the sensor is not reading"));
+}
+
+bool TeachPage::captureNow() {
+  if (!capture_->isEnabled()) {
+    feedback_->setText(tr("Capture is not possible now: %1").arg(capture_->toolTip()));
+    return false;
+  }
+  const geometry::Vec3 tcp(tcp_[0]->value(), tcp_[1]->value(), tcp_[2]->value());
+  std::optional<double> manual;
+  if (c_->sensorMode() == SensorMode::Manual) manual = manual_->value();
+  const auto o = c_->capture(robot(), point(), tcp, manual);
+  feedback_->setText(o.message);
+  feedback_->setStyleSheet(o.ok ? QStringLiteral("color: #15803d;") : QStringLiteral("color: #b91c1c;"));
+  return o.ok;
+}
+
+void TeachPage::selectedSample(int& sample) const {
+  sample = 0;
+  const int r = table_->currentRow();
+  if (r >= 0 && table_->item(r, 0)) sample = table_->item(r, 0)->data(Qt::UserRole).toInt();
+}
+
+void TeachPage::refreshSamples() {
+  const auto list = c_->samples(robot(), point());
+  const calib::PointResult* pr = nullptr;
+  if (const auto res = c_->result())
+    for (const auto& rr : res->robots)
+      if (rr.name == robot()) pr = rr.findPoint(point());
+  int keep = 0;
+  selectedSample(keep);
+  table_->setRowCount(static_cast<int>(list.size()));
+  for (int i = 0; i < static_cast<int>(list.size()); ++i) {
+    const auto* s = list[static_cast<size_t>(i)];
+    auto* id = new QTableWidgetItem(QString::number(s->sample));
+    id->setData(Qt::UserRole, s->sample);
+    table_->setItem(i, 0, id);
+    table_->setItem(i, 1, new QTableWidgetItem(mm(s->wire_length_mm)));
+    for (int k = 0; k < 3; ++k)
+      table_->setItem(i, 2 + k, new QTableWidgetItem(mm(s->tcp_mm[k])));
+    QString residual, status = s->enabled ? tr("used") : tr("rejected: %1").arg(qs(s->reason));
+    if (pr && list.size() >= 4)
+      for (const auto& sf : pr->fit.samples)
+        if (sf.sample == s->sample) {
+          residual = mm(sf.residual_mm, 3);
+          if (s->enabled) status = QString::fromLatin1(calib::sampleStatusName(sf.status));
+        }
+    table_->setItem(i, 5, new QTableWidgetItem(residual));
+    auto* st = new QTableWidgetItem(status);
+    if (status != QLatin1String("used")) st->setForeground(QColor(0xb9, 0x1c, 0x1c));
+    table_->setItem(i, 6, st);
+    if (s->sample == keep) table_->selectRow(i);
+  }
+  undo_->setEnabled(c_->canUndoDelete());
+  table_->scrollToBottom();
+}
+
+void TeachPage::refreshGuidance() {
+  const auto plan = c_->plan();
+  const int n = static_cast<int>(c_->samples(robot(), point()).size());
+  const calib::PointGuidance* g = nullptr;
+  if (plan)
+    for (const auto& pg : plan->points)
+      if (pg.robot == robot() && pg.point == point()) g = &pg;
+  if (!g || !g->fitted) {
+    quality_->setValue(0);
+    guidance_->setText(
+        tr("%1 samples. At least 4 are needed for a first estimate, 10 or more for a good one.").arg(n));
+    return;
+  }
+  const calib::GuidanceOptions go;
+  const double q = std::isfinite(g->predicted_sd_mm) && g->predicted_sd_mm > 0
+                       ? std::min(1.0, go.target_point_sd_mm / g->predicted_sd_mm)
+                       : 0.0;
+  quality_->setValue(static_cast<int>(std::lround(100 * q)));
+  QString text =
+      tr("Point sd now %1 mm (target %2 mm).").arg(mm(g->predicted_sd_mm, 3), mm(go.target_point_sd_mm, 1));
+  if (g->more_samples_needed > 0)
+    text += QLatin1Char(' ') + tr("About %1 more samples needed.").arg(g->more_samples_needed);
+  else if (n < 10)
+    text += QLatin1Char(' ') + tr("Target reached; teach %1 more to have ten.").arg(10 - n);
+  else
+    text += QLatin1Char(' ') + tr("Target reached.");
+  text += QLatin1Char('\n') +
+          tr("Next pose: about X %1, Y %2, Z %3 mm (robot frame), direction from the exit "
+             "(%4, %5, %6).")
+              .arg(mm(g->next_pose_mm.x(), 0), mm(g->next_pose_mm.y(), 0), mm(g->next_pose_mm.z(), 0),
+                   mm(g->next_direction.x()), mm(g->next_direction.y()), mm(g->next_direction.z()));
+  if (g->thickness_ratio < 0.15)
+    text += QLatin1Char('\n') + tr("The teach points lie close to one plane: vary the height.");
+  guidance_->setText(text);
+}
+
+}  // namespace wirecal::ui

@@ -1,0 +1,37 @@
+#pragma once
+// The main window: a visible step list, the pages, Back / Next. Going back and forth keeps everything.
+
+#include <QMainWindow>
+
+#include "ui/wizard/Pages.h"
+
+class QListWidget;
+class QPushButton;
+class QStackedWidget;
+
+namespace wirecal::ui {
+
+class WizardWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  enum Step { Start = 0, Setup, Teach, Review, Export };
+  explicit WizardWindow(SessionController* controller, QWidget* parent = nullptr);
+  void goTo(int step);
+  int step() const;
+  SessionController* controller() const { return c_; }
+  TeachPage* teachPage() const { return teach_; }
+
+ private:
+  void updateTitle();
+  SessionController* c_;
+  QListWidget* steps_;
+  QStackedWidget* stack_;
+  QPushButton *back_, *next_;
+  StartPage* start_;
+  SetupPage* setup_;
+  TeachPage* teach_;
+  ReviewPage* review_;
+  ExportPage* export_;
+};
+
+}  // namespace wirecal::ui
