@@ -17,9 +17,12 @@ build-dev: deps
 	cmake --preset dev
 	cmake --build --preset dev -j $(JOBS)
 
-# Until the wizard exists: solve the paper's dual-robot data with the command line.
+# The wizard on the demo: a simulated sensor and cell, no hardware needed. Without a display, the
+# command line solves the paper's dual-robot data instead.
 run: build-release
-	./build/release/app/wirecal-cli solve --input $(SHARED)/data/mao2023/dual_robot.csv --reference KUKA
+	@if [ -n "$$DISPLAY$$WAYLAND_DISPLAY" ]; then ./build/release/app/wirecal --demo; \
+	else echo "make run: no display; solving the paper's data with wirecal-cli instead"; \
+	./build/release/app/wirecal-cli solve --input $(SHARED)/data/mao2023/dual_robot.csv --reference KUKA; fi
 
 test: build-dev
 	ctest --preset dev -j $(JOBS)
