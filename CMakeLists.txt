@@ -10,6 +10,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(WIRECAL_BUILD_TESTS "Build the tests" ON)
 option(WIRECAL_WERROR "Treat warnings as errors" OFF)
 option(WIRECAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(WIRECAL_BUILD_GUI "Build the wizard (Qt 6 Widgets, VTK 9.1)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -45,9 +46,16 @@ if(TARGET Qt5::Core)
   message(FATAL_ERROR "Qt 5 was pulled into the build; WireCal is Qt 6 only")
 endif()
 
+if(WIRECAL_BUILD_GUI)
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets Charts Concurrent)
+endif()
+
 add_subdirectory(core)
 # The synthetic-cell generator serves the tests and the benchmark, so it is built in every configuration.
 add_subdirectory(tests/support)
+if(WIRECAL_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
 add_subdirectory(app)
 
 if(WIRECAL_BUILD_TESTS)
