@@ -10,7 +10,8 @@ if(TARGET Qt5::Core)
 endif()
 
 add_library(wirecal_ui_scene STATIC
-  VtkWidget.cpp)
+  VtkWidget.cpp
+  SceneView.cpp)
 add_library(WireCal::ui_scene ALIAS wirecal_ui_scene)
 set_target_properties(wirecal_ui_scene PROPERTIES AUTOMOC ON)
 target_include_directories(wirecal_ui_scene PUBLIC ${PROJECT_SOURCE_DIR})
