@@ -3,3 +3,8 @@ add_library(wirecal_test_support STATIC SyntheticCell.cpp Process.cpp)
 add_library(WireCal::test_support ALIAS wirecal_test_support)
 target_include_directories(wirecal_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(wirecal_test_support PUBLIC WireCal::calib PRIVATE WireCal::flags)
+
+# The same cell as a solved Session and its 3D scene, for the scene view's tests and benchmark.
+add_library(wirecal_test_scene STATIC SyntheticScene.cpp)
+add_library(WireCal::test_scene ALIAS wirecal_test_scene)
+target_link_libraries(wirecal_test_scene PUBLIC WireCal::test_support WireCal::session PRIVATE WireCal::flags)
