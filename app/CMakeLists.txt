@@ -12,3 +12,9 @@ target_compile_definitions(wirecal-bench PRIVATE WIRECAL_SHARED_DIR="${PROJECT_S
 add_executable(wirecal-sensor-sim sim/main.cpp)
 target_link_libraries(wirecal-sensor-sim PRIVATE WireCal::sensor WireCal::flags)
 install(TARGETS wirecal-sensor-sim RUNTIME DESTINATION bin)
+
+if(WIRECAL_BUILD_GUI)
+  # How fast the 3D view is on this PC (time to first frame, frames/s while orbiting); not installed.
+  add_executable(wirecal-scene-bench bench/scene_bench.cpp)
+  target_link_libraries(wirecal-scene-bench PRIVATE WireCal::ui_scene WireCal::test_scene WireCal::flags)
+endif()
