@@ -219,6 +219,7 @@ TEST_CASE("The toolbar's toggles hide layers", "[ui.scene]") {
   wires->trigger();
   CHECK_FALSE(v.view.layerVisible(SceneView::Layer::Wires));
   const QImage no_wires = v.view.renderedImage();
+  v.view.grab().save(artifact("sceneview-widget-no-wires.png"));
   no_wires.save(artifact("scene-no-wires.png"));
   const int without_wires = countColoured(no_wires);
   INFO("coloured pixels with wires " << with_wires << ", without " << without_wires);
