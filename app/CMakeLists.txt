@@ -17,4 +17,7 @@ if(WIRECAL_BUILD_GUI)
   add_executable(wirecal gui/main.cpp)
   target_link_libraries(wirecal PRIVATE WireCal::ui_wizard WireCal::flags)
   install(TARGETS wirecal RUNTIME DESTINATION bin)
+  # How fast the 3D view is on this PC (time to first frame, frames/s while orbiting); not installed.
+  add_executable(wirecal-scene-bench bench/scene_bench.cpp)
+  target_link_libraries(wirecal-scene-bench PRIVATE WireCal::ui_scene WireCal::test_scene WireCal::flags)
 endif()

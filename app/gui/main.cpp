@@ -12,17 +12,12 @@
 
 #include "ui/wizard/WizardWindow.h"
 
-#if __has_include("ui/scene/VtkWidget.h")
 #include "ui/scene/VtkWidget.h"
-#define WIRECAL_HAVE_SCENE 1
-#endif
 
 int main(int argc, char** argv) {
   QElapsedTimer started;
   started.start();
-#ifdef WIRECAL_HAVE_SCENE
   wirecal::ui::VtkWidget::setDefaultFormat();
-#endif
   QApplication app(argc, argv);
   // Numbers on screen follow the locale, without thousands separators (coordinates read badly with them).
   QLocale locale;

@@ -63,6 +63,7 @@ ReviewPage::ReviewPage(SessionController* c, QWidget* parent) : QWidget(parent),
   scene_ = new SceneWidget(right);
   split->setStretchFactor(0, 1);
   split->setStretchFactor(1, 1);
+  split->setSizes({620, 620});
   connect(apply, &QPushButton::clicked, this, [this] {
     const QString t = point_of_use_->text().trimmed();
     if (t.isEmpty()) {
@@ -96,7 +97,10 @@ void ReviewPage::refresh() {
     return;
   }
   QString h;
-  if (!res->ok()) {
+  if (c_->resultIsPartial()) {
+    h += tr("<h3>Teaching is not complete</h3><p>%1</p><p>The points fitted so far are listed below.</p>")
+             .arg(qs(res->message));
+  } else if (!res->ok()) {
     h += tr("<h3 style='color:#b91c1c'>The calibration failed</h3><p>%1</p>").arg(qs(res->message));
   } else {
     h += tr("<h3>Robot bases in the frame of %1</h3>").arg(c_->reference().toHtmlEscaped());

@@ -18,6 +18,7 @@ class SceneWidget : public QWidget {
 
  private:
   SceneView* view_ = nullptr;
+  size_t located_ = 0, points_ = 0;  // what the camera was last fitted to
 };
 
 }  // namespace wirecal::ui

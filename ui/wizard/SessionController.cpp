@@ -12,6 +12,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 
+#include "calib/Multilateration.h"
 #include "session/SessionFile.h"
 
 namespace wirecal::ui {
@@ -462,6 +463,7 @@ void SessionController::solveAsync() {
   struct Out {
     std::shared_ptr<const calib::CalibrationResult> result;
     std::shared_ptr<const calib::Plan> plan;
+    bool partial = false;
   };
   auto* watcher = new QFutureWatcher<Out>(this);
   connect(watcher, &QFutureWatcher<Out>::finished, this, [this, watcher] {
@@ -469,6 +471,7 @@ void SessionController::solveAsync() {
     watcher->deleteLater();
     result_ = out.result;
     plan_ = out.plan;
+    partial_ = out.partial;
     solving_ = false;
     Q_EMIT solved();
     if (solve_again_) {
@@ -478,16 +481,40 @@ void SessionController::solveAsync() {
   });
   watcher->setFuture(QtConcurrent::run([p = *problem, o]() {
     Out out;
-    if (calib::validateProblem(p).empty())
+    if (const std::string missing = calib::validateProblem(p); missing.empty()) {
       out.result = std::make_shared<const calib::CalibrationResult>(calib::solveCalibration(p, o));
+    } else {
+      // Still teaching: fit every point that has enough samples, for the residuals and the 3D view.
+      auto partial = std::make_shared<calib::CalibrationResult>();
+      partial->message = missing;
+      partial->reference = p.reference;
+      for (size_t r = 0; r < p.robots.size(); ++r) {
+        calib::RobotResult rr;
+        rr.name = p.robots[r].name;
+        rr.is_reference = static_cast<int>(r) == p.reference;
+        rr.has_pose = rr.is_reference;
+        for (const auto& pd : p.robots[r].points) {
+          int usable = 0;
+          for (const auto& s : pd.samples)
+            usable += s.enabled && !s.validation;
+          if (usable < 4) continue;
+          const auto fit = calib::fitPoint(pd, o.point);
+          if (!fit.candidates.empty() && fit.candidates[0].ok)
+            rr.points.push_back({fit.candidates[0], false, {}, {}});
+        }
+        partial->robots.push_back(rr);
+      }
+      out.result = partial;
+      out.partial = true;
+    }
     out.plan = std::make_shared<const calib::Plan>(calib::plan(p, o));
     return out;
   }));
 }
 
 session::SceneData SessionController::scene() const {
-  return session::buildScene(session_, reference().toStdString(),
-                             result_ && result_->ok() ? result_.get() : nullptr);
+  // While teaching, the partial result holds the point fits made so far.
+  return session::buildScene(session_, reference().toStdString(), result_.get());
 }
 
 // ---- export ----

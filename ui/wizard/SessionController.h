@@ -97,6 +97,8 @@ class SessionController : public QObject {
   void solveAsync();
   bool solving() const { return solving_; }
   std::shared_ptr<const calib::CalibrationResult> result() const { return result_; }
+  // True while teaching is incomplete: the result then holds only the point fits made so far.
+  bool resultIsPartial() const { return partial_; }
   std::shared_ptr<const calib::Plan> plan() const { return plan_; }
   session::SceneData scene() const;
 
@@ -127,7 +129,7 @@ class SessionController : public QObject {
   std::optional<geometry::Vec3> point_of_use_;
   std::shared_ptr<const calib::CalibrationResult> result_;
   std::shared_ptr<const calib::Plan> plan_;
-  bool solving_ = false, solve_again_ = false;
+  bool solving_ = false, solve_again_ = false, partial_ = false;
   // demo
   std::optional<sensor::DemoCell> demo_;
   std::unique_ptr<QProcess> sim_;

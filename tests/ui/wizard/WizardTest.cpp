@@ -18,6 +18,7 @@
 #include <QTextBrowser>
 #include <cmath>
 
+#include "ui/scene/SceneView.h"
 #include "ui/wizard/WizardWindow.h"
 
 using namespace wirecal;
@@ -162,6 +163,22 @@ TEST_CASE("The demo flow end to end: teach 3 points x 2 robots over Modbus TCP, 
   QTest::qWait(300);
   CHECK(find<QTextBrowser>(&w, "reviewSummary")->toPlainText().contains(QStringLiteral("KUKA")));
   screenshot(&w, QStringLiteral("4-review"));
+  // The review's 3D view shows the cell: pixels other than the background.
+  SceneView* view = nullptr;
+  for (auto* v : w.findChildren<SceneView*>())
+    if (v->isVisible()) view = v;
+  REQUIRE(view);
+  QTest::qWait(200);
+  const QImage img = view->renderedImage();
+  REQUIRE_FALSE(img.isNull());
+  const QRgb bg = SceneView::backgroundColor().rgb();
+  int drawn = 0;
+  for (int y = 0; y < img.height(); ++y)
+    for (int x = 0; x < img.width(); ++x)
+      drawn += (img.pixel(x, y) & 0xFFFFFF) != (bg & 0xFFFFFF);
+  INFO("non-background pixels: " << drawn << " of " << img.width() * img.height());
+  CHECK(drawn > img.width() * img.height() / 50);
+  CHECK(img.save(QDir(QStringLiteral(WIRECAL_ARTIFACT_DIR)).filePath(QStringLiteral("4-review-3d.png"))));
 
   QTest::mouseClick(find<QPushButton>(&w, "nextButton"), Qt::LeftButton);
   REQUIRE(w.step() == WizardWindow::Export);

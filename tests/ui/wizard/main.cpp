@@ -5,14 +5,10 @@
 #include <QApplication>
 #include <QLocale>
 
-#if __has_include("ui/scene/VtkWidget.h")
 #include "ui/scene/VtkWidget.h"
-#endif
 
 int main(int argc, char** argv) {
-#if __has_include("ui/scene/VtkWidget.h")
   wirecal::ui::VtkWidget::setDefaultFormat();
-#endif
   QApplication app(argc, argv);
   // Numbers on screen follow the locale, without thousands separators (coordinates read badly with them).
   QLocale locale;
