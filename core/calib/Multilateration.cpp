@@ -16,6 +16,7 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
+#include "calib/SmallLinalg.h"
 #include "calib/Statistics.h"
 #include "calib/Text.h"
 
@@ -47,14 +48,18 @@ double cost(const FitSet& s, const Vec3& p, const std::vector<int>& idx) {
   return c;
 }
 
-FitSet subset(const FitSet& s, const std::vector<int>& idx) {
-  FitSet out;
+// The samples idx of s, into out (its storage is reused).
+void gather(const FitSet& s, const std::vector<int>& idx, FitSet& out) {
+  out.tcp.clear();
+  out.range.clear();
   for (int i : idx) {
     out.tcp.push_back(s.tcp[static_cast<size_t>(i)]);
     out.range.push_back(s.range[static_cast<size_t>(i)]);
   }
-  return out;
 }
+
+bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_iterations,
+            const double* weights);
 
 // Critical values depend only on (probability, degrees of freedom) and recur for every point and
 // candidate: computed once per thread.
@@ -212,21 +217,21 @@ struct Robust {
 
 // Least median of squares over 4-sample subsets (all of them for small sets, a fixed-seed random
 // selection for large ones): a start that up to half the samples being faulty cannot pull.
-bool lmedsStart(const FitSet& set, Vec3& best) {
+// `linear` is the linear start of the whole set (nullptr when it does not exist).
+bool lmedsStart(const FitSet& set, const Vec3* linear, Vec3& best) {
   const size_t n = set.tcp.size();
   double best_med = std::numeric_limits<double>::infinity();
   std::vector<double> r(n);
   auto score = [&](const Vec3& p) {
     for (size_t i = 0; i < n; ++i)
       r[i] = std::abs((set.tcp[i] - p).norm() - set.range[i]);
-    const double med = stats::median(r);
+    const double med = stats::medianInPlace(r.data(), n);
     if (med < best_med) {
       best_med = med;
       best = p;
     }
   };
-  Vec3 p;
-  if (linearStart(set.tcp, set.range, p)) score(p);
+  if (linear) score(*linear);
   Vec3 t[4];
   double l[4];
   auto trySubset = [&](size_t a, size_t b, size_t c, size_t d) {
@@ -293,7 +298,12 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
 
   const size_t n = set.tcp.size();
   const double small_n = n > 3 ? std::sqrt(static_cast<double>(n) / static_cast<double>(n - 3)) : 1.0;
-  std::vector<double> r(n), w(n);
+  std::vector<double> r(n), w(n), a(n);
+  auto madScale = [&]() {
+    for (size_t i = 0; i < n; ++i)
+      a[i] = std::abs(r[i]);
+    return 1.482602218505602 * stats::medianInPlace(a.data(), n);
+  };
   auto residuals = [&](const Vec3& q) {
     for (size_t i = 0; i < n; ++i)
       r[i] = (set.tcp[i] - q).norm() - set.range[i];
@@ -302,7 +312,7 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
   double scale = o.sensor_noise_mm;
   for (int it = 0; it < (tukey ? 30 : 0); ++it) {
     residuals(p);
-    scale = std::max(stats::madScale(r) * small_n, o.sensor_noise_mm);
+    scale = std::max(madScale() * small_n, o.sensor_noise_mm);
     int nonzero = 0;
     for (size_t i = 0; i < n; ++i) {
       const double u = r[i] / (kTukeyC * scale);
@@ -311,7 +321,7 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
     }
     if (nonzero < 4) break;
     Vec3 q = p;
-    if (!refinePoint(set.tcp, set.range, q, 20, &w)) break;
+    if (!refine(set.tcp.data(), set.range.data(), n, q, 20, w.data())) break;
     const double step = (q - p).norm();
     p = q;
     if (step < 1e-7) break;
@@ -326,21 +336,25 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
   if (tukey && count < 4) std::fill(in.begin(), in.end(), 1);
 
   // 2. Confirm: one sample at a time, externally studentised residuals against a Bonferroni t.
+  std::vector<int> idx;
+  idx.reserve(n);
   auto indices = [&]() {
-    std::vector<int> idx;
+    idx.clear();
     for (size_t i = 0; i < n; ++i)
       if (in[i]) idx.push_back(static_cast<int>(i));
-    return idx;
   };
+  FitSet part;
+  part.tcp.reserve(n);
+  part.range.reserve(n);
   // The least-squares path enters with the fit of every sample already made; the Tukey path must
   // refit its tentative inliers. After that, only a changed inlier set needs a new fit.
   bool need_refit = tukey;
   for (size_t guard = 0; guard < 3 * n + 3; ++guard) {
-    std::vector<int> idx = indices();
+    indices();
     if (need_refit) {
       Vec3 q = p;
-      const FitSet part = subset(set, idx);
-      if (!refinePoint(part.tcp, part.range, q, o.max_iterations)) break;
+      gather(set, idx, part);
+      if (!refine(part.tcp.data(), part.range.data(), part.tcp.size(), q, o.max_iterations, nullptr)) break;
       p = q;
     }
     need_refit = true;
@@ -392,7 +406,8 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
     break;
   }
   out.p = p;
-  out.inliers = indices();
+  indices();
+  out.inliers = idx;
   return out;
 }
 
@@ -476,16 +491,17 @@ bool linearStart(const std::vector<Vec3>& tcp, const std::vector<double>& range_
   return p.allFinite();
 }
 
-bool refinePoint(const std::vector<Vec3>& tcp, const std::vector<double>& range_mm, Vec3& p,
-                 int max_iterations, const std::vector<double>* weights) {
-  const size_t n = tcp.size();
+namespace {
+
+bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_iterations,
+            const double* weights) {
   if (n < 3 || !p.allFinite()) return false;
   auto eval = [&](const Vec3& q, Mat3* JtJ, Vec3* Jtr) {
     double c = 0;
     if (JtJ) JtJ->setZero();
     if (Jtr) Jtr->setZero();
     for (size_t i = 0; i < n; ++i) {
-      const double w = weights ? (*weights)[i] : 1.0;
+      const double w = weights ? weights[i] : 1.0;
       if (w <= 0) continue;
       const Vec3 d = q - tcp[i];
       const double dn = d.norm();
@@ -508,7 +524,7 @@ bool refinePoint(const std::vector<Vec3>& tcp, const std::vector<double>& range_
     for (int tries = 0; tries < 20; ++tries) {
       Mat3 A = JtJ;
       A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-9).matrix();
-      const Vec3 step = -A.ldlt().solve(Jtr);  // pivoted: robust when the layout is (nearly) planar
+      const Vec3 step = -ldltSolve3(A, Jtr);  // pivoted: robust when the layout is (nearly) planar
       if (!step.allFinite()) return false;
       const Vec3 q = p + step;
       const double cq = eval(q, nullptr, nullptr);
@@ -526,6 +542,14 @@ bool refinePoint(const std::vector<Vec3>& tcp, const std::vector<double>& range_
     if (!improved) return p.allFinite();  // at a minimum within numerical precision
   }
   return p.allFinite();
+}
+
+}  // namespace
+
+bool refinePoint(const std::vector<Vec3>& tcp, const std::vector<double>& range_mm, Vec3& p,
+                 int max_iterations, const std::vector<double>* weights) {
+  return refine(tcp.data(), range_mm.data(), tcp.size(), p, max_iterations,
+                weights ? weights->data() : nullptr);
 }
 
 PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions& o) {
@@ -572,14 +596,15 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     starts.emplace_back(q - 2.0 * (q - layout.centroid).dot(layout.normal) * layout.normal, tukey);
   };
   Vec3 lin;
-  if (linearStart(set.tcp, set.range, lin)) {
+  const bool have_lin = linearStart(set.tcp, set.range, lin);
+  if (have_lin) {
     addWithMirror(lin, false);
   } else {
     for (const Vec3& q : planarStarts(set, layout))
       starts.emplace_back(q, false);
   }
   Vec3 rob;
-  if (o.robust && lmedsStart(set, rob)) {
+  if (o.robust && lmedsStart(set, have_lin ? &lin : nullptr, rob)) {
     // When the robust start is the linear one (clean data), plain least squares from it would only
     // repeat the fits above.
     if (starts.empty() || (rob - starts.front().first).norm() > 0.5) addWithMirror(rob, false);
@@ -587,6 +612,7 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
   }
 
   std::vector<PointFit> fits;
+  std::vector<std::pair<std::vector<int>, Layout>> layouts;
   for (const auto& [start, tukey] : starts) {
     Robust rf = robustFit(set, start, layout, o, tukey);
     if (!rf.ok) continue;
@@ -629,10 +655,17 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
       continue;
     }
     f.covariance_mm2 = f.sigma_mm * f.sigma_mm * N.inverse();
-    std::vector<Vec3> used_tcp;
-    for (int i : rf.inliers)
-      used_tcp.push_back(set.tcp[static_cast<size_t>(i)]);
-    const Layout ul = layoutOf(used_tcp);
+    // Layout of the used teach points; the starts mostly end on the same inlier sets.
+    auto cached =
+        std::find_if(layouts.begin(), layouts.end(), [&](const auto& e) { return e.first == rf.inliers; });
+    if (cached == layouts.end()) {
+      std::vector<Vec3> used_tcp;
+      for (int i : rf.inliers)
+        used_tcp.push_back(set.tcp[static_cast<size_t>(i)]);
+      layouts.emplace_back(rf.inliers, layoutOf(used_tcp));
+      cached = layouts.end() - 1;
+    }
+    const Layout& ul = cached->second;
     f.plane_normal = ul.normal;
     f.thickness_mm = ul.thickness;
     f.extent_mm = ul.extent;

@@ -7,12 +7,16 @@
 namespace wirecal::calib::stats {
 
 double median(std::vector<double> values) {
-  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
-  const auto mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid), values.end());
+  return medianInPlace(values.data(), values.size());
+}
+
+double medianInPlace(double* values, size_t n) {
+  if (n == 0) return std::numeric_limits<double>::quiet_NaN();
+  const auto mid = n / 2;
+  std::nth_element(values, values + mid, values + n);
   const double upper = values[mid];
-  if (values.size() % 2 == 1) return upper;
-  const double lower = *std::max_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(mid));
+  if (n % 2 == 1) return upper;
+  const double lower = *std::max_element(values, values + mid);
   return 0.5 * (lower + upper);
 }
 

@@ -1,12 +1,15 @@
 #pragma once
 // Small statistics helpers for the robust fits. Plain C++, no Qt.
 
+#include <cstddef>
 #include <vector>
 
 namespace wirecal::calib::stats {
 
 // Median of the values (copy is sorted). NaN for an empty input.
 double median(std::vector<double> values);
+// The same median of values[0..n), reordering them in place (no allocation).
+double medianInPlace(double* values, size_t n);
 
 // 1.4826 * median(|v|): a robust estimate of the standard deviation of residuals centred on zero.
 double madScale(const std::vector<double>& residuals);

@@ -1,19 +1,18 @@
 #pragma once
 // Number and list formatting for the solver's messages (C locale, fixed decimals).
 
-#include <sstream>
+#include <charconv>
 #include <string>
 #include <vector>
 
 namespace wirecal::calib::text {
 
+// std::to_chars formats as printf("%.*f") in the C locale, whatever the process locale is.
 inline std::string fixed(double v, int decimals = 2) {
-  std::ostringstream s;
-  s.imbue(std::locale::classic());
-  s.setf(std::ios::fixed);
-  s.precision(decimals);
-  s << v;
-  return s.str();
+  char buf[512];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  if (res.ec != std::errc()) return std::to_string(v);
+  return std::string(buf, res.ptr);
 }
 
 // "1, 2, 5"

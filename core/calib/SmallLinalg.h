@@ -1,0 +1,85 @@
+#pragma once
+// Fixed-size linear algebra for the hot loops of the point fit, written out so that it needs no
+// generic machinery: the same operations in the same order as Eigen's implementation, so that the
+// results are identical to the last bit (tests/core/calib/SmallLinalgTest.cpp compares them).
+
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "geometry/Transform.h"
+
+namespace wirecal::calib {
+
+// x = A^-1 b by the pivoted LDL^T factorisation of the symmetric A (its lower triangle is read):
+// exactly what Eigen::LDLT<Mat3>(A).solve(b) computes (diagonal pivoting on the largest remaining
+// diagonal entry, pseudo-inverse of D below the smallest normal number), which keeps the step well
+// defined when the teach layout is (nearly) planar.
+inline geometry::Vec3 ldltSolve3(const geometry::Mat3& A, const geometry::Vec3& b) {
+  double m[3][3];
+  for (int j = 0; j < 3; ++j)
+    for (int i = j; i < 3; ++i)
+      m[i][j] = A(i, j);
+  int tr[3] = {0, 1, 2};
+  for (int k = 0; k < 3; ++k) {
+    // Largest remaining diagonal entry (the first one on ties).
+    int big = k;
+    double big_abs = std::abs(m[k][k]);
+    for (int i = k + 1; i < 3; ++i)
+      if (std::abs(m[i][i]) > big_abs) {
+        big_abs = std::abs(m[i][i]);
+        big = i;
+      }
+    tr[k] = big;
+    if (big != k) {
+      for (int j = 0; j < k; ++j)
+        std::swap(m[k][j], m[big][j]);
+      for (int i = big + 1; i < 3; ++i)
+        std::swap(m[i][k], m[i][big]);
+      std::swap(m[k][k], m[big][big]);
+      for (int i = k + 1; i < big; ++i) {
+        const double t = m[i][k];
+        m[i][k] = m[big][i];
+        m[big][i] = t;
+      }
+    }
+    if (k == 1) {
+      const double t0 = m[0][0] * m[1][0];
+      m[1][1] -= m[1][0] * t0;
+      m[2][1] -= m[2][0] * t0;
+    } else if (k == 2) {
+      const double t0 = m[0][0] * m[2][0];
+      const double t1 = m[1][1] * m[2][1];
+      m[2][2] -= m[2][0] * t0 + m[2][1] * t1;
+    }
+    const double akk = m[k][k];
+    const bool valid = std::abs(akk) > 0.0;
+    if (k == 0 && !valid) {  // zero diagonal: nothing to factor
+      tr[0] = 0;
+      tr[1] = 1;
+      tr[2] = 2;
+      break;
+    }
+    if (valid)
+      for (int i = k + 1; i < 3; ++i)
+        m[i][k] /= akk;
+  }
+  double x[3] = {b(0), b(1), b(2)};
+  for (int k = 0; k < 3; ++k)
+    std::swap(x[k], x[tr[k]]);
+  x[1] -= m[1][0] * x[0];
+  x[2] -= m[2][0] * x[0] + m[2][1] * x[1];
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(m[i][i]) > std::numeric_limits<double>::min())
+      x[i] /= m[i][i];
+    else
+      x[i] = 0.0;
+  }
+  x[1] -= m[2][1] * x[2];
+  x[0] -= m[1][0] * x[1] + m[2][0] * x[2];
+  for (int k = 2; k >= 0; --k)
+    std::swap(x[k], x[tr[k]]);
+  return geometry::Vec3(x[0], x[1], x[2]);
+}
+
+}  // namespace wirecal::calib

@@ -1,0 +1,55 @@
+#include <catch2/catch.hpp>
+
+#include <cstring>
+#include <random>
+
+#include <Eigen/Cholesky>
+
+#include "calib/SmallLinalg.h"
+#include "calib/Statistics.h"
+
+using namespace wirecal;
+using geometry::Mat3;
+using geometry::Vec3;
+
+namespace {
+bool sameBits(const Vec3& a, const Vec3& b) {
+  return std::memcmp(a.data(), b.data(), 3 * sizeof(double)) == 0;
+}
+}  // namespace
+
+// The point fit's step solve must be the pivoted LDLT, to the last bit: planar layouts depend on it.
+TEST_CASE("The 3x3 LDLT solve is bit-identical to Eigen's LDLT", "[linalg]") {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g(0, 1);
+  int differ = 0;
+  for (int t = 0; t < 20000; ++t) {
+    Mat3 A = Mat3::Zero();
+    const int kind = t % 6;
+    const int terms = kind == 0 ? 1 : kind == 1 ? 2 : 3 + t % 10;
+    for (int k = 0; k < terms; ++k) {
+      Vec3 u(g(rng), g(rng), kind == 2 ? 1e-7 * g(rng) : g(rng));  // kind 2: nearly planar
+      if (kind == 3) u.z() = 0;                                    // exactly planar
+      A += u.normalized() * u.normalized().transpose();
+    }
+    if (kind == 4) A = -A;
+    const double lambda = std::pow(10.0, -12.0 + 12.0 * static_cast<double>(rng() % 1000) / 1000.0);
+    A.diagonal() += lambda * (A.diagonal().array() + 1e-9).matrix();
+    if (kind == 5 && t % 12 == 5) A.setZero();
+    const Vec3 b(g(rng), g(rng), g(rng));
+    if (!sameBits(calib::ldltSolve3(A, b), Vec3(A.ldlt().solve(b)))) ++differ;
+  }
+  CHECK(differ == 0);
+}
+
+TEST_CASE("The in-place median equals the copying one", "[stats]") {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-5, 5);
+  for (int n = 1; n < 40; ++n) {
+    std::vector<double> v(static_cast<size_t>(n));
+    for (auto& x : v)
+      x = u(rng);
+    const double expected = calib::stats::median(v);
+    CHECK(calib::stats::medianInPlace(v.data(), v.size()) == expected);
+  }
+}
