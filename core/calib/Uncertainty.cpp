@@ -5,6 +5,8 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "calib/Statistics.h"
+
 namespace wirecal::calib {
 
 PointUncertainty uncertaintyAt(const PoseCovariance& cov, const Mat4& T, const Vec3& q) {
@@ -59,25 +61,66 @@ Vec3 varianceAxes(const Mat3& cov) {
   return Vec3(lam(2), lam(1), lam(0));
 }
 
+constexpr int kPhi = 8;
+
+// The angles of the quadrature and their sines and cosines, computed once (the same expressions as
+// at their use, so the values are the same).
+struct Nodes {
+  double cos_phi[kPhi], sin_phi[kPhi];
+  double sin_tau[16], cos_tau[16];  // tau on the full quarter turn
+};
+const Nodes& nodes() {
+  static const Nodes n = [] {
+    Nodes t{};
+    for (int i = 0; i < kPhi; ++i) {
+      const double phi = geometry::kPi / 2 * (i + 0.5) / kPhi;
+      t.cos_phi[i] = std::cos(phi);
+      t.sin_phi[i] = std::sin(phi);
+    }
+    for (int k = 0; k < 16; ++k) {
+      const double tau = geometry::kPi / 2 * kNodes[k];
+      t.sin_tau[k] = std::sin(tau);
+      t.cos_tau[k] = std::cos(tau);
+    }
+    return t;
+  }();
+  return n;
+}
+
 // P(l1 z1^2 + l2 z2^2 + l3 z3^2 <= x), l1 the largest: polar coordinates in (z2, z3) and
 // rho = rho_max sin(tau) make the integrand smooth, erf(sqrt(x / (2 l1)) cos tau). The angle integrand
-// is even and pi-periodic, so a midpoint rule on a quarter turn is exponentially accurate.
+// is even and pi-periodic, so a midpoint rule on a quarter turn is exponentially accurate. On the
+// full quarter turn in tau the erf factors do not depend on the angle phi: computed once.
 double cdf(const Vec3& lam, double x) {
   if (!(x > 0)) return 0.0;
-  constexpr int kPhi = 8;
+  const Nodes& nd = nodes();
   const double a = std::sqrt(x / (2 * lam(0)));
+  double erf_full[16];
+  bool have_erf_full = false;
   double total = 0;
   for (int i = 0; i < kPhi; ++i) {
-    const double phi = geometry::kPi / 2 * (i + 0.5) / kPhi;
-    const double c = lam(1) * std::cos(phi) * std::cos(phi) + lam(2) * std::sin(phi) * std::sin(phi);
+    const double c = lam(1) * nd.cos_phi[i] * nd.cos_phi[i] + lam(2) * nd.sin_phi[i] * nd.sin_phi[i];
     const double rho_max = std::sqrt(x / c);
     // Beyond rho = 12 the Gaussian factor is below 1e-31: stop there when the ellipse is wider.
-    const double tau_max = rho_max > 12.0 ? std::asin(12.0 / rho_max) : geometry::kPi / 2;
     double inner = 0;
-    for (int k = 0; k < 16; ++k) {
-      const double tau = tau_max * kNodes[k];
-      const double rho = rho_max * std::sin(tau);
-      inner += kWeights[k] * std::exp(-0.5 * rho * rho) * rho * std::cos(tau) * std::erf(a * std::cos(tau));
+    double tau_max = geometry::kPi / 2;
+    if (rho_max > 12.0) {
+      tau_max = std::asin(12.0 / rho_max);
+      for (int k = 0; k < 16; ++k) {
+        const double tau = tau_max * kNodes[k];
+        const double rho = rho_max * std::sin(tau);
+        inner += kWeights[k] * std::exp(-0.5 * rho * rho) * rho * std::cos(tau) * std::erf(a * std::cos(tau));
+      }
+    } else {
+      if (!have_erf_full) {
+        for (int k = 0; k < 16; ++k)
+          erf_full[k] = std::erf(a * nd.cos_tau[k]);
+        have_erf_full = true;
+      }
+      for (int k = 0; k < 16; ++k) {
+        const double rho = rho_max * nd.sin_tau[k];
+        inner += kWeights[k] * std::exp(-0.5 * rho * rho) * rho * nd.cos_tau[k] * erf_full[k];
+      }
     }
     total += inner * tau_max * rho_max;
   }
@@ -99,30 +142,23 @@ double sphereRadius(const Mat3& cov, double p) {
   // Wilson-Hilferty; then regula falsi (Illinois) on cdf(x) - p within a bracket.
   const double s1 = lam.sum(), s2 = lam.squaredNorm();
   const double scale = s2 / s1, nu = s1 * s1 / s2;
-  double guess = scale * nu;  // the mean
-  {
-    // Normal quantile of p by a few Newton steps on erf (p is 0.95 in practice).
-    double q = 1.6;
-    for (int i = 0; i < 20; ++i) {
-      const double f = 0.5 * std::erfc(-q / std::sqrt(2.0)) - p;
-      const double d = std::exp(-0.5 * q * q) / std::sqrt(2 * geometry::kPi);
-      q -= f / d;
-    }
-    const double h = 2.0 / (9.0 * nu);
-    guess = scale * nu * std::pow(std::max(1e-3, 1 - h + q * std::sqrt(h)), 3);
-  }
-  double lo = 0.5 * guess, hi = 1.5 * guess;
+  const double q = stats::normalQuantile(p);
+  const double h = 2.0 / (9.0 * nu);
+  const double guess = scale * nu * std::pow(std::max(1e-3, 1 - h + q * std::sqrt(h)), 3);
+  // The approximation is good to a few percent: a tight bracket around it, widened geometrically
+  // when it does not hold the root.
+  double lo = 0.97 * guess, hi = 1.03 * guess;
   double flo = cdf(lam, lo) - p, fhi = cdf(lam, hi) - p;
   while (flo > 0 && lo > 1e-300) {
     hi = lo;
     fhi = flo;
-    lo *= 0.5;
+    lo *= 0.8;
     flo = cdf(lam, lo) - p;
   }
   while (fhi < 0 && hi < 1e300) {
     lo = hi;
     flo = fhi;
-    hi *= 2.0;
+    hi *= 1.25;
     fhi = cdf(lam, hi) - p;
   }
   int side = 0;
