@@ -1,6 +1,7 @@
 #include "calib/JointSolver.h"
 
 #include <cmath>
+#include <vector>
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -15,6 +16,18 @@ int JointLayout::poseIndex(int robot) const {
 namespace {
 
 using Layout = JointLayout;
+using geometry::Mat3;
+
+// Per (robot, point): x = T_i^-1 P_k is shared by all of its samples, so the Jacobian row of a sample
+// is j = M u with the unit vector u and one 10 x 3 matrix M of the group (rows: dP = R_i u,
+// drho = -u, dphi = [x]x^T u, and the offset row -1 handled apart). J^T W J and J^T W r therefore
+// need only the sums of u u^T, u, u r and r over the group's samples.
+struct GroupSums {
+  Mat3 uu = Mat3::Zero();
+  Vec3 u = Vec3::Zero(), ur = Vec3::Zero();
+  double r = 0;
+  int count = 0;
+};
 
 double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Eigen::MatrixXd* JtJ,
                 Eigen::VectorXd* Jtr, std::vector<double>* residuals) {
@@ -22,17 +35,24 @@ double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Ei
   if (JtJ) JtJ->setZero(n, n);
   if (Jtr) Jtr->setZero(n);
   if (residuals) residuals->assign(pb.observations.size(), 0.0);
-  std::vector<Iso3> inv(s.T_ref_robot.size());
-  for (size_t i = 0; i < inv.size(); ++i)
-    inv[i] = s.T_ref_robot[i].inverse();
+  const size_t robots = s.T_ref_robot.size();
+  const size_t points = s.points_ref_mm.size();
+  // The calibration points in every robot's frame.
+  std::vector<Vec3> x_in(robots * points);
+  std::vector<Mat3> R(robots);
+  for (size_t i = 0; i < robots; ++i) {
+    const Iso3 inv = s.T_ref_robot[i].inverse();
+    R[i] = inv.linear().transpose();
+    for (size_t k = 0; k < points; ++k)
+      x_in[i * points + k] = inv * s.points_ref_mm[k];
+  }
+  std::vector<GroupSums> groups(JtJ ? robots * points : 0);
   double chi2 = 0;
   const double c = pb.estimate_offset ? s.offset_mm : pb.fixed_offset_mm;
-  Eigen::Matrix<double, 1, 10> j;
   for (size_t o = 0; o < pb.observations.size(); ++o) {
     const auto& ob = pb.observations[o];
-    const Iso3& Ti = inv[static_cast<size_t>(ob.robot)];
-    const Vec3 x = Ti * s.points_ref_mm[static_cast<size_t>(ob.point)];
-    const Vec3 d = x - ob.tcp_mm;
+    const size_t g = static_cast<size_t>(ob.robot) * points + static_cast<size_t>(ob.point);
+    const Vec3 d = x_in[g] - ob.tcp_mm;
     const double dn = d.norm();
     const double r = dn - (ob.wire_length_mm + c);
     const double w = 1.0 / pb.robot_sigma_mm[static_cast<size_t>(ob.robot)];
@@ -40,37 +60,50 @@ double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Ei
     chi2 += (w * r) * (w * r);
     if (!JtJ || dn <= 0) continue;
     const Vec3 u = d / dn;
-    // dr/dP = u^T R_i^T ; dr/drho = -u^T ; dr/dphi = u^T [x]x ; dr/dc = -1.
-    j.setZero();
-    // Ti.linear() is R_i^T, so dr/dP = u^T R_i^T = (R_i u)^T with R_i = Ti.linear()^T.
-    j.segment<3>(0) = (Ti.linear().transpose() * u).transpose();
-    j.segment<3>(3) = -u.transpose();
-    j.segment<3>(6) = (geometry::skew(x).transpose() * u).transpose();
-    j(9) = -1.0;
-    const int ip = 3 * ob.point;
-    const int ix = L.poseIndex(ob.robot);
-    const int ic = L.offsetIndex();
-    int idx[10];
-    int cnt = 0;
-    int col[10];
-    for (int a = 0; a < 3; ++a) {
-      idx[cnt] = ip + a;
-      col[cnt++] = a;
-    }
-    if (ix >= 0)
-      for (int a = 0; a < 6; ++a) {
-        idx[cnt] = ix + a;
-        col[cnt++] = 3 + a;
+    GroupSums& gs = groups[g];
+    gs.uu += u * u.transpose();
+    gs.u += u;
+    gs.ur += u * r;
+    gs.r += r;
+    ++gs.count;
+  }
+  if (!JtJ) return chi2;
+  const int ic = L.offsetIndex();
+  for (size_t i = 0; i < robots; ++i) {
+    const double w = 1.0 / pb.robot_sigma_mm[i];
+    const double w2 = w * w;
+    const int ix = L.poseIndex(static_cast<int>(i));
+    for (size_t k = 0; k < points; ++k) {
+      const GroupSums& gs = groups[i * points + k];
+      if (gs.count == 0) continue;
+      // dr/dP = u^T R_i^T ; dr/drho = -u^T ; dr/dphi = u^T [x]x ; dr/dc = -1.
+      Eigen::Matrix<double, 9, 3> M;
+      M.block<3, 3>(0, 0) = R[i];
+      M.block<3, 3>(3, 0) = -Mat3::Identity();
+      M.block<3, 3>(6, 0) = geometry::skew(x_in[i * points + k]).transpose();
+      const int rows = ix >= 0 ? 9 : 3;
+      const Eigen::Matrix<double, 9, 9> H = w2 * (M * gs.uu * M.transpose());
+      const Eigen::Matrix<double, 9, 1> hu = w2 * (M * gs.u);
+      const Eigen::Matrix<double, 9, 1> g = w2 * (M * gs.ur);
+      int idx[9];
+      const int ip = 3 * static_cast<int>(k);
+      for (int a = 0; a < 3; ++a)
+        idx[a] = ip + a;
+      for (int a = 0; a < 6 && ix >= 0; ++a)
+        idx[3 + a] = ix + a;
+      for (int a = 0; a < rows; ++a) {
+        (*Jtr)(idx[a]) += g(a);
+        for (int b = 0; b < rows; ++b)
+          (*JtJ)(idx[a], idx[b]) += H(a, b);
+        if (ic >= 0) {
+          (*JtJ)(idx[a], ic) -= hu(a);
+          (*JtJ)(ic, idx[a]) -= hu(a);
+        }
       }
-    if (ic >= 0) {
-      idx[cnt] = ic;
-      col[cnt++] = 9;
-    }
-    for (int a = 0; a < cnt; ++a) {
-      const double ja = w * j(col[a]);
-      (*Jtr)(idx[a]) += ja * w * r;
-      for (int b = 0; b < cnt; ++b)
-        (*JtJ)(idx[a], idx[b]) += ja * w * j(col[b]);
+      if (ic >= 0) {
+        (*Jtr)(ic) -= w2 * gs.r;
+        (*JtJ)(ic, ic) += w2 * gs.count;
+      }
     }
   }
   return chi2;
