@@ -405,6 +405,15 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
     if (!a || !b) return std::nullopt;
     return Mat4(*a * b->inverse());
   };
+  auto propagateRegistration = [&](size_t r) {
+    propagate(res.robots, static_cast<int>(r),
+              [&](const std::vector<RobotResult>& rs) -> std::optional<Mat4> {
+                const auto x = registerRobot(rs, r);
+                if (!x.ok) return std::nullopt;
+                return toMat(x.T_target_source);
+              });
+  };
+  std::vector<size_t> deferred;  // robots whose registration covariance is not computed yet
   for (size_t r = 0; r < N; ++r) {
     if (r == ref) continue;
     auto& rr = res.robots[r];
@@ -426,12 +435,12 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
         return res;
       }
       T = toMat(reg.T_target_source);
-      propagate(res.robots, static_cast<int>(r),
-                [&](const std::vector<RobotResult>& rs) -> std::optional<Mat4> {
-                  const auto x = registerRobot(rs, r);
-                  if (!x.ok) return std::nullopt;
-                  return toMat(x.T_target_source);
-                });
+      // With the joint method the joint covariance replaces this one: it is needed only when the
+      // joint solve fails.
+      if (options.frame_method == FrameMethod::Joint)
+        deferred.push_back(r);
+      else
+        propagateRegistration(r);
     }
     rr.has_pose = true;
     rr.T_reference_robot = *T;
@@ -486,6 +495,8 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
     }
     const JointSolution js = solveJoint(jp, start);
     if (!js.ok) {
+      for (size_t r : deferred)
+        propagateRegistration(r);
       res.message = js.error;
       return res;
     }
