@@ -87,11 +87,10 @@ bool linearStart4(const Vec3* t, const double* range, Vec3& p) {
     A.row(i) << -2 * d.x(), -2 * d.y(), -2 * d.z(), 1.0;
     b(i) = range[i] * range[i] - d.squaredNorm();
   }
-  Eigen::FullPivLU<Eigen::Matrix4d> lu(A);
   // Relative pivot threshold: 4 nearly coplanar samples determine nothing reliable.
-  lu.setThreshold(1e-6);
-  if (!lu.isInvertible()) return false;
-  p = c + lu.solve(b).head<3>();
+  Eigen::Vector4d x;
+  if (!fullPivSolve4(A, b, 1e-6, x)) return false;
+  p = c + x.head<3>();
   return p.allFinite();
 }
 

@@ -7,6 +7,8 @@
 #include <limits>
 #include <utility>
 
+#include <Eigen/Core>
+
 #include "geometry/Transform.h"
 
 namespace wirecal::calib {
@@ -80,6 +82,80 @@ inline geometry::Vec3 ldltSolve3(const geometry::Mat3& A, const geometry::Vec3& 
   for (int k = 2; k >= 0; --k)
     std::swap(x[k], x[tr[k]]);
   return geometry::Vec3(x[0], x[1], x[2]);
+}
+
+// Solve A x = b (4 x 4) by LU with complete pivoting: exactly what Eigen::FullPivLU<Matrix4d> with
+// setThreshold(threshold) computes, including its rank test. Returns false (x untouched) when A is not
+// invertible at that relative pivot threshold.
+inline bool fullPivSolve4(const Eigen::Matrix4d& A, const Eigen::Vector4d& b, double threshold,
+                          Eigen::Vector4d& x) {
+  double m[4][4];
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      m[i][j] = A(i, j);
+  int row_tr[4], col_tr[4];
+  int nonzero_pivots = 4;
+  double max_pivot = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    // Largest |entry| of the remaining corner, scanned column by column (the first one on ties).
+    int br = k, bc = k;
+    double big = std::abs(m[k][k]);
+    for (int j = k; j < 4; ++j)
+      for (int i = (j == k ? k + 1 : k); i < 4; ++i)
+        if (std::abs(m[i][j]) > big) {
+          big = std::abs(m[i][j]);
+          br = i;
+          bc = j;
+        }
+    if (big == 0.0) {
+      nonzero_pivots = k;
+      for (int i = k; i < 4; ++i)
+        row_tr[i] = col_tr[i] = i;
+      break;
+    }
+    if (big > max_pivot) max_pivot = big;
+    row_tr[k] = br;
+    col_tr[k] = bc;
+    if (br != k)
+      for (int j = 0; j < 4; ++j)
+        std::swap(m[k][j], m[br][j]);
+    if (bc != k)
+      for (int i = 0; i < 4; ++i)
+        std::swap(m[i][k], m[i][bc]);
+    for (int i = k + 1; i < 4; ++i)
+      m[i][k] /= m[k][k];
+    for (int j = k + 1; j < 4; ++j)
+      for (int i = k + 1; i < 4; ++i)
+        m[i][j] -= m[i][k] * m[k][j];
+  }
+  int rank = 0;
+  const double cut = max_pivot * threshold;
+  for (int i = 0; i < nonzero_pivots; ++i)
+    rank += std::abs(m[i][i]) > cut ? 1 : 0;
+  if (rank < 4) return false;
+  // Permutations P (rows) and Q (columns) from the transpositions.
+  int p[4] = {0, 1, 2, 3}, q[4] = {0, 1, 2, 3};
+  for (int k = 3; k >= 0; --k)
+    std::swap(p[k], p[row_tr[k]]);
+  for (int k = 0; k < 4; ++k)
+    std::swap(q[k], q[col_tr[k]]);
+  double c[4];
+  for (int i = 0; i < 4; ++i)
+    c[p[i]] = b(i);
+  // L (unit lower), then U (upper), column by column, skipping zero entries.
+  for (int i = 0; i < 4; ++i)
+    if (c[i] != 0.0)
+      for (int s = i + 1; s < 4; ++s)
+        c[s] -= c[i] * m[s][i];
+  for (int i = 3; i >= 0; --i)
+    if (c[i] != 0.0) {
+      c[i] /= m[i][i];
+      for (int s = 0; s < i; ++s)
+        c[s] -= c[i] * m[s][i];
+    }
+  for (int i = 0; i < 4; ++i)
+    x(q[i]) = c[i];
+  return true;
 }
 
 }  // namespace wirecal::calib

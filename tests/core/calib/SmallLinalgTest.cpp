@@ -4,6 +4,7 @@
 #include <random>
 
 #include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 #include "calib/SmallLinalg.h"
 #include "calib/Statistics.h"
@@ -40,6 +41,49 @@ TEST_CASE("The 3x3 LDLT solve is bit-identical to Eigen's LDLT", "[linalg]") {
     if (!sameBits(calib::ldltSolve3(A, b), Vec3(A.ldlt().solve(b)))) ++differ;
   }
   CHECK(differ == 0);
+}
+
+// The exact 4-sample solve of the least-median search: same pivots, same rank test, same bits.
+TEST_CASE("The 4x4 complete-pivoting solve is bit-identical to Eigen's FullPivLU", "[linalg]") {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g(0, 1);
+  int differ = 0, invertible = 0;
+  for (int t = 0; t < 20000; ++t) {
+    Eigen::Matrix4d A;
+    Eigen::Vector4d b;
+    const int kind = t % 5;  // random; 4 teach points; nearly coplanar; coplanar; repeated rows
+    Vec3 pts[4];
+    Vec3 c = Vec3::Zero();
+    for (auto& q : pts) {
+      q = Vec3(500 * g(rng), 500 * g(rng), kind == 2 ? 1e-4 * g(rng) : kind == 3 ? 0.0 : 500 * g(rng));
+      c += 0.25 * q;
+    }
+    for (int i = 0; i < 4; ++i) {
+      if (kind == 0) {
+        A.row(i) << g(rng), g(rng), g(rng), g(rng);
+        b(i) = g(rng);
+        continue;
+      }
+      const Vec3 d = pts[i] - c;
+      A.row(i) << -2 * d.x(), -2 * d.y(), -2 * d.z(), 1.0;
+      b(i) = 1e5 * g(rng);
+    }
+    if (kind == 4) {
+      A.row(2) = A.row(1);
+      if (t % 10 == 4) A.setZero();
+    }
+    Eigen::FullPivLU<Eigen::Matrix4d> lu(A);
+    lu.setThreshold(1e-6);
+    Eigen::Vector4d expected = Eigen::Vector4d::Zero(), got = Eigen::Vector4d::Zero();
+    const bool inv = lu.isInvertible();
+    if (inv) expected = lu.solve(b);
+    invertible += inv ? 1 : 0;
+    if (calib::fullPivSolve4(A, b, 1e-6, got) != inv ||
+        std::memcmp(expected.data(), got.data(), 4 * sizeof(double)) != 0)
+      ++differ;
+  }
+  CHECK(differ == 0);
+  CHECK(invertible > 5000);
 }
 
 TEST_CASE("The in-place median equals the copying one", "[stats]") {
