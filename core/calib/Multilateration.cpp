@@ -9,6 +9,7 @@
 #include <random>
 #include <sstream>
 #include <tuple>
+#include <utility>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -221,9 +222,11 @@ bool lmedsStart(const FitSet& set, const Vec3* linear, Vec3& best) {
   const size_t n = set.tcp.size();
   double best_med = std::numeric_limits<double>::infinity();
   std::vector<double> r(n);
+  // Most candidates cannot beat the best median: a count tells without the selection.
   auto score = [&](const Vec3& p) {
     for (size_t i = 0; i < n; ++i)
       r[i] = std::abs((set.tcp[i] - p).norm() - set.range[i]);
+    if (!stats::medianMayBeBelow(r.data(), n, best_med)) return;
     const double med = stats::medianInPlace(r.data(), n);
     if (med < best_med) {
       best_med = med;
@@ -650,7 +653,7 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     if (lu.rank() < 3) {
       f.ok = false;
       f.error = "point " + std::to_string(data.point) + ": the teach points do not determine the position";
-      fits.push_back(f);
+      fits.push_back(std::move(f));
       continue;
     }
     f.covariance_mm2 = f.sigma_mm * f.sigma_mm * N.inverse();
@@ -670,7 +673,7 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     f.extent_mm = ul.extent;
     f.normal_sd_mm = std::sqrt(std::max(0.0, ul.normal.dot(f.covariance_mm2 * ul.normal)));
     f.nearly_coplanar = ul.extent > 0 && ul.thickness < o.coplanar_ratio * ul.extent;
-    fits.push_back(f);
+    fits.push_back(std::move(f));
   }
   if (fits.empty()) {
     base.error = "point " + std::to_string(data.point) + ": the fit did not converge";
@@ -693,7 +696,7 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
   size_t bi = 0;
   for (size_t i = 1; i < fits.size(); ++i)
     if (better(fits[i], fits[bi])) bi = i;
-  const PointFit best = fits[bi];
+  const PointFit& best = fits[bi];  // fits is not changed below
   out.candidates.push_back(best);
   if (best.ok) {
     // A mirror: another fit far from the best that explains the best's samples almost as well.
@@ -714,8 +717,7 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     }
     if (mirror >= 0 && best_delta < o.mirror_chi2) {
       // Refit the mirror on the best's samples so that both candidates describe the same data.
-      PointFit m = fits[static_cast<size_t>(mirror)];
-      out.candidates.push_back(m);
+      out.candidates.push_back(std::move(fits[static_cast<size_t>(mirror)]));
     }
   }
   for (auto& f : out.candidates) {

@@ -10,6 +10,9 @@ namespace wirecal::calib::stats {
 double median(std::vector<double> values);
 // The same median of values[0..n), reordering them in place (no allocation).
 double medianInPlace(double* values, size_t n);
+// False only when median(values[0..n)) >= bound, from a count alone: the median can be below the
+// bound only when more than half of the values are (for an even n, both middle values must be).
+bool medianMayBeBelow(const double* values, size_t n, double bound);
 
 // 1.4826 * median(|v|): a robust estimate of the standard deviation of residuals centred on zero.
 double madScale(const std::vector<double>& residuals);

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstring>
 #include <random>
 
@@ -96,4 +97,24 @@ TEST_CASE("The in-place median equals the copying one", "[stats]") {
     const double expected = calib::stats::median(v);
     CHECK(calib::stats::medianInPlace(v.data(), v.size()) == expected);
   }
+}
+
+// The least-median search skips the selection when the count says the median cannot be below the best.
+TEST_CASE("The median pre-check never rejects a median below the bound", "[stats]") {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  int wrong = 0, skipped = 0;
+  for (int t = 0; t < 20000; ++t) {
+    const size_t n = 1 + static_cast<size_t>(t % 15);
+    std::vector<double> v(n);
+    for (auto& x : v)
+      x = t % 3 == 0 ? std::floor(4 * u(rng)) : u(rng);  // ties too
+    const double bound = t % 3 == 0 ? std::floor(5 * u(rng)) : u(rng);
+    const bool may = calib::stats::medianMayBeBelow(v.data(), n, bound);
+    const double med = calib::stats::median(v);
+    if (med < bound && !may) ++wrong;
+    if (!may) ++skipped;
+  }
+  CHECK(wrong == 0);
+  CHECK(skipped > 1000);
 }
