@@ -1,0 +1,120 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+
+#include "calib/SmallLinalg.h"
+#include "calib/Statistics.h"
+
+using namespace wirecal;
+using geometry::Mat3;
+using geometry::Vec3;
+
+namespace {
+bool sameBits(const Vec3& a, const Vec3& b) {
+  return std::memcmp(a.data(), b.data(), 3 * sizeof(double)) == 0;
+}
+}  // namespace
+
+// The point fit's step solve must be the pivoted LDLT, to the last bit: planar layouts depend on it.
+TEST_CASE("The 3x3 LDLT solve is bit-identical to Eigen's LDLT", "[linalg]") {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g(0, 1);
+  int differ = 0;
+  for (int t = 0; t < 20000; ++t) {
+    Mat3 A = Mat3::Zero();
+    const int kind = t % 6;
+    const int terms = kind == 0 ? 1 : kind == 1 ? 2 : 3 + t % 10;
+    for (int k = 0; k < terms; ++k) {
+      Vec3 u(g(rng), g(rng), kind == 2 ? 1e-7 * g(rng) : g(rng));  // kind 2: nearly planar
+      if (kind == 3) u.z() = 0;                                    // exactly planar
+      A += u.normalized() * u.normalized().transpose();
+    }
+    if (kind == 4) A = -A;
+    const double lambda = std::pow(10.0, -12.0 + 12.0 * static_cast<double>(rng() % 1000) / 1000.0);
+    A.diagonal() += lambda * (A.diagonal().array() + 1e-9).matrix();
+    if (kind == 5 && t % 12 == 5) A.setZero();
+    const Vec3 b(g(rng), g(rng), g(rng));
+    if (!sameBits(calib::ldltSolve3(A, b), Vec3(A.ldlt().solve(b)))) ++differ;
+  }
+  CHECK(differ == 0);
+}
+
+// The exact 4-sample solve of the least-median search: same pivots, same rank test, same bits.
+TEST_CASE("The 4x4 complete-pivoting solve is bit-identical to Eigen's FullPivLU", "[linalg]") {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g(0, 1);
+  int differ = 0, invertible = 0;
+  for (int t = 0; t < 20000; ++t) {
+    Eigen::Matrix4d A;
+    Eigen::Vector4d b;
+    const int kind = t % 5;  // random; 4 teach points; nearly coplanar; coplanar; repeated rows
+    Vec3 pts[4];
+    Vec3 c = Vec3::Zero();
+    for (auto& q : pts) {
+      q = Vec3(500 * g(rng), 500 * g(rng), kind == 2 ? 1e-4 * g(rng) : kind == 3 ? 0.0 : 500 * g(rng));
+      c += 0.25 * q;
+    }
+    for (int i = 0; i < 4; ++i) {
+      if (kind == 0) {
+        A.row(i) << g(rng), g(rng), g(rng), g(rng);
+        b(i) = g(rng);
+        continue;
+      }
+      const Vec3 d = pts[i] - c;
+      A.row(i) << -2 * d.x(), -2 * d.y(), -2 * d.z(), 1.0;
+      b(i) = 1e5 * g(rng);
+    }
+    if (kind == 4) {
+      A.row(2) = A.row(1);
+      if (t % 10 == 4) A.setZero();
+    }
+    Eigen::FullPivLU<Eigen::Matrix4d> lu(A);
+    lu.setThreshold(1e-6);
+    Eigen::Vector4d expected = Eigen::Vector4d::Zero(), got = Eigen::Vector4d::Zero();
+    const bool inv = lu.isInvertible();
+    if (inv) expected = lu.solve(b);
+    invertible += inv ? 1 : 0;
+    if (calib::fullPivSolve4(A, b, 1e-6, got) != inv ||
+        std::memcmp(expected.data(), got.data(), 4 * sizeof(double)) != 0)
+      ++differ;
+  }
+  CHECK(differ == 0);
+  CHECK(invertible > 5000);
+}
+
+TEST_CASE("The in-place median equals the copying one", "[stats]") {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-5, 5);
+  for (int n = 1; n < 40; ++n) {
+    std::vector<double> v(static_cast<size_t>(n));
+    for (auto& x : v)
+      x = u(rng);
+    const double expected = calib::stats::median(v);
+    CHECK(calib::stats::medianInPlace(v.data(), v.size()) == expected);
+  }
+}
+
+// The least-median search skips the selection when the count says the median cannot be below the best.
+TEST_CASE("The median pre-check never rejects a median below the bound", "[stats]") {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  int wrong = 0, skipped = 0;
+  for (int t = 0; t < 20000; ++t) {
+    const size_t n = 1 + static_cast<size_t>(t % 15);
+    std::vector<double> v(n);
+    for (auto& x : v)
+      x = t % 3 == 0 ? std::floor(4 * u(rng)) : u(rng);  // ties too
+    const double bound = t % 3 == 0 ? std::floor(5 * u(rng)) : u(rng);
+    const bool may = calib::stats::medianMayBeBelow(v.data(), n, bound);
+    const double med = calib::stats::median(v);
+    if (med < bound && !may) ++wrong;
+    if (!may) ++skipped;
+  }
+  CHECK(wrong == 0);
+  CHECK(skipped > 1000);
+}
