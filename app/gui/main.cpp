@@ -35,8 +35,9 @@ int main(int argc, char** argv) {
                                 QStringLiteral("Start the demo: a simulated sensor and cell"));
   const QCommandLineOption data(QStringLiteral("data-dir"), QStringLiteral("Folder of the saved sessions"),
                                 QStringLiteral("DIR"));
-  const QCommandLineOption timing(QStringLiteral("print-startup-time"),
-                                  QStringLiteral("Print the time from start to the interactive window"));
+  const QCommandLineOption timing(
+      QStringLiteral("print-startup-time"),
+      QStringLiteral("Print the time from start to the interactive window, then quit"));
   cli.addOptions({demo, data, timing});
   cli.process(app);
 
@@ -59,7 +60,9 @@ int main(int argc, char** argv) {
     }
   }
   if (cli.isSet(timing))
-    QTimer::singleShot(0, &window,
-                       [&] { std::cout << "interactive after " << started.elapsed() << " ms" << std::endl; });
+    QTimer::singleShot(0, &window, [&] {
+      std::cout << "interactive after " << started.elapsed() << " ms" << std::endl;
+      QApplication::quit();
+    });
   return QApplication::exec();
 }
