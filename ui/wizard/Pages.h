@@ -101,6 +101,7 @@ class TeachPage : public QWidget {
   QDoubleSpinBox* manual_;
   QLabel* manual_label_;
   QPushButton *capture_, *demo_pose_, *reject_, *delete_, *undo_;
+  QCheckBox* validation_;
   QLabel* feedback_;
   QTableWidget* table_;
   QProgressBar* quality_;

@@ -59,7 +59,7 @@ ReviewPage::ReviewPage(SessionController* c, QWidget* parent) : QWidget(parent),
   chart_->setObjectName(QStringLiteral("residualChart"));
   chart_->setRenderHint(QPainter::Antialiasing);
   chart_->setMinimumHeight(260);
-  chart_->setMinimumWidth(420);
+  chart_->setMinimumWidth(340);
   scene_ = new SceneWidget(right);
   split->setStretchFactor(0, 1);
   split->setStretchFactor(1, 1);

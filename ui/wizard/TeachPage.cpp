@@ -1,3 +1,4 @@
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -100,6 +101,12 @@ TeachPage::TeachPage(SessionController* c, QWidget* parent) : QWidget(parent), c
   buttons->addWidget(demo_pose_);
   buttons->addWidget(capture_, 1);
   ll->addLayout(buttons);
+  validation_ = new QCheckBox(tr("&Validation sample (held out)"), left);
+  validation_->setObjectName(QStringLiteral("validationCapture"));
+  validation_->setToolTip(
+      tr("A validation sample is left out of the fit; the acceptance gate compares its wire "
+         "length with the one the result predicts"));
+  ll->addWidget(validation_);
   feedback_ = new QLabel(left);
   feedback_->setObjectName(QStringLiteral("captureFeedback"));
   feedback_->setWordWrap(true);
@@ -263,7 +270,7 @@ bool TeachPage::captureNow() {
   const geometry::Vec3 tcp(tcp_[0]->value(), tcp_[1]->value(), tcp_[2]->value());
   std::optional<double> manual;
   if (c_->sensorMode() == SensorMode::Manual) manual = manual_->value();
-  const auto o = c_->capture(robot(), point(), tcp, manual);
+  const auto o = c_->capture(robot(), point(), tcp, manual, validation_->isChecked());
   feedback_->setText(o.message);
   feedback_->setStyleSheet(o.ok ? QStringLiteral("color: #15803d;") : QStringLiteral("color: #b91c1c;"));
   return o.ok;
@@ -292,7 +299,9 @@ void TeachPage::refreshSamples() {
     table_->setItem(i, 1, new QTableWidgetItem(mm(s->wire_length_mm)));
     for (int k = 0; k < 3; ++k)
       table_->setItem(i, 2 + k, new QTableWidgetItem(mm(s->tcp_mm[k])));
-    QString residual, status = s->enabled ? tr("used") : tr("rejected: %1").arg(qs(s->reason));
+    QString residual, status = !s->enabled     ? tr("rejected: %1").arg(qs(s->reason))
+                               : s->validation ? tr("validation")
+                                               : tr("used");
     if (pr && list.size() >= 4)
       for (const auto& sf : pr->fit.samples)
         if (sf.sample == s->sample) {

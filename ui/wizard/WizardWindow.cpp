@@ -22,7 +22,7 @@ WizardWindow::WizardWindow(SessionController* c, QWidget* parent) : QMainWindow(
   QFont f = steps_->font();
   f.setPointSizeF(f.pointSizeF() * 1.2);
   steps_->setFont(f);
-  steps_->setFixedWidth(steps_->fontMetrics().horizontalAdvance(tr("5  Export")) * 2);
+  steps_->setFixedWidth(steps_->fontMetrics().horizontalAdvance(tr("5  Export")) * 3 / 2 + 16);
   lay->addWidget(steps_);
   auto* right = new QVBoxLayout;
   lay->addLayout(right, 1);

@@ -7,4 +7,4 @@ target_link_libraries(test_ui_scene PRIVATE WireCal::ui_scene WireCal::test_scen
 target_compile_definitions(test_ui_scene PRIVATE
   WIRECAL_TEST_ARTIFACTS_DIR="${CMAKE_BINARY_DIR}/test-artifacts")
 add_test(NAME "ui.scene" COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_ui_scene>)
-set_tests_properties("ui.scene" PROPERTIES LABELS ui.scene)
+set_tests_properties("ui.scene" PROPERTIES LABELS ui.scene ENVIRONMENT "${WIRECAL_GUI_TEST_ENV}")

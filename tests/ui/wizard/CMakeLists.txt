@@ -5,4 +5,4 @@ target_compile_definitions(test_ui_wizard PRIVATE WIRECAL_ARTIFACT_DIR="${CMAKE_
 add_dependencies(test_ui_wizard wirecal-sensor-sim)
 add_test(NAME "ui.wizard" COMMAND xvfb-run -a -s "-screen 0 1366x768x24" $<TARGET_FILE:test_ui_wizard>)
 set_tests_properties("ui.wizard" PROPERTIES LABELS ui.wizard TIMEOUT 600
-  ENVIRONMENT "WIRECAL_SENSOR_SIM=$<TARGET_FILE:wirecal-sensor-sim>")
+  ENVIRONMENT "WIRECAL_SENSOR_SIM=$<TARGET_FILE:wirecal-sensor-sim>;${WIRECAL_GUI_TEST_ENV}")

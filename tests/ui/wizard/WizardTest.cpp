@@ -5,10 +5,13 @@
 #include <catch2/catch.hpp>
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPlainTextEdit>
 #include <QPushButton>
 #include <QTabBar>
@@ -163,6 +166,8 @@ TEST_CASE("The demo flow end to end: teach 3 points x 2 robots over Modbus TCP, 
   QTest::qWait(300);
   CHECK(find<QTextBrowser>(&w, "reviewSummary")->toPlainText().contains(QStringLiteral("KUKA")));
   screenshot(&w, QStringLiteral("4-review"));
+  CHECK(w.width() <= 1366);
+  CHECK(w.height() <= 768);
   // The review's 3D view shows the cell: pixels other than the background.
   SceneView* view = nullptr;
   for (auto* v : w.findChildren<SceneView*>())
@@ -198,6 +203,44 @@ TEST_CASE("The demo flow end to end: teach 3 points x 2 robots over Modbus TCP, 
   QTest::mouseClick(find<QPushButton>(&w, "backButton"), Qt::LeftButton);
   CHECK(w.step() == WizardWindow::Teach);
   CHECK(c.session().samples.size() == 60);
+
+  // A validation sample taken with a wrong TCP (20 mm off) fails the acceptance gate: export is
+  // blocked until a reason is stated, and the reason goes into the file.
+  select(&w, 3, 1);
+  find<QCheckBox>(&w, "validationCapture")->setChecked(true);
+  QTest::mouseClick(find<QPushButton>(&w, "nextDemoPose"), Qt::LeftButton);
+  auto* x = find<QDoubleSpinBox>(&w, "tcpX");
+  x->setValue(x->value() + 20);
+  REQUIRE(waitUntil(
+      [&] { return find<QPushButton>(&w, "captureButton")->isEnabled() && w.teachPage()->captureNow(); },
+      8000));
+  find<QCheckBox>(&w, "validationCapture")->setChecked(false);
+  CHECK(c.session().samples.back().validation);
+  REQUIRE(waitUntil(
+      [&] {
+        return c.result() && !c.solving() && c.result()->ok() &&
+               !c.result()->checks.validation.samples.empty();
+      },
+      10000));
+  CHECK_FALSE(c.result()->checks.validation.passed);
+  w.goTo(WizardWindow::Export);
+  QApplication::processEvents();
+  CHECK_FALSE(find<QPushButton>(&w, "exportCopy")->isEnabled());
+  CHECK(find<QLabel>(&w, "exportGate")->text().contains(QStringLiteral("Blocked")));
+  screenshot(&w, QStringLiteral("7-export-blocked"));
+  CHECK(w.width() <= 1366);
+  CHECK(w.height() <= 768);
+  auto* ov = w.findChildren<QCheckBox*>().last();
+  for (auto* cb : w.findChildren<QCheckBox*>())
+    if (cb->text().contains(QStringLiteral("anyway"))) ov = cb;
+  ov->setChecked(true);
+  CHECK_FALSE(find<QPushButton>(&w, "exportCopy")->isEnabled());  // a reason is required
+  for (auto* le : w.findChildren<QLineEdit*>())
+    if (le->placeholderText().contains(QStringLiteral("reason")))
+      QTest::keyClicks(le, QStringLiteral("test of the gate"));
+  QApplication::processEvents();
+  CHECK(find<QPushButton>(&w, "exportCopy")->isEnabled());
+  CHECK(find<QPlainTextEdit>(&w, "exportPreview")->toPlainText().contains(QStringLiteral("OVERRIDE")));
 }
 
 TEST_CASE("A sensor that dies mid-teach: the fault is shown, Capture is disabled, and it recovers", "[gui]") {
