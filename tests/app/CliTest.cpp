@@ -2,8 +2,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,26 +11,14 @@
 #include <string>
 
 #include "geometry/Conventions.h"
+#include "support/Process.h"
 #include "support/SyntheticCell.h"
 
 namespace {
-struct Run {
-  int code = -1;
-  std::string out;
-};
+using Run = wirecal::testing::CommandResult;
 
 Run run(const std::string& args) {
-  const std::string cmd = std::string(WIRECAL_CLI_PATH) + " " + args + " 2>&1";
-  Run r;
-  FILE* p = popen(cmd.c_str(), "r");
-  REQUIRE(p);
-  std::array<char, 4096> buf{};
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0)
-    r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return wirecal::testing::runCommand(std::string(WIRECAL_CLI_PATH) + " " + args);
 }
 
 std::string shared(const std::string& rel) {

@@ -205,13 +205,9 @@ TEST_CASE("The simulator's fault flags reach the reader as classified errors", "
 }
 
 TEST_CASE("RTU through socat: the simulator answers mbpoll and wirecal-cli", "[sensor-tools]") {
-  const fs::path dir = fs::temp_directory_path() / ("wirecal-rtu-tools-" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  const std::string a = (dir / "a").string(), b = (dir / "b").string();
-  ChildProcess socat;
-  REQUIRE(socat.start({"socat", "pty,raw,echo=0,link=" + a, "pty,raw,echo=0,link=" + b}));
-  for (int i = 0; i < 250 && !(fs::exists(a) && fs::exists(b)); ++i)
-    std::this_thread::sleep_for(20ms);
+  wirecal::testing::PseudoTerminalPair pty;
+  REQUIRE(pty.ok());
+  const std::string a = pty.a(), b = pty.b();
   ChildProcess sim;
   REQUIRE(sim.start({kSim, "--rtu", a, "--length", "1500.5", "--unit", "3"}));
   REQUIRE(sim.waitFor("serving Modbus RTU", 5s));

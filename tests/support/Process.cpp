@@ -8,6 +8,8 @@
 
 #include <array>
 #include <cstdio>
+#include <filesystem>
+#include <thread>
 
 namespace wirecal::testing {
 
@@ -100,6 +102,24 @@ int ChildProcess::stop(int signal_number) {
   if (out_fd_ >= 0) close(out_fd_);
   out_fd_ = -1;
   return status;
+}
+
+PseudoTerminalPair::PseudoTerminalPair() {
+  static int counter = 0;
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() /
+      ("wirecal-pty-" + std::to_string(getpid()) + "-" + std::to_string(counter++));
+  std::filesystem::create_directories(dir);
+  a_ = (dir / "a").string();
+  b_ = (dir / "b").string();
+  std::filesystem::remove(a_);
+  std::filesystem::remove(b_);
+  if (!socat_.start({"socat", "pty,raw,echo=0,link=" + a_, "pty,raw,echo=0,link=" + b_})) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!(std::filesystem::exists(a_) && std::filesystem::exists(b_)) &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5))
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ok_ = std::filesystem::exists(a_) && std::filesystem::exists(b_);
 }
 
 CommandResult runCommand(const std::string& command) {

@@ -34,6 +34,21 @@ class ChildProcess {
   std::string buffer_;
 };
 
+// A virtual serial cable: socat linking two pseudo-terminals, reachable as a() and b() (symbolic links
+// in a private temporary folder). ok() is false when socat is missing or the links did not appear.
+class PseudoTerminalPair {
+ public:
+  PseudoTerminalPair();
+  bool ok() const { return ok_; }
+  const std::string& a() const { return a_; }
+  const std::string& b() const { return b_; }
+
+ private:
+  ChildProcess socat_;
+  std::string a_, b_;
+  bool ok_ = false;
+};
+
 // Runs a command line through the shell and returns (exit code, merged output).
 struct CommandResult {
   int code = -1;

@@ -23,25 +23,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A virtual serial cable: two linked pseudo-terminals.
+// A virtual serial cable: two linked pseudo-terminals (ends a and b).
 struct PtyPair {
-  wirecal::testing::ChildProcess socat;
+  wirecal::testing::PseudoTerminalPair pair;
   std::string a, b;
-  PtyPair() {
-    const fs::path dir = fs::temp_directory_path() / ("wirecal-rtu-" + std::to_string(getpid()));
-    fs::create_directories(dir);
-    a = (dir / "a").string();
-    b = (dir / "b").string();
-    fs::remove(a);
-    fs::remove(b);
-    REQUIRE(socat.start({"socat", "pty,raw,echo=0,link=" + a, "pty,raw,echo=0,link=" + b}));
-    const auto t0 = std::chrono::steady_clock::now();
-    while (!(fs::exists(a) && fs::exists(b)) &&
-           std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5))
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    REQUIRE(fs::exists(a));
-    REQUIRE(fs::exists(b));
-  }
+  PtyPair() : a(pair.a()), b(pair.b()) { REQUIRE(pair.ok()); }
 };
 
 SensorConfig rtuConfig(const std::string& device) {
