@@ -6,6 +6,8 @@
 #include <QFontDatabase>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
@@ -164,10 +166,16 @@ void ExportPage::updatePreview() {
   text_ = QString::fromStdString(r.text);
   if (gate_failed && overridden) {
     // The stated reason goes into the file, under the header's comment marker.
-    const QString marker = text_.section(QLatin1Char(' '), 0, 0);
-    if (!text_.startsWith(QLatin1Char('{')))
-      text_.prepend(QStringLiteral("%1 OVERRIDE of the failed acceptance gate: %2\n")
-                        .arg(marker, reason_->text().trimmed()));
+    const QString why =
+        QStringLiteral("OVERRIDE of the failed acceptance gate: %1").arg(reason_->text().trimmed());
+    if (text_.startsWith(QLatin1Char('{'))) {
+      // JSON has no comments: the reason is a field of the transform file.
+      QJsonObject o = QJsonDocument::fromJson(text_.toUtf8()).object();
+      o[QStringLiteral("override")] = why;
+      text_ = QString::fromUtf8(QJsonDocument(o).toJson(QJsonDocument::Indented));
+    } else {
+      text_.prepend(text_.section(QLatin1Char(' '), 0, 0) + QLatin1Char(' ') + why + QLatin1Char('\n'));
+    }
   }
   preview_->setPlainText(text_);
   const bool allowed = !gate_failed || overridden;

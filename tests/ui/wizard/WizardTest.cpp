@@ -241,6 +241,10 @@ TEST_CASE("The demo flow end to end: teach 3 points x 2 robots over Modbus TCP, 
   QApplication::processEvents();
   CHECK(find<QPushButton>(&w, "exportCopy")->isEnabled());
   CHECK(find<QPlainTextEdit>(&w, "exportPreview")->toPlainText().contains(QStringLiteral("OVERRIDE")));
+  auto* format = find<QComboBox>(&w, "exportFormat");
+  format->setCurrentIndex(format->findData(static_cast<int>(exporters::Format::Json)));
+  QApplication::processEvents();
+  CHECK(find<QPlainTextEdit>(&w, "exportPreview")->toPlainText().contains(QStringLiteral("\"override\"")));
 }
 
 TEST_CASE("A sensor that dies mid-teach: the fault is shown, Capture is disabled, and it recovers", "[gui]") {
