@@ -1,8 +1,9 @@
 add_executable(wirecal-cli
   cli/main.cpp
   cli/Report.cpp
-  cli/SensorCommand.cpp)
-target_link_libraries(wirecal-cli PRIVATE WireCal::session WireCal::calib WireCal::sensor WireCal::exporters WireCal::flags)
+  cli/SensorCommand.cpp
+  cli/SessionCommands.cpp)
+target_link_libraries(wirecal-cli PRIVATE WireCal::session WireCal::calib WireCal::sensor WireCal::exporters WireCal::store WireCal::flags)
 install(TARGETS wirecal-cli RUNTIME DESTINATION bin)
 
 add_executable(wirecal-bench bench/main.cpp bench/SensorBench.cpp)

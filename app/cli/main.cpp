@@ -19,6 +19,7 @@
 #include "Args.h"
 #include "Report.h"
 #include "SensorCommand.h"
+#include "SessionCommands.h"
 #include "calib/Calibration.h"
 #include "calib/MonteCarlo.h"
 #include "calib/TcpCalibration.h"
@@ -50,7 +51,7 @@ const char* kUsage =
     "      FORMAT: abb-rapid abb-moc kuka fanuc ur staubli yaskawa json csv matrix\n";
 
 std::string usageText() {
-  return std::string(kUsage) + wirecal::cli::kSensorUsage;
+  return std::string(kUsage) + wirecal::cli::kSensorUsage + wirecal::cli::kSessionUsage;
 }
 
 int usageError(const std::string& message) {
@@ -369,6 +370,18 @@ int main(int argc, char** argv) {
     if (cmd == "solve") return solve(args);
     if (cmd == "tcp") return tcp(args);
     if (cmd == "export") return exportCommand(args);
+    if (cmd == "sessions") {
+      if (args.empty() || args.front() != "list")
+        return usageError("sessions: the command is 'sessions list'");
+      args.erase(args.begin());
+      return wirecal::cli::sessionsList(args);
+    }
+    if (cmd == "session") {
+      if (args.empty()) return usageError("session: give import, show or export");
+      const std::string verb = args.front();
+      args.erase(args.begin());
+      return wirecal::cli::sessionCommand(verb, args);
+    }
     if (cmd == "sensor") {
       if (args.empty() || args.front() != "read") return usageError("sensor: the command is 'sensor read'");
       args.erase(args.begin());

@@ -16,3 +16,8 @@ wirecal_add_test(test_export_cli app.export
   LIBS WireCal::test_support Eigen3::Eigen Qt6::Core)
 add_dependencies(test_export_cli wirecal-cli)
 target_compile_definitions(test_export_cli PRIVATE WIRECAL_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+wirecal_add_test(test_session_cli app.session
+  SOURCES SessionCliTest.cpp
+  LIBS WireCal::test_support Qt6::Core)
+add_dependencies(test_session_cli wirecal-cli)

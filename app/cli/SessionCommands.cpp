@@ -1,0 +1,189 @@
+#include "SessionCommands.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include "Args.h"
+#include "session/AtomicFile.h"
+#include "session/CsvExport.h"
+#include "session/CsvImport.h"
+#include "session/SessionFile.h"
+#include "store/Store.h"
+
+namespace wirecal::cli {
+
+const char* kSessionUsage =
+    "  wirecal-cli session import --db DB --input FILE [--name NAME]   (measurement CSV or session file)\n"
+    "  wirecal-cli sessions list  --db DB [--json]\n"
+    "  wirecal-cli session show   --db DB --id ID [--json]\n"
+    "  wirecal-cli session export --db DB --id ID --output FILE         (.csv: measurement CSV; else session "
+    "file)\n";
+
+namespace {
+
+int bad(const std::string& m) {
+  std::cerr << "wirecal-cli: " << m << "\nusage:\n" << kSessionUsage;
+  return kBadInput;
+}
+
+std::unique_ptr<store::Store> openStore(const Args& a, int& code) {
+  const auto it = a.values.find("--db");
+  const std::string path = it != a.values.end() ? it->second : store::Store::defaultPath();
+  std::string error;
+  auto s = store::Store::open(path, &error);
+  if (!s) {
+    std::cerr << "wirecal-cli: " << error << "\n";
+    code = kFailed;
+  }
+  return s;
+}
+
+QString q(const std::string& s) {
+  return QString::fromStdString(s);
+}
+
+}  // namespace
+
+int sessionsList(const std::vector<std::string>& argv) {
+  std::string error;
+  auto args = parse(argv, {"--db"}, {"--json"}, error);
+  if (!args) return bad("sessions list: " + error);
+  int code = kOk;
+  auto store = openStore(*args, code);
+  if (!store) return code;
+  const auto rows = store->listSessions();
+  if (args->has("--json")) {
+    QJsonArray list;
+    for (const auto& r : rows) {
+      QJsonArray robots;
+      for (const auto& n : r.robots)
+        robots.append(q(n));
+      QJsonObject o{{QStringLiteral("id"), q(r.id)},
+                    {QStringLiteral("name"), q(r.name)},
+                    {QStringLiteral("created"), q(r.created)},
+                    {QStringLiteral("robots"), robots},
+                    {QStringLiteral("samples"), r.samples},
+                    {QStringLiteral("cell"), q(r.cell)},
+                    {QStringLiteral("operator"), q(r.operator_name)},
+                    {QStringLiteral("status"), q(r.status)}};
+      o[QStringLiteral("result")] =
+          r.result_json
+              ? QJsonValue(QJsonDocument::fromJson(QByteArray::fromStdString(*r.result_json)).object())
+              : QJsonValue(QJsonValue::Null);
+      if (!r.revision_of.empty()) o[QStringLiteral("revision_of")] = q(r.revision_of);
+      list.append(o);
+    }
+    std::cout << QJsonDocument(QJsonObject{{QStringLiteral("sessions"), list}})
+                     .toJson(QJsonDocument::Indented)
+                     .toStdString();
+    return kOk;
+  }
+  if (rows.empty()) std::cout << "no sessions in the database\n";
+  for (const auto& r : rows) {
+    std::string robots;
+    for (const auto& n : r.robots)
+      robots += (robots.empty() ? "" : ", ") + n;
+    std::cout << r.id << "  " << r.name << "  (" << r.created << ", " << r.status << ", robots " << robots
+              << ", " << r.samples << " samples" << (r.result_json ? ", solved" : "") << ")\n";
+  }
+  return kOk;
+}
+
+int sessionCommand(const std::string& verb, const std::vector<std::string>& argv) {
+  std::string error;
+  if (verb == "import") {
+    auto args = parse(argv, {"--db", "--input", "--name"}, {}, error);
+    if (!args) return bad("session import: " + error);
+    if (!args->values.count("--input")) return bad("session import: --input FILE is required");
+    const std::string input = args->values["--input"];
+    session::Session s;
+    if (std::filesystem::path(input).extension() == ".csv") {
+      auto imported = session::importMeasurementCsvFile(input);
+      if (auto* e = std::get_if<session::ImportError>(&imported)) {
+        std::cerr << "wirecal-cli: " << e->toString() << "\n";
+        return kBadInput;
+      }
+      s = std::get<session::Session>(imported);
+      if (s.name.empty()) s.name = std::filesystem::path(input).stem().string();
+    } else {
+      auto f = session::readSessionFile(input, &error);
+      if (!f) {
+        std::cerr << "wirecal-cli: " << error << "\n";
+        return kBadInput;
+      }
+      s = *f;
+    }
+    if (args->values.count("--name")) s.name = args->values["--name"];
+    if (s.id.empty()) s.id = session::newSessionId();
+    if (s.created.empty()) s.created = session::nowIso8601();
+    if (s.status.empty()) s.status = "teaching";
+    int code = kOk;
+    auto store = openStore(*args, code);
+    if (!store) return code;
+    if (store->loadSession(s.id, nullptr)) {
+      std::cerr << "wirecal-cli: session " << s.id << " is already in the database; nothing was imported\n";
+      return kBadInput;
+    }
+    // One transaction: all of it or nothing.
+    if (!store->saveSession(s, &error)) {
+      std::cerr << "wirecal-cli: " << error << "; nothing was imported\n";
+      return kFailed;
+    }
+    std::cout << s.id << "\n";
+    std::cerr << "imported " << s.samples.size() << " samples of " << s.robots.size() << " robots as session "
+              << s.id << "\n";
+    return kOk;
+  }
+  if (verb == "show" || verb == "export") {
+    auto args = verb == "show" ? parse(argv, {"--db", "--id"}, {"--json"}, error)
+                               : parse(argv, {"--db", "--id", "--output"}, {}, error);
+    if (!args) return bad("session " + verb + ": " + error);
+    if (!args->values.count("--id")) return bad("session " + verb + ": --id ID is required");
+    if (verb == "export" && !args->values.count("--output"))
+      return bad("session export: --output FILE is required");
+    int code = kOk;
+    auto store = openStore(*args, code);
+    if (!store) return code;
+    auto s = store->loadSession(args->values["--id"], &error);
+    if (!s) {
+      std::cerr << "wirecal-cli: " << error << "\n";
+      return kBadInput;
+    }
+    if (verb == "export") {
+      const std::string out = args->values["--output"];
+      const std::string text = std::filesystem::path(out).extension() == ".csv" ? session::sessionToCsv(*s)
+                                                                                : session::sessionToJson(*s);
+      if (!session::writeFileAtomic(out, text, &error)) {
+        std::cerr << "wirecal-cli: " << error << "\n";
+        return kFailed;
+      }
+      std::cerr << "wrote " << out << "\n";
+      return kOk;
+    }
+    if (args->has("--json")) {
+      std::cout << session::sessionToJson(*s);
+      return kOk;
+    }
+    std::cout << "session " << s->id << ": " << s->name << "\n  cell " << s->cell << ", operator "
+              << s->operator_name << ", created " << s->created << ", status " << s->status << "\n";
+    std::map<std::pair<std::string, int>, int> counts;
+    for (const auto& x : s->samples)
+      ++counts[{x.robot, x.point}];
+    for (const auto& r : s->robots) {
+      std::cout << "  robot " << r.name << (r.brand.empty() ? "" : " (" + r.brand + ")") << ":";
+      for (const auto& p : s->points)
+        std::cout << " point " << p.number << " " << counts[{r.name, p.number}] << " samples;";
+      std::cout << "\n";
+    }
+    if (const auto res = store->latestResult(s->id))
+      std::cout << "  latest result: " << res->method << " by " << res->software << "\n";
+    return kOk;
+  }
+  return bad("unknown command 'session " + verb + "'");
+}
+
+}  // namespace wirecal::cli

@@ -1,0 +1,50 @@
+#include "session/CsvExport.h"
+
+#include <charconv>
+#include <set>
+
+namespace wirecal::session {
+
+namespace {
+std::string num(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest text that reads back exactly
+  return std::string(buf, r.ptr);
+}
+std::string field(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos && (s.empty() || s[0] != '#')) return s;
+  std::string out = "\"";
+  for (char c : s)
+    out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+}  // namespace
+
+std::string sessionToCsv(const Session& s) {
+  std::vector<std::string> note_columns;
+  std::set<std::string> seen;
+  for (const auto& x : s.samples)
+    for (const auto& [k, v] : x.notes)
+      if (seen.insert(k).second) note_columns.push_back(k);
+  std::string out = "# WireCal session " + s.id + ": " + s.name + "\n";
+  out += "robot,point,sample,wire_length_mm,x_mm,y_mm,z_mm,enabled,timestamp,raw,validation";
+  for (const auto& k : note_columns)
+    out += "," + field(k);
+  out += "\n";
+  for (const auto& x : s.samples) {
+    out += field(x.robot) + "," + std::to_string(x.point) + "," + std::to_string(x.sample) + "," +
+           num(x.wire_length_mm) + "," + num(x.tcp_mm.x()) + "," + num(x.tcp_mm.y()) + "," +
+           num(x.tcp_mm.z()) + "," + (x.enabled ? "1" : "0") + "," + field(x.timestamp) + "," + field(x.raw) +
+           "," + (x.validation ? "1" : "0");
+    for (const auto& k : note_columns) {
+      std::string v;
+      for (const auto& [nk, nv] : x.notes)
+        if (nk == k) v = nv;
+      out += "," + field(v);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace wirecal::session

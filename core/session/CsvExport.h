@@ -1,0 +1,14 @@
+#pragma once
+// A session's samples as a measurement CSV (interchange contract), readable by importMeasurementCsv.
+
+#include <string>
+
+#include "session/Session.h"
+
+namespace wirecal::session {
+
+// Columns robot,point,sample,wire_length_mm,x_mm,y_mm,z_mm,enabled,timestamp,raw,validation, then the
+// samples' note columns. Numbers in the C locale with full double precision.
+std::string sessionToCsv(const Session& session);
+
+}  // namespace wirecal::session

@@ -1,0 +1,70 @@
+#pragma once
+// Durable sessions in one SQLite database (Qt SQL): schema version with migrations, WAL, foreign keys.
+// Every change is its own transaction, so a crash or power cut loses nothing that was saved.
+// Results and exports are recorded with what produced them; a session with an export is not edited
+// in place: editing it starts a new revision linked to the old one.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "session/Session.h"
+
+namespace wirecal::store {
+
+struct SessionRow {
+  std::string id, name, cell, operator_name, created, status, reference;
+  std::vector<std::string> robots;
+  int samples = 0;
+  std::string revision_of;                 // the session this one revises, or empty
+  std::optional<std::string> result_json;  // the latest result (wirecal.result/1), when solved
+};
+
+struct ResultRecord {
+  std::string method;        // frame method
+  std::string options_json;  // the options that produced it
+  std::string software;      // e.g. "WireCal 0.1.0"
+  std::string input_hash;    // SHA-256 of the session's samples as solved
+  std::string json;          // the wirecal.result/1 document
+};
+
+struct ExportRecord {
+  std::string format, text, operator_name;
+};
+
+class Store {
+ public:
+  // Opens (creating when absent) the database at path. Refuses, without touching the file, anything
+  // that is not a WireCal database or is newer than this software; nullptr with `error` then.
+  static std::unique_ptr<Store> open(const std::string& path, std::string* error);
+  ~Store();
+  Store(const Store&) = delete;
+  Store& operator=(const Store&) = delete;
+
+  static int schemaVersion();  // of this software
+  // The default database: $WIRECAL_DB, else wirecal.sqlite in the user's application data folder.
+  static std::string defaultPath();
+
+  // Inserts or replaces a whole session (setup and samples) in one transaction.
+  bool saveSession(const session::Session& s, std::string* error);
+  // One sample, one transaction: inserted, or replaced when (robot, point, sample) exists.
+  bool saveSample(const std::string& session_id, const session::Sample& sample, std::string* error);
+  bool deleteSample(const std::string& session_id, const std::string& robot, int point, int sample,
+                    std::string* error);
+  std::optional<session::Session> loadSession(const std::string& id, std::string* error) const;
+  std::vector<SessionRow> listSessions() const;
+  bool hasExports(const std::string& session_id) const;
+  // A copy of the session under a new id that links to it (for edits after an export).
+  std::optional<session::Session> startRevision(const std::string& session_id, std::string* error);
+  bool recordResult(const std::string& session_id, const ResultRecord& r, std::string* error);
+  bool recordExport(const std::string& session_id, const ExportRecord& e, std::string* error);
+  std::optional<ResultRecord> latestResult(const std::string& session_id) const;
+
+ private:
+  Store();
+  struct Impl;
+  std::unique_ptr<Impl> d_;
+};
+
+}  // namespace wirecal::store
