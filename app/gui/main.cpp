@@ -35,10 +35,16 @@ int main(int argc, char** argv) {
                                 QStringLiteral("Start the demo: a simulated sensor and cell"));
   const QCommandLineOption data(QStringLiteral("data-dir"), QStringLiteral("Folder of the saved sessions"),
                                 QStringLiteral("DIR"));
+  const QCommandLineOption db(QStringLiteral("db"),
+                              QStringLiteral("The session database (default: DIR/wirecal.sqlite)"),
+                              QStringLiteral("FILE"));
+  const QCommandLineOption autopilot(
+      QStringLiteral("demo-autopilot"),
+      QStringLiteral("With --demo: teach N samples by itself, printing each capture"), QStringLiteral("N"));
   const QCommandLineOption timing(
       QStringLiteral("print-startup-time"),
       QStringLiteral("Print the time from start to the interactive window, then quit"));
-  cli.addOptions({demo, data, timing});
+  cli.addOptions({demo, data, db, autopilot, timing});
   cli.process(app);
 
   QString dir = cli.value(data);
@@ -46,14 +52,19 @@ int main(int argc, char** argv) {
   if (dir.isEmpty())
     dir = QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
               .filePath(QStringLiteral("sessions"));
-  wirecal::ui::SessionController controller(dir);
+  QString db_path = cli.value(db);
+  if (db_path.isEmpty()) db_path = qEnvironmentVariable("WIRECAL_DB");
+  wirecal::ui::SessionController controller(dir, nullptr, db_path);
   wirecal::ui::WizardWindow window(&controller);
   window.resize(1280, 800);
   window.show();
+  if (!controller.storeError().isEmpty())
+    QMessageBox::warning(&window, QStringLiteral("WireCal"), controller.storeError());
   if (cli.isSet(demo)) {
     QString error;
     if (controller.startDemo(&error)) {
       window.goTo(wirecal::ui::WizardWindow::Setup);
+      if (cli.isSet(autopilot)) window.startAutopilot(cli.value(autopilot).toInt());
     } else {
       QMessageBox::warning(&window, QStringLiteral("WireCal demo"),
                            QStringLiteral("The demo could not start: ") + error);

@@ -1,5 +1,8 @@
 // wirecal-sensor-sim: a Modbus TCP or RTU draw-wire sensor for running WireCal without hardware.
 
+#include <sys/prctl.h>
+#include <unistd.h>
+
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -25,7 +28,7 @@ const char* kUsage =
     "robot (11) and TCP x, y, z in mm (12-17, float32) and reads the simulated wire length.\n"
     "Faults: timeout crc stale disconnect wrong-slave exception; a bare KIND is on from the start,\n"
     "rate=P hits a fraction P of read requests, at=S[:for=S] switches it on for a time window.\n"
-    "PORT 0 picks a free port. Stops on Ctrl+C or SIGTERM.\n";
+    "PORT 0 picks a free port. Stops on Ctrl+C or SIGTERM; --exit-with-parent also when its parent ends.\n";
 
 int usage(const std::string& message) {
   std::cerr << "wirecal-sensor-sim: " << message << "\n\n" << kUsage;
@@ -98,6 +101,10 @@ int main(int argc, char** argv) {
     } else if (a == "--seed") {
       if (!value(v) || !parseNumber(v, x) || x < 0) return usage("--seed needs a number >= 0");
       o.seed = static_cast<uint32_t>(x);
+    } else if (a == "--exit-with-parent") {
+      // Started by the wizard: end with it, even when it is killed.
+      prctl(PR_SET_PDEATHSIG, SIGTERM);
+      if (getppid() == 1) return 0;
     } else if (a == "--fault") {
       if (!value(v)) return usage("--fault needs a kind");
       std::string error;

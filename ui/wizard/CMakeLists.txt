@@ -14,5 +14,6 @@ set_target_properties(wirecal_ui_wizard PROPERTIES AUTOMOC ON)
 target_include_directories(wirecal_ui_wizard PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wirecal_ui_wizard
   PUBLIC Qt6::Widgets Qt6::Charts Qt6::Concurrent WireCal::ui_scene WireCal::session WireCal::sensor WireCal::exporters
+         WireCal::store
          WireCal::calib
   PRIVATE WireCal::flags)

@@ -104,7 +104,7 @@ ExportPage::ExportPage(SessionController* c, QWidget* parent) : QWidget(parent),
   connect(reason_, &QLineEdit::textChanged, this, update);
   connect(copy_, &QPushButton::clicked, this, [this] {
     QApplication::clipboard()->setText(text_);
-    c_->recordExport(tr("%1 (clipboard)").arg(format_->currentText().section(QLatin1Char(' '), 0, 0)));
+    c_->recordExport(format_->currentText().section(QLatin1Char(' '), 0, 0), text_, tr("clipboard"));
     gate_->setText(tr("Copied to the clipboard."));
   });
   connect(save_, &QPushButton::clicked, this, [this] {
@@ -119,7 +119,7 @@ ExportPage::ExportPage(SessionController* c, QWidget* parent) : QWidget(parent),
       gate_->setText(qs(error));
       return;
     }
-    c_->recordExport(path);
+    c_->recordExport(format_->currentText().section(QLatin1Char(' '), 0, 0), text_, path);
     gate_->setText(tr("Saved %1").arg(path));
   });
   connect(c_, &SessionController::solved, this, [this] {

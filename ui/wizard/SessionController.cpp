@@ -48,9 +48,15 @@ std::optional<sensor::SensorConfig> configFromJson(const std::string& json) {
 
 }  // namespace
 
-SessionController::SessionController(const QString& data_dir, QObject* parent)
+SessionController::SessionController(const QString& data_dir, QObject* parent, const QString& db_path)
     : QObject(parent), data_dir_(data_dir) {
   QDir().mkpath(data_dir_);
+  const QString db = db_path.isEmpty() ? QDir(data_dir_).filePath(QStringLiteral("wirecal.sqlite")) : db_path;
+  std::string error;
+  store_ = store::Store::open(db.toStdString(), &error);
+  if (!store_)
+    store_error_ = tr("The session database cannot be used: %1. Sessions are saved as files in %2 instead.")
+                       .arg(qs(error), data_dir_);
   config_ = *sensor::builtInPreset("generic-float32");
   newSession();
 }
@@ -81,9 +87,10 @@ void SessionController::newSession() {
   Q_EMIT solved();
 }
 
-bool SessionController::openSession(const QString& path, QString* error) {
+bool SessionController::openSession(const QString& key, QString* error) {
   std::string e;
-  auto s = session::readSessionFile(path.toStdString(), &e);
+  auto s =
+      store_ ? store_->loadSession(key.toStdString(), &e) : session::readSessionFile(key.toStdString(), &e);
   if (!s) {
     if (error) *error = qs(e);
     return false;
@@ -103,26 +110,25 @@ bool SessionController::openSession(const QString& path, QString* error) {
 
 std::vector<SessionSummary> SessionController::listSessions() const {
   std::vector<SessionSummary> out;
+  if (store_) {
+    for (const auto& r : store_->listSessions())
+      out.push_back({qs(r.id), qs(r.id), qs(r.name), qs(r.cell), qs(r.operator_name), qs(r.status),
+                     qs(r.created), r.samples});
+    return out;
+  }
   const QDir dir(data_dir_);
   for (const QFileInfo& fi : dir.entryInfoList({QStringLiteral("*.wirecal.json")}, QDir::Files, QDir::Time)) {
     std::string e;
     const auto s = session::readSessionFile(fi.absoluteFilePath().toStdString(), &e);
     if (!s) continue;
-    SessionSummary m;
-    m.path = fi.absoluteFilePath();
-    m.id = qs(s->id);
-    m.name = qs(s->name);
-    m.cell = qs(s->cell);
-    m.operator_name = qs(s->operator_name);
-    m.status = qs(s->status);
-    m.created = qs(s->created);
-    m.samples = static_cast<int>(s->samples.size());
-    out.push_back(m);
+    out.push_back({fi.absoluteFilePath(), qs(s->id), qs(s->name), qs(s->cell), qs(s->operator_name),
+                   qs(s->status), qs(s->created), static_cast<int>(s->samples.size())});
   }
   return out;
 }
 
-QString SessionController::autosavePath() const {
+QString SessionController::sessionKey() const {
+  if (store_) return qs(session_.id);
   return QDir(data_dir_).filePath(qs(session_.id) + QStringLiteral(".wirecal.json"));
 }
 
@@ -130,7 +136,26 @@ void SessionController::autosave() {
   if (read_only_) return;
   session_.sensor = configToJson(config_);
   std::string error;
-  if (!session::writeSessionFile(autosavePath().toStdString(), session_, &error))
+  if (store_) {
+    // An exported session is not edited in place: the edit starts a revision linked to it.
+    if (store_->hasExports(session_.id)) {
+      const std::string old = session_.id;
+      const auto rev = store_->startRevision(old, &error);
+      if (!rev) {
+        Q_EMIT message(tr("Could not start a revision: %1").arg(qs(error)));
+        return;
+      }
+      session_.id = rev->id;
+      session_.created = rev->created;
+      session_.status = "teaching";
+      Q_EMIT message(
+          tr("Session %1 was exported: this change starts revision %2").arg(qs(old), qs(session_.id)));
+    }
+    if (!store_->saveSession(session_, &error))
+      Q_EMIT message(tr("Could not save the session: %1").arg(qs(error)));
+    return;
+  }
+  if (!session::writeSessionFile(sessionKey().toStdString(), session_, &error))
     Q_EMIT message(tr("Could not save the session: %1").arg(qs(error)));
 }
 
@@ -294,7 +319,7 @@ bool SessionController::restartDemoSimulator(QString* error) {
   sim_->setProcessChannelMode(QProcess::SeparateChannels);
   sim_->start(program, {QStringLiteral("--tcp"), QStringLiteral("127.0.0.1:%1").arg(sim_port_),
                         QStringLiteral("--scene"), demo_dir_->filePath(QStringLiteral("demo-scene.json")),
-                        QStringLiteral("--seed"), QStringLiteral("7")});
+                        QStringLiteral("--seed"), QStringLiteral("7"), QStringLiteral("--exit-with-parent")});
   if (!sim_->waitForStarted(3000)) {
     if (error) *error = tr("cannot start the sensor simulator %1: %2").arg(program, sim_->errorString());
     sim_.reset();
@@ -541,10 +566,17 @@ exporters::ExportResult SessionController::exportText(const std::string& robot,
   return r;
 }
 
-void SessionController::recordExport(const QString& what) {
+void SessionController::recordExport(const QString& format, const QString& text, const QString& where) {
+  std::string error;
+  if (store_) {
+    if (!store_->saveSession(session_, &error) ||
+        !store_->recordExport(session_.id, {format.toStdString(), text.toStdString(), session_.operator_name},
+                              &error))
+      Q_EMIT message(tr("Could not record the export: %1").arg(qs(error)));
+  }
   session_.status = "exported";
-  autosave();
-  Q_EMIT message(tr("Exported %1").arg(what));
+  if (!store_) autosave();
+  Q_EMIT message(tr("Exported %1 (%2)").arg(format, where));
 }
 
 }  // namespace wirecal::ui

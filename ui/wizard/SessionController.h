@@ -21,13 +21,14 @@
 #include "sensor/SensorConfig.h"
 #include "session/SceneModel.h"
 #include "session/Session.h"
+#include "store/Store.h"
 
 namespace wirecal::ui {
 
 enum class SensorMode { Modbus, Manual, Demo };
 
 struct SessionSummary {
-  QString path;
+  QString key;  // the session's id in the database (or its file, when the database could not be opened)
   QString id, name, cell, operator_name, status, created;
   int samples = 0;
 };
@@ -42,16 +43,18 @@ class SessionController : public QObject {
   Q_OBJECT
 
  public:
-  // data_dir holds the autosaved sessions (one wirecal.session/1 file each).
-  explicit SessionController(const QString& data_dir, QObject* parent = nullptr);
+  // Sessions are kept in the SQLite database db_path (default: data_dir/wirecal.sqlite). When it cannot
+  // be opened (damaged, foreign), storeError() says why and sessions are saved as files in data_dir.
+  explicit SessionController(const QString& data_dir, QObject* parent = nullptr, const QString& db_path = {});
+  QString storeError() const { return store_error_; }
   ~SessionController() override;
 
   // ---- sessions ----
   void newSession();
-  bool openSession(const QString& path, QString* error);
+  bool openSession(const QString& key, QString* error);
   std::vector<SessionSummary> listSessions() const;
   const session::Session& session() const { return session_; }
-  QString autosavePath() const;
+  QString sessionKey() const;  // what listSessions() calls the current session
   bool readOnly() const { return read_only_; }
   void setReadOnly(bool ro) { read_only_ = ro; }
 
@@ -105,7 +108,7 @@ class SessionController : public QObject {
   // ---- export ----
   exporters::ExportResult exportText(const std::string& robot, const exporters::ExportTarget& target,
                                      exporters::Format format, QString* error) const;
-  void recordExport(const QString& what);
+  void recordExport(const QString& format, const QString& text, const QString& where);
 
  Q_SIGNALS:
   void sessionChanged();
@@ -119,6 +122,8 @@ class SessionController : public QObject {
   calib::CalibrationOptions options() const;
 
   QString data_dir_;
+  std::unique_ptr<store::Store> store_;
+  QString store_error_;
   session::Session session_;
   bool read_only_ = false;
   SensorMode mode_ = SensorMode::Modbus;

@@ -91,7 +91,7 @@ void StartPage::refresh() {
   for (int i = 0; i < static_cast<int>(list.size()); ++i) {
     const auto& s = list[static_cast<size_t>(i)];
     auto* name = new QTableWidgetItem(s.name);
-    name->setData(Qt::UserRole, s.path);
+    name->setData(Qt::UserRole, s.key);
     sessions_->setItem(i, 0, name);
     sessions_->setItem(i, 1, new QTableWidgetItem(s.cell));
     sessions_->setItem(i, 2, new QTableWidgetItem(s.operator_name));

@@ -1,5 +1,6 @@
 #include "ui/wizard/WizardWindow.h"
 
+#include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
@@ -7,7 +8,10 @@
 #include <QPushButton>
 #include <QStackedWidget>
 #include <QStatusBar>
+#include <QTabBar>
+#include <QTimer>
 #include <QVBoxLayout>
+#include <cstdio>
 
 namespace wirecal::ui {
 
@@ -102,6 +106,36 @@ void WizardWindow::goTo(int s) {
       break;
   }
   updateTitle();
+}
+
+void WizardWindow::startAutopilot(int n) {
+  autopilot_left_ = n;
+  goTo(Teach);
+  QTimer::singleShot(100, this, [this] { autopilotStep(); });
+}
+
+void WizardWindow::autopilotStep() {
+  if (autopilot_left_ <= 0) return;
+  auto* tabs = teach_->findChild<QTabBar*>(QStringLiteral("pointTabs"));
+  auto* robots = teach_->findChild<QComboBox*>(QStringLiteral("teachRobot"));
+  const int per_point = 10;
+  const int k = autopilot_done_ / per_point;  // (point, robot) pairs in teaching order
+  if (tabs && robots && robots->count() > 0) {
+    tabs->setCurrentIndex((k / robots->count()) % 3);
+    robots->setCurrentIndex(k % robots->count());
+  }
+  if (!autopilot_moved_) {
+    QString error;
+    if (const auto tcp = c_->nextDemoPose(teach_->robot(), teach_->point(), &error)) teach_->setTcp(*tcp);
+    autopilot_moved_ = true;
+  } else if (teach_->captureNow()) {
+    autopilot_moved_ = false;
+    ++autopilot_done_;
+    --autopilot_left_;
+    std::printf("captured %d\n", autopilot_done_);
+    std::fflush(stdout);
+  }
+  QTimer::singleShot(50, this, [this] { autopilotStep(); });
 }
 
 void WizardWindow::updateTitle() {

@@ -20,9 +20,15 @@ class WizardWindow : public QMainWindow {
   int step() const;
   SessionController* controller() const { return c_; }
   TeachPage* teachPage() const { return teach_; }
+  // The demo teaches n samples by itself (next demo pose, wait, capture), across the points and robots,
+  // and prints "captured K" on stdout after each: for demonstrations and the crash test.
+  void startAutopilot(int n);
 
  private:
   void updateTitle();
+  void autopilotStep();
+  int autopilot_left_ = 0, autopilot_done_ = 0;
+  bool autopilot_moved_ = false;
   SessionController* c_;
   QListWidget* steps_;
   QStackedWidget* stack_;

@@ -21,6 +21,9 @@
 #include <QTextBrowser>
 #include <cmath>
 
+#include <csignal>
+
+#include "support/Process.h"
 #include "ui/scene/SceneView.h"
 #include "ui/wizard/WizardWindow.h"
 
@@ -295,14 +298,41 @@ TEST_CASE("Resume: a session saved by one window opens in the next with every sa
     w.goTo(WizardWindow::Teach);
     REQUIRE(teachOne(&w, false));
     REQUIRE(teachOne(&w, false));
-    path = c.autosavePath();
+    path = c.sessionKey();
   }
   SessionController c2(data.path());
   const auto list = c2.listSessions();
   REQUIRE(list.size() == 1);
   CHECK(list[0].samples == 2);
   QString error;
-  REQUIRE(c2.openSession(list[0].path, &error));
+  CHECK(list[0].key == path);
+  REQUIRE(c2.openSession(list[0].key, &error));
   CHECK(c2.session().samples.size() == 2);
   CHECK(c2.session().robots.size() == 2);
+}
+
+TEST_CASE("kill -9 while teaching: on restart the session is offered and every captured sample is there",
+          "[gui]") {
+  QTemporaryDir data;
+  wirecal::testing::ChildProcess wizard;
+  REQUIRE(wizard.start(
+      {WIRECAL_GUI_PATH, "--demo", "--demo-autopilot", "40", "--data-dir", data.path().toStdString()}));
+  int captured = 0;
+  while (captured < 6) {
+    const auto line = wizard.waitFor("captured ", std::chrono::seconds(30));
+    REQUIRE(line);
+    captured = std::stoi(line->substr(line->find("captured ") + 9));
+  }
+  wizard.stop(SIGKILL);  // a real kill: no chance to save anything more
+  SessionController c(data.path());
+  REQUIRE(c.storeError().isEmpty());
+  const auto list = c.listSessions();
+  REQUIRE(list.size() == 1);
+  CHECK(list[0].status == QStringLiteral("teaching"));
+  CHECK(list[0].samples >= captured);  // every capture the wizard reported was committed
+  QString error;
+  REQUIRE(c.openSession(list[0].key, &error));
+  CHECK(static_cast<int>(c.session().samples.size()) >= captured);
+  for (const auto& s : c.session().samples)
+    CHECK_FALSE(s.raw.empty());
 }
