@@ -1,6 +1,7 @@
 #include "ui/wizard/SessionController.h"
 
 #include <QCoreApplication>
+#include <QCryptographicHash>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -13,6 +14,7 @@
 #include <algorithm>
 
 #include "calib/Multilateration.h"
+#include "session/ResultJson.h"
 #include "session/SessionFile.h"
 
 namespace wirecal::ui {
@@ -489,6 +491,7 @@ void SessionController::solveAsync() {
     std::shared_ptr<const calib::CalibrationResult> result;
     std::shared_ptr<const calib::Plan> plan;
     bool partial = false;
+    std::string json, input_hash;  // the result document and what it was computed from (complete solves)
   };
   auto* watcher = new QFutureWatcher<Out>(this);
   connect(watcher, &QFutureWatcher<Out>::finished, this, [this, watcher] {
@@ -497,6 +500,24 @@ void SessionController::solveAsync() {
     result_ = out.result;
     plan_ = out.plan;
     partial_ = out.partial;
+    // Every complete result is committed with what produced it (once per distinct input).
+    if (store_ && !out.partial && out.result && out.result->ok() && !read_only_) {
+      const auto last = store_->latestResult(session_.id);
+      if (!last || last->input_hash != out.input_hash) {
+        std::string error;
+        const std::string method = calib::frameMethodName(out.result->frame_method);
+        const std::string options = point_of_use_
+                                        ? "{\"point_of_use_mm\": [" + std::to_string(point_of_use_->x()) +
+                                              ", " + std::to_string(point_of_use_->y()) + ", " +
+                                              std::to_string(point_of_use_->z()) + "]}"
+                                        : std::string("{}");
+        if (!store_->recordResult(
+                session_.id,
+                {method, options, std::string("WireCal ") + WIRECAL_VERSION, out.input_hash, out.json},
+                &error))
+          Q_EMIT message(tr("Could not record the result: %1").arg(qs(error)));
+      }
+    }
     solving_ = false;
     Q_EMIT solved();
     if (solve_again_) {
@@ -508,6 +529,18 @@ void SessionController::solveAsync() {
     Out out;
     if (const std::string missing = calib::validateProblem(p); missing.empty()) {
       out.result = std::make_shared<const calib::CalibrationResult>(calib::solveCalibration(p, o));
+      out.json = session::resultToJson(*out.result, p);
+      std::string input;
+      for (const auto& r : p.robots)
+        for (const auto& pd : r.points)
+          for (const auto& x : pd.samples)
+            input += r.name + ',' + std::to_string(pd.point) + ',' + std::to_string(x.sample) + ',' +
+                     std::to_string(x.wire_length_mm) + ',' + std::to_string(x.tcp_mm.x()) + ',' +
+                     std::to_string(x.tcp_mm.y()) + ',' + std::to_string(x.tcp_mm.z()) + ',' +
+                     (x.enabled ? '1' : '0') + (x.validation ? '1' : '0') + '\n';
+      out.input_hash = QCryptographicHash::hash(QByteArray::fromStdString(input), QCryptographicHash::Sha256)
+                           .toHex()
+                           .toStdString();
     } else {
       // Still teaching: fit every point that has enough samples, for the residuals and the 3D view.
       auto partial = std::make_shared<calib::CalibrationResult>();

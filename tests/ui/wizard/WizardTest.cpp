@@ -23,6 +23,7 @@
 
 #include <csignal>
 
+#include "store/Store.h"
 #include "support/Process.h"
 #include "ui/scene/SceneView.h"
 #include "ui/wizard/WizardWindow.h"
@@ -200,6 +201,19 @@ TEST_CASE("The demo flow end to end: teach 3 points x 2 robots over Modbus TCP, 
   CHECK(QApplication::clipboard() != nullptr);
   screenshot(&w, QStringLiteral("5-export"));
   CHECK(c.session().status == "exported");
+  // The result and the export were committed to the database with what produced them.
+  {
+    std::string e;
+    auto db =
+        store::Store::open(QDir(data.path()).filePath(QStringLiteral("wirecal.sqlite")).toStdString(), &e);
+    REQUIRE(db);
+    const auto r = db->latestResult(c.session().id);
+    REQUIRE(r);
+    CHECK(r->method == "joint");
+    CHECK(r->input_hash.size() == 64);
+    CHECK_THAT(r->json, Catch::Contains("wirecal.result/1"));
+    CHECK(db->hasExports(c.session().id));
+  }
 
   // Back keeps everything.
   QTest::mouseClick(find<QPushButton>(&w, "backButton"), Qt::LeftButton);
