@@ -650,4 +650,28 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
   return res;
 }
 
+CalibrationResult fitAvailablePoints(const Problem& pb, const CalibrationOptions& options) {
+  CalibrationResult res;
+  res.frame_method = options.frame_method;
+  res.reference = pb.reference;
+  res.message = validateProblem(pb);
+  for (size_t r = 0; r < pb.robots.size(); ++r) {
+    RobotResult rr;
+    rr.name = pb.robots[r].name;
+    rr.is_reference = static_cast<int>(r) == pb.reference;
+    rr.has_pose = rr.is_reference;
+    for (const auto& pd : pb.robots[r].points) {
+      int usable = 0;
+      for (const auto& s : pd.samples)
+        usable += s.enabled && !s.validation;
+      if (usable < 4) continue;
+      const auto fit = fitPoint(pd, options.point);
+      if (!fit.candidates.empty() && fit.candidates[0].ok)
+        rr.points.push_back({fit.candidates[0], false, {}, {}});
+    }
+    res.robots.push_back(rr);
+  }
+  return res;
+}
+
 }  // namespace wirecal::calib

@@ -148,6 +148,11 @@ std::string validateProblem(const Problem& problem);
 
 CalibrationResult solveCalibration(const Problem& problem, const CalibrationOptions& options);
 
+// While teaching is incomplete: every (robot, point) with at least 4 usable samples fitted on its own,
+// in the robot's own frame; only the reference robot has a pose. status stays Failure and message says
+// what is still missing (validateProblem's text), so that the result is never taken for a calibration.
+CalibrationResult fitAvailablePoints(const Problem& problem, const CalibrationOptions& options);
+
 // Paper eqs. (14)-(16): ZYX Euler angles (deg) of a rotation part as the paper extracts them.
 Vec3 paperEulerDeg(const Mat4& H);
 

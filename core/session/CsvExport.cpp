@@ -1,5 +1,6 @@
 #include "session/CsvExport.h"
 
+#include <QCryptographicHash>
 #include <charconv>
 #include <set>
 
@@ -45,6 +46,19 @@ std::string sessionToCsv(const Session& s) {
     out += "\n";
   }
   return out;
+}
+
+std::string inputHash(const calib::Problem& p) {
+  std::string input;
+  for (const auto& r : p.robots)
+    for (const auto& pd : r.points)
+      for (const auto& x : pd.samples)
+        input += r.name + ',' + std::to_string(pd.point) + ',' + std::to_string(x.sample) + ',' +
+                 num(x.wire_length_mm) + ',' + num(x.tcp_mm.x()) + ',' + num(x.tcp_mm.y()) + ',' +
+                 num(x.tcp_mm.z()) + ',' + (x.enabled ? '1' : '0') + (x.validation ? '1' : '0') + '\n';
+  return QCryptographicHash::hash(QByteArray::fromStdString(input), QCryptographicHash::Sha256)
+      .toHex()
+      .toStdString();
 }
 
 }  // namespace wirecal::session

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "calib/Problem.h"
 #include "session/Session.h"
 
 namespace wirecal::session {
@@ -10,5 +11,9 @@ namespace wirecal::session {
 // Columns robot,point,sample,wire_length_mm,x_mm,y_mm,z_mm,enabled,timestamp,raw,validation, then the
 // samples' note columns. Numbers in the C locale with full double precision.
 std::string sessionToCsv(const Session& session);
+
+// SHA-256 (hex) of the solver's input: every sample's robot, point, number, length, TCP and flags.
+// Identifies what a stored result was computed from.
+std::string inputHash(const calib::Problem& problem);
 
 }  // namespace wirecal::session

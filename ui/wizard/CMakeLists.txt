@@ -8,7 +8,7 @@ add_library(wirecal_ui_wizard STATIC
   ExportPage.cpp
   SceneWidget.cpp
   WizardWindow.cpp
-  Pages.h SessionController.h SceneWidget.h WizardWindow.h)
+  Pages.h SessionController.h SceneWidget.h WizardWindow.h Text.h)
 add_library(WireCal::ui_wizard ALIAS wirecal_ui_wizard)
 set_target_properties(wirecal_ui_wizard PROPERTIES AUTOMOC ON)
 target_include_directories(wirecal_ui_wizard PUBLIC ${PROJECT_SOURCE_DIR})

@@ -16,13 +16,11 @@
 
 #include "session/AtomicFile.h"
 #include "ui/wizard/Pages.h"
+#include "ui/wizard/Text.h"
 
 namespace wirecal::ui {
 
 namespace {
-QString qs(const std::string& s) {
-  return QString::fromStdString(s);
-}
 exporters::Format defaultFormat(const std::string& brand) {
   if (brand == "abb") return exporters::Format::AbbRapid;
   if (brand == "kuka") return exporters::Format::Kuka;

@@ -1,4 +1,5 @@
 #include "ui/wizard/SessionController.h"
+#include "ui/wizard/Text.h"
 
 #include <QCoreApplication>
 #include <QCryptographicHash>
@@ -13,17 +14,13 @@
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 
-#include "calib/Multilateration.h"
+#include "session/CsvExport.h"
 #include "session/ResultJson.h"
 #include "session/SessionFile.h"
 
 namespace wirecal::ui {
 
 namespace {
-
-QString qs(const std::string& s) {
-  return QString::fromStdString(s);
-}
 
 const char* kDefaultInstructions[3] = {
     "Point 1: fit the cable exit to the upper position on the tool's Z axis",
@@ -527,42 +524,13 @@ void SessionController::solveAsync() {
   });
   watcher->setFuture(QtConcurrent::run([p = *problem, o]() {
     Out out;
-    if (const std::string missing = calib::validateProblem(p); missing.empty()) {
+    if (calib::validateProblem(p).empty()) {
       out.result = std::make_shared<const calib::CalibrationResult>(calib::solveCalibration(p, o));
       out.json = session::resultToJson(*out.result, p);
-      std::string input;
-      for (const auto& r : p.robots)
-        for (const auto& pd : r.points)
-          for (const auto& x : pd.samples)
-            input += r.name + ',' + std::to_string(pd.point) + ',' + std::to_string(x.sample) + ',' +
-                     std::to_string(x.wire_length_mm) + ',' + std::to_string(x.tcp_mm.x()) + ',' +
-                     std::to_string(x.tcp_mm.y()) + ',' + std::to_string(x.tcp_mm.z()) + ',' +
-                     (x.enabled ? '1' : '0') + (x.validation ? '1' : '0') + '\n';
-      out.input_hash = QCryptographicHash::hash(QByteArray::fromStdString(input), QCryptographicHash::Sha256)
-                           .toHex()
-                           .toStdString();
+      out.input_hash = session::inputHash(p);
     } else {
-      // Still teaching: fit every point that has enough samples, for the residuals and the 3D view.
-      auto partial = std::make_shared<calib::CalibrationResult>();
-      partial->message = missing;
-      partial->reference = p.reference;
-      for (size_t r = 0; r < p.robots.size(); ++r) {
-        calib::RobotResult rr;
-        rr.name = p.robots[r].name;
-        rr.is_reference = static_cast<int>(r) == p.reference;
-        rr.has_pose = rr.is_reference;
-        for (const auto& pd : p.robots[r].points) {
-          int usable = 0;
-          for (const auto& s : pd.samples)
-            usable += s.enabled && !s.validation;
-          if (usable < 4) continue;
-          const auto fit = calib::fitPoint(pd, o.point);
-          if (!fit.candidates.empty() && fit.candidates[0].ok)
-            rr.points.push_back({fit.candidates[0], false, {}, {}});
-        }
-        partial->robots.push_back(rr);
-      }
-      out.result = partial;
+      // Still teaching: every point with enough samples, for the residuals and the 3D view.
+      out.result = std::make_shared<const calib::CalibrationResult>(calib::fitAvailablePoints(p, o));
       out.partial = true;
     }
     out.plan = std::make_shared<const calib::Plan>(calib::plan(p, o));

@@ -15,14 +15,12 @@
 
 #include "session/TcpText.h"
 #include "ui/wizard/Pages.h"
+#include "ui/wizard/Text.h"
 
 namespace wirecal::ui {
 
 namespace {
 const char* kBrands[] = {"abb", "kuka", "fanuc", "ur", "staubli", "yaskawa"};
-QString qs(const std::string& s) {
-  return QString::fromStdString(s);
-}
 }  // namespace
 
 SetupPage::SetupPage(SessionController* c, QWidget* parent) : QWidget(parent), c_(c) {

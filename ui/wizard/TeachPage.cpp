@@ -20,13 +20,11 @@
 #include "session/TcpText.h"
 #include "ui/wizard/Pages.h"
 #include "ui/wizard/SceneWidget.h"
+#include "ui/wizard/Text.h"
 
 namespace wirecal::ui {
 
 namespace {
-QString qs(const std::string& s) {
-  return QString::fromStdString(s);
-}
 QString mm(double v, int decimals = 2) {
   return QLocale().toString(v, 'f', decimals);
 }

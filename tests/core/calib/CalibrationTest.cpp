@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "calib/Calibration.h"
+#include "calib/Multilateration.h"
 #include "support/SyntheticCell.h"
 
 using namespace wirecal;
@@ -241,4 +242,26 @@ TEST_CASE("Validation samples are held out and gate the result", "[calibration][
   for (const auto& w : bad.warnings)
     warned |= w.find("acceptance check failed") != std::string::npos;
   CHECK(warned);
+}
+
+TEST_CASE("While teaching is incomplete, every point with 4 samples is fitted on its own", "[calib]") {
+  wirecal::testing::CellSpec spec;
+  auto cell = wirecal::testing::makeCell(spec);
+  calib::Problem p = cell.problem;
+  // Robot 2 has taught only 3 samples of point 3 so far.
+  auto& pts = p.robots[1].points;
+  pts.back().samples.resize(3);
+  const auto partial = calib::fitAvailablePoints(p, {});
+  CHECK_FALSE(partial.ok());
+  CHECK_FALSE(partial.message.empty());
+  REQUIRE(partial.robots.size() == 2);
+  CHECK(partial.robots[0].has_pose);
+  CHECK_FALSE(partial.robots[1].has_pose);
+  CHECK(partial.robots[0].points.size() == 3);
+  REQUIRE(partial.robots[1].points.size() == 2);
+  // Each fit is the point fit of that (robot, point) alone.
+  for (size_t k = 0; k < 2; ++k) {
+    const auto direct = calib::fitPoint(p.robots[1].points[k], {});
+    CHECK((partial.robots[1].points[k].fit.position_mm - direct.candidates[0].position_mm).norm() == 0.0);
+  }
 }
