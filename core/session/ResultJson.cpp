@@ -247,4 +247,75 @@ std::string tcpResultToJson(const calib::TcpResult& r, const std::vector<calib::
   return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
 }
 
+std::string optionsToJson(const calib::CalibrationOptions& o) {
+  QJsonObject root{
+      {QStringLiteral("frame_method"), QString::fromLatin1(calib::frameMethodName(o.frame_method))},
+      {QStringLiteral("estimate_offset"), o.estimate_offset},
+      {QStringLiteral("split_half"), o.split_half},
+      {QStringLiteral("validation_sigmas"), o.validation_sigmas},
+      {QStringLiteral("validation_min_mm"), o.validation_min_mm},
+      {QStringLiteral("sensor_noise_mm"), o.point.sensor_noise_mm},
+      {QStringLiteral("robust"), o.point.robust},
+      {QStringLiteral("outlier_alpha"), o.point.outlier_alpha},
+      {QStringLiteral("detect_stale"), o.point.detect_stale},
+      {QStringLiteral("wire_offset_mm"), o.point.wire_offset_mm},
+  };
+  if (o.point_of_use_mm) root[QStringLiteral("point_of_use_mm")] = vec(*o.point_of_use_mm);
+  return QJsonDocument(root).toJson(QJsonDocument::Compact).toStdString();
+}
+
+std::optional<calib::CalibrationOptions> optionsFromJson(const std::string& json, std::string* error) {
+  auto fail = [&](const std::string& m) -> std::optional<calib::CalibrationOptions> {
+    if (error) *error = "options: " + m;
+    return std::nullopt;
+  };
+  QJsonParseError pe;
+  const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(json), &pe);
+  if (!doc.isObject()) return fail("not a JSON object");
+  const QJsonObject root = doc.object();
+  calib::CalibrationOptions o;
+  bool ok = true;
+  auto number = [&](const char* key, double& out) {
+    const QJsonValue v = root.value(QLatin1String(key));
+    if (v.isUndefined()) return;
+    if (!v.isDouble())
+      ok = false;
+    else
+      out = v.toDouble();
+  };
+  auto flag = [&](const char* key, bool& out) {
+    const QJsonValue v = root.value(QLatin1String(key));
+    if (v.isUndefined()) return;
+    if (!v.isBool())
+      ok = false;
+    else
+      out = v.toBool();
+  };
+  if (root.contains(QStringLiteral("frame_method"))) {
+    const auto m =
+        calib::frameMethodFromString(root.value(QStringLiteral("frame_method")).toString().toStdString());
+    if (!m) return fail("unknown frame_method");
+    o.frame_method = *m;
+  }
+  flag("estimate_offset", o.estimate_offset);
+  flag("split_half", o.split_half);
+  number("validation_sigmas", o.validation_sigmas);
+  number("validation_min_mm", o.validation_min_mm);
+  number("sensor_noise_mm", o.point.sensor_noise_mm);
+  flag("robust", o.point.robust);
+  number("outlier_alpha", o.point.outlier_alpha);
+  flag("detect_stale", o.point.detect_stale);
+  number("wire_offset_mm", o.point.wire_offset_mm);
+  if (!ok) return fail("a value has the wrong type");
+  if (root.contains(QStringLiteral("point_of_use_mm"))) {
+    const QJsonArray a = root.value(QStringLiteral("point_of_use_mm")).toArray();
+    if (a.size() != 3 || !a[0].isDouble() || !a[1].isDouble() || !a[2].isDouble())
+      return fail("point_of_use_mm is not three numbers");
+    o.point_of_use_mm = Eigen::Vector3d(a[0].toDouble(), a[1].toDouble(), a[2].toDouble());
+  }
+  std::string why;
+  if (!o.isValid(&why)) return fail(why);
+  return o;
+}
+
 }  // namespace wirecal::session

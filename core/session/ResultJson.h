@@ -1,6 +1,7 @@
 #pragma once
 // The `wirecal.result/1` JSON document of a calibration result (interchange contract).
 
+#include <optional>
 #include <string>
 
 #include "calib/Calibration.h"
@@ -22,5 +23,12 @@ std::string planToJson(const calib::Plan& plan, const calib::GuidanceOptions& op
 
 // The `tcp --json` document: tool_offset_mm, fixed_point_mm, rms_mm, residuals_mm, warnings.
 std::string tcpResultToJson(const calib::TcpResult& result, const std::vector<calib::FlangePose>& poses);
+
+// The options that produced a result, as stored beside it (compact JSON, C locale, full precision):
+// frame method, offset estimation, split-half, point of use, validation gate, per-point fit settings.
+std::string optionsToJson(const calib::CalibrationOptions& options);
+// Reads them back; keys that are absent keep their defaults (older records). std::nullopt with
+// `error` when the text is not a JSON object or a value has the wrong type.
+std::optional<calib::CalibrationOptions> optionsFromJson(const std::string& json, std::string* error);
 
 }  // namespace wirecal::session

@@ -374,13 +374,46 @@ std::optional<session::Session> Store::loadSession(const std::string& id, std::s
   return s;
 }
 
-std::vector<SessionRow> Store::listSessions() const {
+std::vector<SessionRow> Store::listSessions(const SessionFilter& f) const {
   std::vector<SessionRow> out;
+  QString sql = QStringLiteral(
+      "SELECT id, name, cell, operator, created, status, reference, COALESCE(revision_of, ''), (SELECT "
+      "COUNT(*) "
+      "FROM samples WHERE session_id = sessions.id) FROM sessions WHERE 1 = 1");
+  QVariantList binds;
+  if (!f.text.empty()) {
+    sql += QStringLiteral(
+        " AND (instr(lower(id || ' ' || name || ' ' || cell || ' ' || operator), lower(?)) > 0"
+        " OR EXISTS (SELECT 1 FROM robots WHERE session_id = sessions.id AND instr(lower(name), lower(?)) > "
+        "0))");
+    binds << q(f.text) << q(f.text);
+  }
+  if (!f.cell.empty()) {
+    sql += QStringLiteral(" AND cell = ?");
+    binds << q(f.cell);
+  }
+  if (!f.operator_name.empty()) {
+    sql += QStringLiteral(" AND operator = ?");
+    binds << q(f.operator_name);
+  }
+  if (!f.robot.empty()) {
+    sql += QStringLiteral(" AND EXISTS (SELECT 1 FROM robots WHERE session_id = sessions.id AND name = ?)");
+    binds << q(f.robot);
+  }
+  if (!f.from_day.empty()) {
+    sql += QStringLiteral(" AND substr(created, 1, 10) >= ?");
+    binds << q(f.from_day);
+  }
+  if (!f.to_day.empty()) {
+    sql += QStringLiteral(" AND substr(created, 1, 10) <= ?");
+    binds << q(f.to_day);
+  }
+  sql += QStringLiteral(" ORDER BY created DESC, id");
   QSqlQuery query(d_->db());
-  query.exec(
-      QStringLiteral("SELECT id, name, cell, operator, created, status, reference, COALESCE(revision_of, "
-                     "''), (SELECT COUNT(*) FROM "
-                     "samples WHERE session_id = sessions.id) FROM sessions ORDER BY created DESC, id"));
+  query.prepare(sql);
+  for (const QVariant& b : binds)
+    query.addBindValue(b);
+  query.exec();
   while (query.next()) {
     SessionRow r;
     r.id = query.value(0).toString().toStdString();
@@ -403,6 +436,20 @@ std::vector<SessionRow> Store::listSessions() const {
       r.robots.push_back(rb.value(0).toString().toStdString());
     if (const auto res = latestResult(r.id)) r.result_json = res->json;
   }
+  return out;
+}
+
+std::vector<ExportRecord> Store::exports(const std::string& id) const {
+  std::vector<ExportRecord> out;
+  QSqlQuery query(d_->db());
+  query.prepare(QStringLiteral(
+      "SELECT format, text, operator, created, hash FROM exports WHERE session_id = ? ORDER BY id"));
+  query.addBindValue(q(id));
+  query.exec();
+  while (query.next())
+    out.push_back({query.value(0).toString().toStdString(), query.value(1).toString().toStdString(),
+                   query.value(2).toString().toStdString(), query.value(3).toString().toStdString(),
+                   query.value(4).toString().toStdString()});
   return out;
 }
 
@@ -478,13 +525,19 @@ bool Store::recordExport(const std::string& id, const ExportRecord& e, std::stri
 std::optional<ResultRecord> Store::latestResult(const std::string& id) const {
   QSqlQuery query(d_->db());
   query.prepare(
-      QStringLiteral("SELECT method, options, software, input_hash, json FROM results WHERE session_id = ? "
-                     "ORDER BY id DESC LIMIT 1"));
+      QStringLiteral("SELECT method, options, software, input_hash, json, created FROM results WHERE "
+                     "session_id = ? ORDER BY id DESC LIMIT 1"));
   query.addBindValue(q(id));
   if (!query.exec() || !query.next()) return std::nullopt;
-  return ResultRecord{query.value(0).toString().toStdString(), query.value(1).toString().toStdString(),
-                      query.value(2).toString().toStdString(), query.value(3).toString().toStdString(),
-                      query.value(4).toString().toStdString()};
+  ResultRecord r;
+  for (auto [i, field] : {std::pair{0, &r.method},
+                          {1, &r.options_json},
+                          {2, &r.software},
+                          {3, &r.input_hash},
+                          {4, &r.json},
+                          {5, &r.created}})
+    *field = query.value(i).toString().toStdString();
+  return r;
 }
 
 }  // namespace wirecal::store

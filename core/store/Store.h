@@ -27,10 +27,19 @@ struct ResultRecord {
   std::string software;      // e.g. "WireCal 0.1.0"
   std::string input_hash;    // SHA-256 of the session's samples as solved
   std::string json;          // the wirecal.result/1 document
+  std::string created;       // ISO 8601, set by the store
 };
 
 struct ExportRecord {
   std::string format, text, operator_name;
+  std::string created, hash;  // set by the store
+};
+
+// History search. Empty fields match everything; `text` matches (case-insensitively) the session's
+// id, name, cell, operator or a robot's name; dates are compared on the ISO 8601 day (YYYY-MM-DD),
+// both ends included.
+struct SessionFilter {
+  std::string text, cell, robot, operator_name, from_day, to_day;
 };
 
 class Store {
@@ -53,13 +62,14 @@ class Store {
   bool deleteSample(const std::string& session_id, const std::string& robot, int point, int sample,
                     std::string* error);
   std::optional<session::Session> loadSession(const std::string& id, std::string* error) const;
-  std::vector<SessionRow> listSessions() const;
+  std::vector<SessionRow> listSessions(const SessionFilter& filter = {}) const;
   bool hasExports(const std::string& session_id) const;
   // A copy of the session under a new id that links to it (for edits after an export).
   std::optional<session::Session> startRevision(const std::string& session_id, std::string* error);
   bool recordResult(const std::string& session_id, const ResultRecord& r, std::string* error);
   bool recordExport(const std::string& session_id, const ExportRecord& e, std::string* error);
   std::optional<ResultRecord> latestResult(const std::string& session_id) const;
+  std::vector<ExportRecord> exports(const std::string& session_id) const;  // oldest first
 
  private:
   Store();

@@ -489,6 +489,7 @@ void SessionController::solveAsync() {
     std::shared_ptr<const calib::Plan> plan;
     bool partial = false;
     std::string json, input_hash;  // the result document and what it was computed from (complete solves)
+    calib::CalibrationOptions options;
   };
   auto* watcher = new QFutureWatcher<Out>(this);
   connect(watcher, &QFutureWatcher<Out>::finished, this, [this, watcher] {
@@ -502,16 +503,13 @@ void SessionController::solveAsync() {
       const auto last = store_->latestResult(session_.id);
       if (!last || last->input_hash != out.input_hash) {
         std::string error;
-        const std::string method = calib::frameMethodName(out.result->frame_method);
-        const std::string options = point_of_use_
-                                        ? "{\"point_of_use_mm\": [" + std::to_string(point_of_use_->x()) +
-                                              ", " + std::to_string(point_of_use_->y()) + ", " +
-                                              std::to_string(point_of_use_->z()) + "]}"
-                                        : std::string("{}");
-        if (!store_->recordResult(
-                session_.id,
-                {method, options, std::string("WireCal ") + WIRECAL_VERSION, out.input_hash, out.json},
-                &error))
+        store::ResultRecord record;
+        record.method = calib::frameMethodName(out.result->frame_method);
+        record.options_json = session::optionsToJson(out.options);
+        record.software = std::string("WireCal ") + WIRECAL_VERSION;
+        record.input_hash = out.input_hash;
+        record.json = out.json;
+        if (!store_->recordResult(session_.id, record, &error))
           Q_EMIT message(tr("Could not record the result: %1").arg(qs(error)));
       }
     }
@@ -524,6 +522,7 @@ void SessionController::solveAsync() {
   });
   watcher->setFuture(QtConcurrent::run([p = *problem, o]() {
     Out out;
+    out.options = o;
     if (calib::validateProblem(p).empty()) {
       out.result = std::make_shared<const calib::CalibrationResult>(calib::solveCalibration(p, o));
       out.json = session::resultToJson(*out.result, p);
@@ -570,9 +569,11 @@ exporters::ExportResult SessionController::exportText(const std::string& robot,
 void SessionController::recordExport(const QString& format, const QString& text, const QString& where) {
   std::string error;
   if (store_) {
-    if (!store_->saveSession(session_, &error) ||
-        !store_->recordExport(session_.id, {format.toStdString(), text.toStdString(), session_.operator_name},
-                              &error))
+    store::ExportRecord record;
+    record.format = format.toStdString();
+    record.text = text.toStdString();
+    record.operator_name = session_.operator_name;
+    if (!store_->saveSession(session_, &error) || !store_->recordExport(session_.id, record, &error))
       Q_EMIT message(tr("Could not record the export: %1").arg(qs(error)));
   }
   session_.status = "exported";

@@ -58,6 +58,38 @@ session::Session demo() {
   return s;
 }
 
+store::ResultRecord result(const std::string& input_hash, const std::string& json) {
+  store::ResultRecord r;
+  r.method = "joint";
+  r.options_json = "{}";
+  r.software = "WireCal test";
+  r.input_hash = input_hash;
+  r.json = json;
+  return r;
+}
+
+store::ExportRecord exportOf(const std::string& format, const std::string& text, const std::string& op) {
+  store::ExportRecord e;
+  e.format = format;
+  e.text = text;
+  e.operator_name = op;
+  return e;
+}
+
+// text, cell, robot, operator, from day, to day
+store::SessionFilter filter(const std::string& text, const std::string& cell = {},
+                            const std::string& robot = {}, const std::string& op = {},
+                            const std::string& from = {}, const std::string& to = {}) {
+  store::SessionFilter f;
+  f.text = text;
+  f.cell = cell;
+  f.robot = robot;
+  f.operator_name = op;
+  f.from_day = from;
+  f.to_day = to;
+  return f;
+}
+
 std::string md5(const fs::path& p) {
   QFile f(QString::fromStdString(p.string()));
   REQUIRE(f.open(QIODevice::ReadOnly));
@@ -121,11 +153,10 @@ TEST_CASE("Store: results and exports are recorded; an exported session is revis
   REQUIRE(store);
   const session::Session s = demo();
   REQUIRE(store->saveSession(s, &error));
-  REQUIRE(store->recordResult(
-      s.id, {"joint", "{}", "WireCal test", "abc", R"({"schema":"wirecal.result/1"})"}, &error));
+  REQUIRE(store->recordResult(s.id, result("abc", R"({"schema":"wirecal.result/1"})"), &error));
   CHECK(store->latestResult(s.id)->input_hash == "abc");
   CHECK_FALSE(store->hasExports(s.id));
-  REQUIRE(store->recordExport(s.id, {"kuka", "DECL FRAME x={X 1}", "Jo"}, &error));
+  REQUIRE(store->recordExport(s.id, exportOf("kuka", "DECL FRAME x={X 1}", "Jo"), &error));
   CHECK(store->hasExports(s.id));
   CHECK(store->loadSession(s.id, &error)->status == "exported");
   const auto rev = store->startRevision(s.id, &error);
@@ -139,6 +170,73 @@ TEST_CASE("Store: results and exports are recorded; an exported session is revis
     linked = linked || (r.id == rev->id && r.revision_of == s.id);
   CHECK(linked);
   CHECK(rows.back().result_json.has_value() != rows.front().result_json.has_value());
+}
+
+TEST_CASE("Store: the history is searched and filtered by cell, robot, operator and date", "[store]") {
+  const auto dir = freshDir();
+  std::string error;
+  auto store = store::Store::open((dir / "w.sqlite").string(), &error);
+  REQUIRE(store);
+  auto make = [&](const std::string& name, const std::string& cell, const std::string& op,
+                  const std::string& created, std::vector<session::Robot> robots) {
+    session::Session s = demo();
+    s.id = session::newSessionId();
+    s.name = name;
+    s.cell = cell;
+    s.operator_name = op;
+    s.created = created;
+    s.robots = std::move(robots);
+    s.samples.clear();
+    REQUIRE(store->saveSession(s, &error));
+    return s.id;
+  };
+  const auto a =
+      make("Weekly check", "Cell 7", "Jo", "2026-11-02T07:30:00Z", {{"ABB", "abb"}, {"KUKA", "kuka"}});
+  const auto b =
+      make("After crash", "Cell 7", "Ana", "2026-12-01T23:59:59Z", {{"ABB", "abb"}, {"FANUC", "fanuc"}});
+  const auto c =
+      make("Commissioning", "Cell 9", "Jo", "2026-12-10T12:00:00Z", {{"UR10", "ur"}, {"KUKA", "kuka"}});
+  auto ids = [&](const store::SessionFilter& f) {
+    std::vector<std::string> out;
+    for (const auto& r : store->listSessions(f))
+      out.push_back(r.id);
+    return out;
+  };
+  using V = std::vector<std::string>;
+  CHECK(ids(filter("")) == V{c, b, a});  // newest first
+  CHECK(ids(filter("", "Cell 7")) == V{b, a});
+  CHECK(ids(filter("", "", "KUKA")) == V{c, a});
+  CHECK(ids(filter("", "", "", "Jo")) == V{c, a});
+  CHECK(ids(filter("", "", "", "", "2026-12-01")) == V{c, b});  // the whole first day counts
+  CHECK(ids(filter("", "", "", "", "", "2026-12-01")) == V{b, a});
+  CHECK(ids(filter("", "", "", "", "2026-11-03", "2026-12-09")) == V{b});
+  CHECK(ids(filter("crash")) == V{b});   // name
+  CHECK(ids(filter("fanuc")) == V{b});   // robot name, case-insensitive
+  CHECK(ids(filter("cell 9")) == V{c});  // cell
+  CHECK(ids(filter("ana")) == V{b});     // operator
+  CHECK(ids(filter("50%_'")).empty());   // no pattern characters, no SQL
+  CHECK(ids(filter("", "Cell 7", "KUKA", "Jo")) == V{a});
+  CHECK(ids(filter("", "Cell 7", "UR10")).empty());
+}
+
+TEST_CASE("Store: exports are listed with their time, hash and operator", "[store]") {
+  const auto dir = freshDir();
+  std::string error;
+  auto store = store::Store::open((dir / "w.sqlite").string(), &error);
+  REQUIRE(store);
+  const session::Session s = demo();
+  REQUIRE(store->saveSession(s, &error));
+  CHECK(store->exports(s.id).empty());
+  REQUIRE(store->recordExport(s.id, exportOf("kuka", "{X 1}", "Jo"), &error));
+  REQUIRE(store->recordExport(s.id, exportOf("abb-rapid", "PERS wobjdata w", "Ana"), &error));
+  const auto list = store->exports(s.id);
+  REQUIRE(list.size() == 2);
+  CHECK(list[0].format == "kuka");
+  CHECK(list[1].operator_name == "Ana");
+  CHECK(list[0].hash == QCryptographicHash::hash("{X 1}", QCryptographicHash::Sha256).toHex().toStdString());
+  CHECK(list[1].created.size() >= 20);
+  REQUIRE(store->recordResult(s.id, result("abc", "{}"), &error));
+  CHECK(store->latestResult(s.id)->created.substr(0, 2) == "20");
 }
 
 TEST_CASE("Store: foreign, damaged and newer files are refused and left untouched", "[store]") {
