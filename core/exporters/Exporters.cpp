@@ -181,6 +181,23 @@ const char* fileExtension(Format f) {
   return info(f).extension;
 }
 
+Format formatForBrand(const std::string& brand) {
+  static const std::pair<const char*, Format> kBrands[] = {
+      {"abb", Format::AbbRapid}, {"kuka", Format::Kuka},       {"fanuc", Format::Fanuc},
+      {"ur", Format::Ur},        {"staubli", Format::Staubli}, {"yaskawa", Format::Yaskawa}};
+  for (const auto& [name, f] : kBrands)
+    if (brand == name) return f;
+  return Format::Json;
+}
+
+std::string exportBody(const std::string& text, Format f) {
+  std::istringstream in(stripComments(text, info(f).comment));
+  std::string line, out;
+  while (std::getline(in, line))
+    if (line.find_first_not_of(" \t\r") != std::string::npos) out += line + "\n";
+  return out;
+}
+
 std::optional<Format> formatFromString(const std::string& s) {
   for (const auto& i : kFormats)
     if (s == i.name) return i.f;

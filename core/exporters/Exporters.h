@@ -18,6 +18,8 @@ const char* formatName(Format f);  // the --format value: "abb-rapid", "kuka", .
 std::optional<Format> formatFromString(const std::string& s);
 const char* formatDescription(Format f);  // "ABB RAPID wobjdata (mm, quaternion w first)"
 const char* fileExtension(Format f);      // ".mod", ".cfg", ".dat", ".ls", ".script", ".val3", ...
+// The native format of a robot brand ("abb", "kuka", "fanuc", "ur", "staubli", "yaskawa"); json otherwise.
+Format formatForBrand(const std::string& brand);
 
 // What the transform is, for the header and for the integrator.
 struct ExportMeta {
@@ -46,6 +48,9 @@ ExportResult exportTransform(const geometry::Mat4& T, Format f, const ExportMeta
 // controller file (comments ignored, "FRAME:" prefixes and unit suffixes accepted). Returns the 4x4
 // transform in mm, or nullopt with `error` saying what is missing.
 std::optional<geometry::Mat4> parseFrame(const std::string& text, Format f, std::string* error);
+
+// An export without its comment header and blank lines: the statement to enter on the controller.
+std::string exportBody(const std::string& text, Format f);
 
 // How far apart two transforms are: translation in mm, rotation angle in degrees.
 void transformDifference(const geometry::Mat4& a, const geometry::Mat4& b, double& mm, double& deg);

@@ -20,18 +20,6 @@
 
 namespace wirecal::ui {
 
-namespace {
-exporters::Format defaultFormat(const std::string& brand) {
-  if (brand == "abb") return exporters::Format::AbbRapid;
-  if (brand == "kuka") return exporters::Format::Kuka;
-  if (brand == "fanuc") return exporters::Format::Fanuc;
-  if (brand == "ur") return exporters::Format::Ur;
-  if (brand == "staubli") return exporters::Format::Staubli;
-  if (brand == "yaskawa") return exporters::Format::Yaskawa;
-  return exporters::Format::Json;
-}
-}  // namespace
-
 ExportPage::ExportPage(SessionController* c, QWidget* parent) : QWidget(parent), c_(c) {
   auto* lay = new QVBoxLayout(this);
   auto* form = new QFormLayout;
@@ -81,7 +69,7 @@ ExportPage::ExportPage(SessionController* c, QWidget* parent) : QWidget(parent),
     // The export format follows the robot's brand.
     for (const auto& r : c_->session().robots)
       if (qs(r.name) == robot_->currentText()) {
-        const int i = format_->findData(static_cast<int>(defaultFormat(r.brand)));
+        const int i = format_->findData(static_cast<int>(exporters::formatForBrand(r.brand)));
         if (i >= 0) format_->setCurrentIndex(i);
       }
     what_->blockSignals(true);

@@ -285,6 +285,34 @@ TEST_CASE("Headers say what the frame is, where it comes from, the software and 
   }
 }
 
+TEST_CASE("The body of an export is the statement alone, and it still parses", "[exporters]") {
+  Mat4 T = Mat4::Identity();
+  T.topLeftCorner<3, 3>() = wirecal::geometry::expSO3(Vec3(0.1, -0.2, 0.3));
+  T.topRightCorner<3, 1>() = Vec3(1595.5, -125.25, 100.125);
+  for (Format f : allFormats()) {
+    INFO(formatName(f));
+    const auto r = exportTransform(T, f, meta());
+    REQUIRE(r.ok);
+    const std::string body = exportBody(r.text, f);
+    CHECK_FALSE(body.empty());
+    if (f != Format::Json) {  // json has no comments: its header is in its fields
+      CHECK_THAT(body, !Catch::Contains("WireCal test"));
+      CHECK_THAT(body, !Catch::Contains("x_ABB = T * x_KUKA"));
+    }
+    std::string error;
+    const auto back = parseFrame(body, f, &error);
+    REQUIRE(back);
+    double mm = 0, deg = 0;
+    transformDifference(*back, T, mm, deg);
+    CHECK(mm < 0.002);
+    CHECK(deg < 0.002);
+  }
+  CHECK(formatForBrand("abb") == Format::AbbRapid);
+  CHECK(formatForBrand("kuka") == Format::Kuka);
+  CHECK(formatForBrand("yaskawa") == Format::Yaskawa);
+  CHECK(formatForBrand("") == Format::Json);
+}
+
 TEST_CASE("Non-rigid and non-finite matrices are refused with the reason", "[exporters]") {
   Mat4 T = Mat4::Identity();
   T(0, 0) = 1.01;
