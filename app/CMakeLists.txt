@@ -3,7 +3,8 @@ add_executable(wirecal-cli
   cli/Report.cpp
   cli/SensorCommand.cpp
   cli/SessionCommands.cpp)
-target_link_libraries(wirecal-cli PRIVATE WireCal::session WireCal::calib WireCal::sensor WireCal::exporters WireCal::store WireCal::flags)
+target_link_libraries(wirecal-cli PRIVATE WireCal::session WireCal::calib WireCal::sensor WireCal::exporters WireCal::store
+  WireCal::report Qt6::Gui WireCal::flags)
 install(TARGETS wirecal-cli RUNTIME DESTINATION bin)
 
 add_executable(wirecal-bench bench/main.cpp bench/SensorBench.cpp)

@@ -8,11 +8,16 @@
 #include <map>
 
 #include "Args.h"
+#include "exporters/Exporters.h"
+#include "report/Report.h"
 #include "session/AtomicFile.h"
 #include "session/CsvExport.h"
 #include "session/CsvImport.h"
+#include "session/History.h"
 #include "session/SessionFile.h"
 #include "store/Store.h"
+
+#include <QGuiApplication>
 
 namespace wirecal::cli {
 
@@ -21,7 +26,10 @@ const char* kSessionUsage =
     "  wirecal-cli sessions list  --db DB [--json]\n"
     "  wirecal-cli session show   --db DB --id ID [--json]\n"
     "  wirecal-cli session export --db DB --id ID --output FILE         (.csv: measurement CSV; else session "
-    "file)\n";
+    "file)\n"
+    "  wirecal-cli session report --db DB --id ID --output FILE.pdf     (the calibration report)\n"
+    "  wirecal-cli session compare --db DB --id ID --with ID2 [--json]  (pose differences at tool and "
+    "bases)\n";
 
 namespace {
 
@@ -182,6 +190,85 @@ int sessionCommand(const std::string& verb, const std::vector<std::string>& argv
     if (const auto res = store->latestResult(s->id))
       std::cout << "  latest result: " << res->method << " by " << res->software << "\n";
     return kOk;
+  }
+  if (verb == "report") {
+    auto args = parse(argv, {"--db", "--id", "--output"}, {}, error);
+    if (!args) return bad("session report: " + error);
+    if (!args->values.count("--id")) return bad("session report: --id ID is required");
+    if (!args->values.count("--output")) return bad("session report: --output FILE.pdf is required");
+    int code = kOk;
+    auto store = openStore(*args, code);
+    if (!store) return code;
+    auto input = report::inputFromStore(*store, args->values["--id"], &error);
+    if (!input) {
+      std::cerr << "wirecal-cli: " << error << "\n";
+      return kBadInput;
+    }
+    // Text layout and the PDF writer need Qt Gui; no display is used.
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    int qt_argc = 1;
+    char name[] = "wirecal-cli";
+    char* qt_argv[] = {name, nullptr};
+    QGuiApplication app(qt_argc, qt_argv);
+    const auto out = report::writeReport(*input, args->values["--output"]);
+    if (!out.ok) {
+      std::cerr << "wirecal-cli: " << out.error << "\n";
+      return kFailed;
+    }
+    if (!input->result_input_hash.empty() && !out.reproduces_stored)
+      std::cerr << "note: the stored result was computed from other samples than the session now holds\n";
+    std::cerr << "wrote " << args->values["--output"] << "\n";
+    return kOk;
+  }
+  if (verb == "compare") {
+    auto args = parse(argv, {"--db", "--id", "--with"}, {"--json"}, error);
+    if (!args) return bad("session compare: " + error);
+    if (!args->values.count("--id") || !args->values.count("--with"))
+      return bad("session compare: --id ID and --with ID2 are required");
+    int code = kOk;
+    auto store = openStore(*args, code);
+    if (!store) return code;
+    std::optional<session::StoredResult> results[2];
+    const std::string ids[2] = {args->values["--id"], args->values["--with"]};
+    for (int i = 0; i < 2; ++i) {
+      const auto rec = store->latestResult(ids[i]);
+      if (!rec) {
+        std::cerr << "wirecal-cli: session " << ids[i]
+                  << " has no stored result (solve it in the wizard first)\n";
+        return kBadInput;
+      }
+      results[i] = session::parseStoredResult(rec->json, &error);
+      if (!results[i]) {
+        std::cerr << "wirecal-cli: session " << ids[i] << ": " << error << "\n";
+        return kFailed;
+      }
+    }
+    const auto cmp = session::compareResults(*results[0], *results[1]);
+    if (args->has("--json")) {
+      QJsonArray robots;
+      for (const auto& d : cmp.robots)
+        robots.append(QJsonObject{{QStringLiteral("robot"), q(d.robot)},
+                                  {QStringLiteral("at_tool_mm"), d.at_tool_mm},
+                                  {QStringLiteral("at_base_mm"), d.at_base_mm},
+                                  {QStringLiteral("rotation_deg"), d.rotation_deg},
+                                  {QStringLiteral("expected_r95_mm"), d.expected_r95_mm},
+                                  {QStringLiteral("beyond_uncertainty"), d.beyond_uncertainty()}});
+      QJsonObject o{{QStringLiteral("a"), q(ids[0])},
+                    {QStringLiteral("b"), q(ids[1])},
+                    {QStringLiteral("comparable"), cmp.ok},
+                    {QStringLiteral("robots"), robots}};
+      if (!cmp.note.empty()) o[QStringLiteral("note")] = q(cmp.note);
+      std::cout << QJsonDocument(o).toJson(QJsonDocument::Indented).toStdString();
+      return cmp.ok ? kOk : kFailed;
+    }
+    if (!cmp.note.empty()) std::cout << "note: " << cmp.note << "\n";
+    for (const auto& d : cmp.robots)
+      std::cout << d.robot << ": " << exporters::fixedC(d.at_tool_mm, 3) << " mm at the tool, "
+                << exporters::fixedC(d.at_base_mm, 3) << " mm at the base, "
+                << exporters::fixedC(d.rotation_deg, 4) << " deg; "
+                << (d.beyond_uncertainty() ? "more than" : "within") << " the combined 95 % radius of "
+                << exporters::fixedC(d.expected_r95_mm, 3) << " mm\n";
+    return cmp.ok ? kOk : kFailed;
   }
   return bad("unknown command 'session " + verb + "'");
 }

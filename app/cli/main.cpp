@@ -377,7 +377,7 @@ int main(int argc, char** argv) {
       return wirecal::cli::sessionsList(args);
     }
     if (cmd == "session") {
-      if (args.empty()) return usageError("session: give import, show or export");
+      if (args.empty()) return usageError("session: give import, show, export, report or compare");
       const std::string verb = args.front();
       args.erase(args.begin());
       return wirecal::cli::sessionCommand(verb, args);

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "store/Store.h"
 #include "support/Process.h"
 
 using wirecal::testing::runCommand;
@@ -118,4 +119,111 @@ TEST_CASE("session import is all or nothing; bad databases and ids get clear mes
   r = runCommand(kCli + " session import --db " + db + " --input " + file);
   CHECK(r.code == 2);
   CHECK_THAT(r.out, Catch::Contains("already in the database"));
+}
+
+TEST_CASE("session report writes the calibration report as PDF", "[session-cli]") {
+  const auto dir = freshDir("report");
+  const std::string db = (dir / "a.sqlite").string();
+  auto r = runCommand(kCli + " session import --db " + db + " --input " + kDual + " --name 'Paper cell'");
+  REQUIRE(r.code == 0);
+  const std::string id = lastLine(r.out);
+  const std::string pdf = (dir / "report.pdf").string();
+  r = runCommand(kCli + " session report --db " + db + " --id " + id + " --output " + pdf);
+  REQUIRE(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("wrote " + pdf));
+  const auto text = runCommand("pdftotext -layout " + pdf + " -");
+  REQUIRE(text.code == 0);
+  // The pose as `solve --json` computes it (the session's reference is its first robot, ABB).
+  r = runCommand(kCli + " solve --input " + kDual + " --reference ABB --json");
+  REQUIRE(r.code == 0);
+  const QJsonArray T = json(r.out)[QStringLiteral("robots")]
+                           .toArray()[1]
+                           .toObject()[QStringLiteral("T_reference_robot")]
+                           .toArray();
+  for (int i = 0; i < 3; ++i) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3f", T[i].toArray()[3].toDouble());
+    CHECK_THAT(text.out, Catch::Contains(buf));
+  }
+  CHECK_THAT(text.out, Catch::Contains("Paper cell") && Catch::Contains(id) && Catch::Contains("6, 7, 10"));
+
+  r = runCommand(kCli + " session report --db " + db + " --id nope --output " + (dir / "x.pdf").string());
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains("no session with id 'nope'"));
+  CHECK_FALSE(fs::exists(dir / "x.pdf"));
+  r = runCommand(kCli + " session report --db " + db + " --id " + id);
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains("--output"));
+}
+
+TEST_CASE("session compare gives the pose difference of two stored calibrations", "[session-cli]") {
+  const auto dir = freshDir("compare");
+  const std::string db = (dir / "a.sqlite").string();
+  // The same measurements with every KUKA TCP shifted by (0.6, 0, 0.8) mm in KUKA's frame: as if
+  // KUKA's base had moved by 1 mm. Read and written as text, so nothing here solves anything.
+  const auto moved = dir / "moved.csv";
+  {
+    std::ifstream in(kDual);
+    std::ofstream out(moved);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.rfind("KUKA,", 0) == 0) {
+        std::vector<std::string> f;
+        std::stringstream ss(line);
+        for (std::string x; std::getline(ss, x, ',');)
+          f.push_back(x);
+        REQUIRE(f.size() >= 7);
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.6f", std::stod(f[4]) + 0.6);
+        f[4] = buf;
+        std::snprintf(buf, sizeof buf, "%.6f", std::stod(f[6]) + 0.8);
+        f[6] = buf;
+        line.clear();
+        for (size_t i = 0; i < f.size(); ++i)
+          line += (i ? "," : "") + f[i];
+      }
+      out << line << "\n";
+    }
+  }
+  std::string ids[2];
+  const std::string inputs[2] = {kDual, moved.string()};
+  for (int i = 0; i < 2; ++i) {
+    auto r = runCommand(kCli + " session import --db " + db + " --input " + inputs[i]);
+    REQUIRE(r.code == 0);
+    ids[i] = lastLine(r.out);
+  }
+  auto r = runCommand(kCli + " session compare --db " + db + " --id " + ids[0] + " --with " + ids[1]);
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains("has no stored result"));
+  // Store each session's result as the wizard does (the solve's JSON document).
+  {
+    std::string error;
+    auto store = wirecal::store::Store::open(db, &error);
+    REQUIRE(store);
+    for (int i = 0; i < 2; ++i) {
+      const auto solved =
+          runCommand(kCli + " solve --input " + inputs[i] + " --reference ABB --json 2>/dev/null");
+      REQUIRE(solved.code == 0);
+      wirecal::store::ResultRecord rec;
+      rec.method = "joint";
+      rec.options_json = "{}";
+      rec.software = "test";
+      rec.input_hash = "x";
+      rec.json = solved.out;
+      REQUIRE(store->recordResult(ids[i], rec, &error));
+    }
+  }
+  r = runCommand(kCli + " session compare --db " + db + " --id " + ids[0] + " --with " + ids[1] + " --json");
+  REQUIRE(r.code == 0);
+  const QJsonObject o = json(r.out);
+  CHECK(o[QStringLiteral("comparable")].toBool());
+  const QJsonObject kuka = o[QStringLiteral("robots")].toArray()[0].toObject();
+  CHECK(kuka[QStringLiteral("robot")].toString() == QStringLiteral("KUKA"));
+  // The robust fits are invariant to a translation of a robot's TCPs: the pose moves by exactly 1 mm.
+  CHECK(kuka[QStringLiteral("at_base_mm")].toDouble() == Approx(1.0).margin(1e-4));
+  CHECK(kuka[QStringLiteral("at_tool_mm")].toDouble() == Approx(1.0).margin(1e-4));
+  CHECK(kuka[QStringLiteral("rotation_deg")].toDouble() < 1e-4);
+  r = runCommand(kCli + " session compare --db " + db + " --id " + ids[0] + " --with " + ids[1]);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("KUKA: 1.000 mm at the tool, 1.000 mm at the base"));
 }

@@ -1,0 +1,214 @@
+// The calibration report: written from a stored session, read back with pdftotext (poppler) and
+// searched for the numbers of an independent solve; never half-written.
+
+#include <catch2/catch.hpp>
+
+#include <QFile>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "exporters/Exporters.h"
+#include "exporters/Targets.h"
+#include "report/Report.h"
+#include "session/CsvExport.h"
+#include "session/ResultJson.h"
+#include "session/SessionFile.h"
+#include "store/Store.h"
+#include "support/Process.h"
+#include "support/SyntheticScene.h"
+
+using namespace wirecal;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path freshDir() {
+  static int n = 0;
+  const auto d = fs::temp_directory_path() /
+                 ("wirecal-report-test-" + std::to_string(getpid()) + "-" + std::to_string(n++));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// The PDF's text, whitespace runs collapsed to one space (table cells and wrapped lines alike).
+std::string pdfText(const fs::path& pdf) {
+  const auto r = testing::runCommand(std::string(WIRECAL_PDFTOTEXT) + " -enc UTF-8 '" + pdf.string() + "' -");
+  REQUIRE(r.code == 0);
+  return std::regex_replace(r.out, std::regex("\\s+"), " ");
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Stored {
+  fs::path dir;
+  std::unique_ptr<store::Store> store;
+  session::Session session;
+  calib::CalibrationOptions options;
+  calib::CalibrationResult result;  // solved here, as the wizard did when it recorded the result
+};
+
+Stored storedSession() {
+  Stored st;
+  st.dir = freshDir();
+  std::string error;
+  st.store = store::Store::open((st.dir / "w.sqlite").string(), &error);
+  REQUIRE(st.store);
+  testing::CellSpec spec;
+  spec.names = {"ABB", "KUKA"};
+  spec.samples_per_point = 11;
+  const auto cell = testing::makeCell(spec);
+  st.session = testing::sessionFromCell(cell, spec, {"abb", "kuka"});
+  st.session.id = session::newSessionId();
+  st.session.name = "Weekly check, cell 7";
+  st.session.cell = "Cell 7 west";
+  st.session.operator_name = "Jo Example";
+  st.session.reference = "ABB";
+  st.session.sensor = R"({"name":"briter-u32-rtu","transport":"rtu","baud":19200})";
+  st.session.status = "solved";
+  for (auto& s : st.session.samples)  // the last sample of KUKA point 1 is held out for validation
+    if (s.robot == "KUKA" && s.point == 1 && s.sample == 11) s.validation = true;
+  REQUIRE(st.store->saveSession(st.session, &error));
+  st.options.point_of_use_mm = geometry::Vec3(1500, -200, 300);
+  const auto problem = st.session.toProblem("ABB");
+  REQUIRE(problem);
+  st.result = calib::solveCalibration(*problem, st.options);
+  REQUIRE(st.result.ok());
+  store::ResultRecord rec;
+  rec.method = "joint";
+  rec.options_json = session::optionsToJson(st.options);
+  rec.software = "WireCal 0.0.9";
+  rec.input_hash = session::inputHash(*problem);
+  rec.json = session::resultToJson(st.result, *problem);
+  REQUIRE(st.store->recordResult(st.session.id, rec, &error));
+  store::ExportRecord ex;
+  ex.format = "kuka";
+  ex.text = "{X 1}";
+  ex.operator_name = "Jo Example";
+  REQUIRE(st.store->recordExport(st.session.id, ex, &error));
+  return st;
+}
+
+void contains(const std::string& text, const std::string& what) {
+  INFO("looking for: " << what);
+  CHECK(text.find(what) != std::string::npos);
+}
+
+}  // namespace
+
+TEST_CASE("The report of a stored session carries its key numbers", "[report]") {
+  const auto st = storedSession();
+  std::string error;
+  const auto input = report::inputFromStore(*st.store, st.session.id, &error);
+  REQUIRE(input);
+  CHECK(input->result_software == "WireCal 0.0.9");
+  REQUIRE(input->options.point_of_use_mm);  // the stored options are used again
+  REQUIRE(input->exports.size() == 1);
+  const fs::path pdf = st.dir / "report.pdf";
+  const auto out = report::writeReport(*input, pdf.string());
+  REQUIRE(out.ok);
+  CHECK(out.reproduces_stored);
+  CHECK(slurp(pdf).rfind("%PDF-", 0) == 0);
+
+  const std::string text = pdfText(pdf);
+  for (const std::string& s :
+       {st.session.name, st.session.id, st.session.cell, st.session.operator_name,
+        std::string("briter-u32-rtu"), std::string("WireCal 0.0.9"),
+        std::string("WireCal ") + WIRECAL_VERSION, std::string("same input, reproduced")})
+    contains(text, s);
+  // Every number below comes from the solve made when the result was recorded, not from the report.
+  const auto& kuka = *st.result.findRobot("KUKA");
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 4; ++j)
+      contains(text, exporters::fixedC(kuka.T_reference_robot(i, j), j == 3 ? 3 : 6));
+  contains(text, "at the calibration tool " + exporters::fixedC(kuka.at_tool.sd_mm, 3) + " " +
+                     exporters::fixedC(kuka.at_tool.r95_mm, 3));
+  REQUIRE(kuka.at_point_of_use);
+  contains(text, "at the point of use " + exporters::fixedC(kuka.at_point_of_use->sd_mm, 3) + " " +
+                     exporters::fixedC(kuka.at_point_of_use->r95_mm, 3));
+  for (const auto& r : st.result.robots)
+    for (const auto& p : r.points)
+      contains(text, exporters::fixedC(p.fit.position_mm.x(), 3) + " " +
+                         exporters::fixedC(p.fit.position_mm.y(), 3) + " " +
+                         exporters::fixedC(p.fit.position_mm.z(), 3));
+  // The pose in the robot's own format (KUKA KRL) and in the others.
+  const auto sel =
+      exporters::selectTransform(st.result, "KUKA", {exporters::What::Pose, {}}, exporters::Format::Kuka);
+  REQUIRE(sel.ok);
+  const auto krl = exporters::exportTransform(sel.T, exporters::Format::Kuka, sel.meta);
+  REQUIRE(krl.ok);
+  const std::string body = exporters::exportBody(krl.text, exporters::Format::Kuka);
+  const std::smatch m = [&] {
+    std::smatch mm;
+    REQUIRE(std::regex_search(body, mm, std::regex(R"(\{X [^,]+, Y [^,]+, Z [^,]+,)")));
+    return mm;
+  }();
+  contains(text, m.str());
+  contains(text, "kuka (this robot)");
+  for (const char* f : {"abb-rapid", "fanuc", "ur", "staubli", "yaskawa"})
+    contains(text, f);
+  // The acceptance gate with the held-out sample, and the recorded export.
+  REQUIRE(st.result.checks.validation.samples.size() == 1);
+  const auto& v = st.result.checks.validation.samples[0];
+  contains(text,
+           "KUKA 1 11 " + exporters::fixedC(v.measured_mm, 3) + " " + exporters::fixedC(v.predicted_mm, 3));
+  contains(text, v.pass ? "Acceptance gate: passed" : "Acceptance gate: FAILED");
+  contains(text, "kuka Jo Example");
+  // Two pictures: the residual chart and the view of the cell.
+  const auto images = testing::runCommand("pdfimages -list '" + pdf.string() + "' | tail -n +3 | wc -l");
+  REQUIRE(images.code == 0);
+  CHECK(std::stoi(images.out) >= 2);
+}
+
+TEST_CASE("The report says when the stored result came from other samples", "[report]") {
+  auto st = storedSession();
+  std::string error;
+  auto sample = st.session.samples.front();
+  sample.enabled = false;
+  sample.reason = "bumped";
+  REQUIRE(st.store->saveSample(st.session.id, sample, &error));
+  const auto input = report::inputFromStore(*st.store, st.session.id, &error);
+  REQUIRE(input);
+  const fs::path pdf = st.dir / "report.pdf";
+  const auto out = report::writeReport(*input, pdf.string());
+  REQUIRE(out.ok);
+  CHECK_FALSE(out.reproduces_stored);
+  contains(pdfText(pdf), "computed from other samples than these");
+}
+
+TEST_CASE("A report is written whole or not at all", "[report]") {
+  auto st = storedSession();
+  std::string error;
+  auto input = report::inputFromStore(*st.store, st.session.id, &error);
+  REQUIRE(input);
+  const fs::path pdf = st.dir / "report.pdf";
+  {
+    std::ofstream old(pdf);
+    old << "the previous report";
+  }
+  SECTION("a session that cannot be solved leaves the old file") {
+    input->session.samples.resize(5);
+    const auto out = report::writeReport(*input, pdf.string());
+    CHECK_FALSE(out.ok);
+    CHECK_THAT(out.error, Catch::Contains("cannot be solved yet"));
+    CHECK(slurp(pdf) == "the previous report");
+  }
+  SECTION("a folder that does not exist is named in the error") {
+    const fs::path bad = st.dir / "no-such-folder" / "report.pdf";
+    const auto out = report::writeReport(*input, bad.string());
+    CHECK_FALSE(out.ok);
+    CHECK_THAT(out.error, Catch::Contains(bad.string()));
+    CHECK_FALSE(fs::exists(bad));
+  }
+  SECTION("an unknown session") {
+    CHECK_FALSE(report::inputFromStore(*st.store, "no-such-session", &error));
+    CHECK_FALSE(error.empty());
+  }
+}
