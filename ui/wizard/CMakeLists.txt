@@ -6,6 +6,7 @@ add_library(wirecal_ui_wizard STATIC
   TeachPage.cpp
   ReviewPage.cpp
   ExportPage.cpp
+  HistoryPage.cpp
   SceneWidget.cpp
   WizardWindow.cpp
   Pages.h SessionController.h SceneWidget.h WizardWindow.h Text.h)
@@ -16,4 +17,5 @@ target_link_libraries(wirecal_ui_wizard
   PUBLIC Qt6::Widgets Qt6::Charts Qt6::Concurrent WireCal::ui_scene WireCal::session WireCal::sensor WireCal::exporters
          WireCal::store
          WireCal::calib
+  PRIVATE WireCal::report
   PRIVATE WireCal::flags)

@@ -3,11 +3,14 @@
 
 #include <QWidget>
 #include <optional>
+#include <set>
+#include <vector>
 
 #include "ui/wizard/SessionController.h"
 
 class QCheckBox;
 class QComboBox;
+class QDateEdit;
 class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
@@ -44,6 +47,8 @@ class StartPage : public QWidget {
   void refresh();
  Q_SIGNALS:
   void started();  // a session is ready: go to Setup
+  void historyRequested();
+
  private:
   SessionController* c_;
   QTableWidget* sessions_;
@@ -114,9 +119,12 @@ class ReviewPage : public QWidget {
  public:
   ReviewPage(SessionController* c, QWidget* parent = nullptr);
   void refresh();
+  // Writes the calibration report with a snapshot of the 3D view (the Report button without its dialog).
+  void writeReport(const QString& path);
 
  private:
   SessionController* c_;
+  QPushButton* report_;
   QTextBrowser* summary_;
   QTableWidget* points_;
   QChartView* chart_;
@@ -140,6 +148,40 @@ class ExportPage : public QWidget {
   QLineEdit* reason_;
   QPushButton *copy_, *save_;
   QString text_;
+};
+
+// Every stored session: search and filter, open read-only, re-solve, compare two, a cell's drift,
+// the report.
+class HistoryPage : public QWidget {
+  Q_OBJECT
+ public:
+  HistoryPage(SessionController* c, QWidget* parent = nullptr);
+  void refresh();
+  // Selects the sessions with these ids in the table (for keyboard-free use and tests).
+  bool selectSessions(const std::vector<QString>& ids);
+  void writeReport(const QString& session_id, const QString& path);
+ Q_SIGNALS:
+  void opened();  // a session was opened read-only: show it
+ private:
+  void setChoices(QComboBox* box, const std::set<std::string>& values);
+  std::vector<QString> selectedIds() const;
+  const store::SessionRow* row(const QString& id) const;
+  void selectionChanged();
+  void openSelected();
+  void showComparison();
+  void showResolve();
+  void showDrift(const QString& cell);
+  SessionController* c_;
+  QLineEdit* search_;
+  QComboBox *cell_, *robot_, *operator_;
+  QCheckBox* dates_;
+  QDateEdit *from_, *to_;
+  QTableWidget* table_;
+  QTextBrowser* details_;
+  QChartView* chart_;
+  QPushButton *open_, *resolve_, *compare_, *report_;
+  std::vector<store::SessionRow> rows_;
+  bool sorted_ = false;
 };
 
 }  // namespace wirecal::ui

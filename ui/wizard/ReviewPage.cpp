@@ -1,10 +1,13 @@
+#include <QBuffer>
 #include <QChart>
 #include <QChartView>
+#include <QFileDialog>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLegendMarker>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QScatterSeries>
 #include <QSplitter>
@@ -16,10 +19,22 @@
 
 #include "geometry/Conventions.h"
 #include "session/TcpText.h"
+#include "ui/scene/SceneView.h"
 #include "ui/wizard/Pages.h"
 #include "ui/wizard/SceneWidget.h"
 
 namespace wirecal::ui {
+
+void ReviewPage::writeReport(const QString& path) {
+  QByteArray png;
+  if (scene_ && scene_->view()) {
+    QBuffer buffer(&png);
+    buffer.open(QIODevice::WriteOnly);
+    scene_->view()->renderedImage().save(&buffer, "PNG");
+  }
+  report_->setEnabled(false);
+  c_->writeReportAsync(path, png);
+}
 
 namespace {
 QString qs(const std::string& s) {
@@ -41,6 +56,12 @@ ReviewPage::ReviewPage(SessionController* c, QWidget* parent) : QWidget(parent),
   top->addWidget(point_of_use_);
   top->addWidget(apply);
   top->addStretch();
+  report_ = new QPushButton(tr("&Report (PDF)..."), this);
+  report_->setObjectName(QStringLiteral("reportButton"));
+  report_->setToolTip(
+      tr("The calibration report for the quality record: session, results, checks, the 3D view."));
+  report_->setMinimumHeight(40);
+  top->addWidget(report_);
   lay->addLayout(top);
   auto* split = new QSplitter(Qt::Horizontal, this);
   lay->addWidget(split, 1);
@@ -64,6 +85,23 @@ ReviewPage::ReviewPage(SessionController* c, QWidget* parent) : QWidget(parent),
   split->setStretchFactor(0, 1);
   split->setStretchFactor(1, 1);
   split->setSizes({620, 620});
+  connect(report_, &QPushButton::clicked, this, [this] {
+    const QString suggested =
+        QString::fromStdString(c_->session().name.empty() ? c_->session().id : c_->session().name) +
+        QStringLiteral(" report.pdf");
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save the calibration report"), suggested, tr("PDF (*.pdf)"));
+    if (!path.isEmpty()) writeReport(path);
+  });
+  connect(c_, &SessionController::reportWritten, this, [this](const QString& path, const QString& error) {
+    report_->setEnabled(true);
+    if (!isVisible()) return;
+    if (error.isEmpty())
+      Q_EMIT c_->message(tr("Report written to %1").arg(path));
+    else
+      QMessageBox::warning(this, tr("Calibration report"),
+                           tr("The report could not be written: %1").arg(error));
+  });
   connect(apply, &QPushButton::clicked, this, [this] {
     const QString t = point_of_use_->text().trimmed();
     if (t.isEmpty()) {

@@ -14,6 +14,7 @@
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
 
+#include "report/Report.h"
 #include "session/CsvExport.h"
 #include "session/ResultJson.h"
 #include "session/SessionFile.h"
@@ -124,6 +125,121 @@ std::vector<SessionSummary> SessionController::listSessions() const {
                    qs(s->status), qs(s->created), static_cast<int>(s->samples.size())});
   }
   return out;
+}
+
+bool SessionController::openReadOnly(const QString& key, QString* error) {
+  if (!openSession(key, error)) return false;
+  read_only_ = true;
+  Q_EMIT sessionChanged();
+  return true;
+}
+
+bool SessionController::reviseSession(const QString& key, QString* error) {
+  if (!store_) return openSession(key, error);
+  std::string e;
+  const auto rev = store_->startRevision(key.toStdString(), &e);
+  if (!rev) {
+    if (error) *error = qs(e);
+    return false;
+  }
+  return openSession(qs(rev->id), error);
+}
+
+std::vector<store::SessionRow> SessionController::history(const store::SessionFilter& filter) const {
+  return store_ ? store_->listSessions(filter) : std::vector<store::SessionRow>{};
+}
+
+session::ResultComparison SessionController::compareSessions(const QString& a, const QString& b) const {
+  session::ResultComparison none;
+  std::optional<session::StoredResult> r[2];
+  const QString ids[2] = {a, b};
+  for (int i = 0; i < 2; ++i) {
+    const auto rec = store_ ? store_->latestResult(ids[i].toStdString()) : std::nullopt;
+    if (!rec) {
+      none.note = "session " + ids[i].toStdString() + " has not been solved";
+      return none;
+    }
+    std::string error;
+    r[i] = session::parseStoredResult(rec->json, &error);
+    if (!r[i]) {
+      none.note = error;
+      return none;
+    }
+  }
+  return session::compareResults(*r[0], *r[1]);
+}
+
+std::vector<session::DriftSeries> SessionController::cellDrift(const QString& cell) const {
+  if (!store_) return {};
+  store::SessionFilter f;
+  f.cell = cell.toStdString();
+  std::vector<session::CellCalibration> list;
+  for (const auto& row : store_->listSessions(f)) {
+    if (!row.result_json) continue;
+    if (auto r = session::parseStoredResult(*row.result_json, nullptr))
+      list.push_back({row.id, row.name, row.created, std::move(*r)});
+  }
+  return session::cellDrift(std::move(list));
+}
+
+void SessionController::resolveStoredAsync(const QString& id) {
+  resolve_ = {};
+  resolve_.session_id = id;
+  resolve_.current_software = QStringLiteral("WireCal ") + QStringLiteral(WIRECAL_VERSION);
+  std::string error;
+  const auto s = store_ ? store_->loadSession(id.toStdString(), &error) : std::nullopt;
+  const auto rec = s ? store_->latestResult(id.toStdString()) : std::nullopt;
+  const auto stored = rec ? session::parseStoredResult(rec->json, &error) : std::nullopt;
+  const auto opts = rec ? session::optionsFromJson(rec->options_json, &error) : std::nullopt;
+  const auto problem = s ? s->toProblem(s->reference) : std::nullopt;
+  if (!s || !rec || !stored || !opts || !problem) {
+    resolve_.error = !s     ? qs(error)
+                     : !rec ? tr("This session has no stored result to compare with.")
+                            : qs(error);
+    Q_EMIT resolved();
+    return;
+  }
+  resolve_.stored_software = qs(rec->software);
+  resolve_.stored_created = qs(rec->created);
+  resolve_.same_input = session::inputHash(*problem) == rec->input_hash;
+  auto* watcher = new QFutureWatcher<session::ResultComparison>(this);
+  connect(watcher, &QFutureWatcher<session::ResultComparison>::finished, this, [this, watcher, id] {
+    watcher->deleteLater();
+    if (resolve_.session_id != id) return;  // another re-solve was asked for meanwhile
+    resolve_.comparison = watcher->result();
+    Q_EMIT resolved();
+  });
+  watcher->setFuture(QtConcurrent::run([p = *problem, o = *opts, a = *stored] {
+    const auto now = calib::solveCalibration(p, o);
+    const auto b = session::parseStoredResult(session::resultToJson(now, p), nullptr);
+    if (!b) return session::ResultComparison{};
+    return session::compareResults(a, *b);
+  }));
+}
+
+void SessionController::writeReportAsync(const QString& path, const QByteArray& snapshot_png) {
+  report::ReportInput input;
+  std::string error;
+  if (store_) {
+    auto in = report::inputFromStore(*store_, session_.id, &error);
+    if (!in) {
+      Q_EMIT reportWritten(path, qs(error));
+      return;
+    }
+    input = std::move(*in);
+  } else {
+    input.session = session_;
+    input.options = options();
+  }
+  input.snapshot_png = snapshot_png.toStdString();
+  auto* watcher = new QFutureWatcher<report::ReportOutcome>(this);
+  connect(watcher, &QFutureWatcher<report::ReportOutcome>::finished, this, [this, watcher, path] {
+    watcher->deleteLater();
+    const auto out = watcher->result();
+    Q_EMIT reportWritten(path, out.ok ? QString() : qs(out.error));
+  });
+  watcher->setFuture(
+      QtConcurrent::run([input, p = path.toStdString()] { return report::writeReport(input, p); }));
 }
 
 QString SessionController::sessionKey() const {

@@ -19,6 +19,7 @@
 #include "sensor/DemoCell.h"
 #include "sensor/Poller.h"
 #include "sensor/SensorConfig.h"
+#include "session/History.h"
 #include "session/SceneModel.h"
 #include "session/Session.h"
 #include "store/Store.h"
@@ -31,6 +32,15 @@ struct SessionSummary {
   QString key;  // the session's id in the database (or its file, when the database could not be opened)
   QString id, name, cell, operator_name, status, created;
   int samples = 0;
+};
+
+// A stored session solved again with the current software, against its stored result.
+struct ResolveOutcome {
+  QString session_id;
+  QString error;  // why it could not be re-solved
+  QString stored_software, stored_created, current_software;
+  bool same_input = false;               // the samples hash to the stored result's input
+  session::ResultComparison comparison;  // stored (a) versus re-solved (b)
 };
 
 struct CaptureOutcome {
@@ -105,6 +115,26 @@ class SessionController : public QObject {
   std::shared_ptr<const calib::Plan> plan() const { return plan_; }
   session::SceneData scene() const;
 
+  // ---- history (needs the database) ----
+  bool hasStore() const { return store_ != nullptr; }
+  std::vector<store::SessionRow> history(const store::SessionFilter& filter) const;
+  // The latest stored results of two sessions compared (b against a).
+  session::ResultComparison compareSessions(const QString& a, const QString& b) const;
+  // Every solved session of a cell, as drift against its first calibration.
+  std::vector<session::DriftSeries> cellDrift(const QString& cell) const;
+  // Re-solves a stored session with this software on a worker thread; resolved() reports it.
+  void resolveStoredAsync(const QString& session_id);
+  const ResolveOutcome& lastResolve() const { return resolve_; }
+  // Opens a session only to look at it: nothing is saved, no revision is started.
+  bool openReadOnly(const QString& key, QString* error);
+  // For an exported session: starts its revision now (a new session linked to it) and opens that.
+  bool reviseSession(const QString& key, QString* error);
+
+  // ---- report ----
+  // Writes the calibration report of the current session on a worker thread; reportWritten() tells.
+  // snapshot_png: a picture of the 3D view, or empty.
+  void writeReportAsync(const QString& path, const QByteArray& snapshot_png);
+
   // ---- export ----
   exporters::ExportResult exportText(const std::string& robot, const exporters::ExportTarget& target,
                                      exporters::Format format, QString* error) const;
@@ -115,6 +145,8 @@ class SessionController : public QObject {
   void sensorUpdated();
   void solved();
   void message(const QString& text);
+  void resolved();
+  void reportWritten(const QString& path, const QString& error);  // error empty: written
 
  private:
   void autosave();
@@ -135,6 +167,7 @@ class SessionController : public QObject {
   std::shared_ptr<const calib::CalibrationResult> result_;
   std::shared_ptr<const calib::Plan> plan_;
   bool solving_ = false, solve_again_ = false, partial_ = false;
+  ResolveOutcome resolve_;
   // demo
   std::optional<sensor::DemoCell> demo_;
   std::unique_ptr<QProcess> sim_;

@@ -27,7 +27,11 @@ StartPage::StartPage(SessionController* c, QWidget* parent) : QWidget(parent), c
   demo->setObjectName(QStringLiteral("startDemoButton"));
   demo->setToolTip(
       tr("Starts a simulated sensor and cell with two robots: click through the whole calibration."));
-  for (auto* b : {fresh, demo}) {
+  auto* history = new QPushButton(tr("Session &history"), this);
+  history->setObjectName(QStringLiteral("historyButton"));
+  history->setToolTip(
+      tr("Find, compare and re-solve earlier calibrations; see a cell's drift; write reports."));
+  for (auto* b : {fresh, demo, history}) {
     b->setMinimumHeight(48);
     buttons->addWidget(b);
   }
@@ -56,6 +60,7 @@ StartPage::StartPage(SessionController* c, QWidget* parent) : QWidget(parent), c
     c_->newSession();
     Q_EMIT started();
   });
+  connect(history, &QPushButton::clicked, this, [this] { Q_EMIT historyRequested(); });
   connect(demo, &QPushButton::clicked, this, [this] {
     QString error;
     if (!c_->startDemo(&error)) {
@@ -70,14 +75,34 @@ StartPage::StartPage(SessionController* c, QWidget* parent) : QWidget(parent), c
       info_->setText(tr("Select a session in the list first."));
       return;
     }
+    const QString key = sessions_->item(r, 0)->data(Qt::UserRole).toString();
     QString error;
-    if (!c_->openSession(sessions_->item(r, 0)->data(Qt::UserRole).toString(), &error)) {
+    bool ok = false;
+    if (sessions_->item(r, 3)->data(Qt::UserRole).toString() == QStringLiteral("exported")) {
+      // An exported session is part of the record: review it as it is, or change it in a revision.
+      QMessageBox ask(
+          QMessageBox::Question, tr("Exported session"),
+          tr("This session was exported to the robots. Review it read-only, or start a revision: a "
+             "new session with the same samples, linked to this one, that you can change."),
+          QMessageBox::Cancel, this);
+      auto* review = ask.addButton(tr("&Review read-only"), QMessageBox::AcceptRole);
+      auto* revise = ask.addButton(tr("Start a &revision"), QMessageBox::ActionRole);
+      ask.setDefaultButton(review);
+      ask.exec();
+      if (ask.clickedButton() == review) {
+        ok = c_->openReadOnly(key, &error);
+        if (ok) info_->setText(tr("This session was exported: it is open read-only."));
+      } else if (ask.clickedButton() == revise) {
+        ok = c_->reviseSession(key, &error);
+      } else {
+        return;
+      }
+    } else {
+      ok = c_->openSession(key, &error);
+    }
+    if (!ok) {
       info_->setText(tr("Cannot open the session: %1").arg(error));
       return;
-    }
-    if (c_->session().status == "exported") {
-      c_->setReadOnly(true);
-      info_->setText(tr("This session was exported: it is open read-only."));
     }
     Q_EMIT started();
   };
@@ -95,7 +120,9 @@ void StartPage::refresh() {
     sessions_->setItem(i, 0, name);
     sessions_->setItem(i, 1, new QTableWidgetItem(s.cell));
     sessions_->setItem(i, 2, new QTableWidgetItem(s.operator_name));
-    sessions_->setItem(i, 3, new QTableWidgetItem(s.status));
+    auto* status = new QTableWidgetItem(s.status);
+    status->setData(Qt::UserRole, s.status);  // the stored word, whatever the display language
+    sessions_->setItem(i, 3, status);
     sessions_->setItem(i, 4, new QTableWidgetItem(QLocale().toString(s.samples)));
   }
   open_->setEnabled(!list.empty());

@@ -21,7 +21,8 @@ WizardWindow::WizardWindow(SessionController* c, QWidget* parent) : QMainWindow(
   auto* lay = new QHBoxLayout(central);
   steps_ = new QListWidget(central);
   steps_->setObjectName(QStringLiteral("steps"));
-  for (const QString& s : {tr("1  Start"), tr("2  Setup"), tr("3  Teach"), tr("4  Review"), tr("5  Export")})
+  for (const QString& s :
+       {tr("1  Start"), tr("2  Setup"), tr("3  Teach"), tr("4  Review"), tr("5  Export"), tr("History")})
     steps_->addItem(s);
   QFont f = steps_->font();
   f.setPointSizeF(f.pointSizeF() * 1.2);
@@ -36,7 +37,8 @@ WizardWindow::WizardWindow(SessionController* c, QWidget* parent) : QMainWindow(
   teach_ = new TeachPage(c_, stack_);
   review_ = new ReviewPage(c_, stack_);
   export_ = new ExportPage(c_, stack_);
-  for (QWidget* p : std::initializer_list<QWidget*>{start_, setup_, teach_, review_, export_})
+  history_ = new HistoryPage(c_, stack_);
+  for (QWidget* p : std::initializer_list<QWidget*>{start_, setup_, teach_, review_, export_, history_})
     stack_->addWidget(p);
   right->addWidget(stack_, 1);
   auto* nav = new QHBoxLayout;
@@ -51,12 +53,15 @@ WizardWindow::WizardWindow(SessionController* c, QWidget* parent) : QMainWindow(
   nav->addWidget(next_);
   right->addLayout(nav);
 
-  connect(back_, &QPushButton::clicked, this, [this] { goTo(step() - 1); });
+  connect(back_, &QPushButton::clicked, this, [this] { goTo(step() == History ? Start : step() - 1); });
   connect(next_, &QPushButton::clicked, this, [this] { goTo(step() + 1); });
   connect(steps_, &QListWidget::currentRowChanged, this, [this](int r) {
     if (r != step()) goTo(r);
   });
   connect(start_, &StartPage::started, this, [this] { goTo(Setup); });
+  connect(start_, &StartPage::historyRequested, this, [this] { goTo(History); });
+  // A session opened from the history is shown as a result.
+  connect(history_, &HistoryPage::opened, this, [this] { goTo(Review); });
   connect(c_, &SessionController::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 8000); });
   connect(c_, &SessionController::sessionChanged, this, [this] { updateTitle(); });
@@ -69,9 +74,9 @@ int WizardWindow::step() const {
 }
 
 void WizardWindow::goTo(int s) {
-  if (s < Start || s > Export) return;
+  if (s < Start || s > History) return;
   // Leaving Setup applies it; a problem keeps the operator there with the reason.
-  if (step() == Setup && s > Setup) {
+  if (step() == Setup && s > Setup && s != History) {
     QString error;
     if (!setup_->apply(&error)) {
       statusBar()->showMessage(error, 10000);
@@ -86,6 +91,7 @@ void WizardWindow::goTo(int s) {
   steps_->blockSignals(false);
   back_->setEnabled(s > Start);
   next_->setEnabled(s < Export && s != Start);
+  if (s == History) back_->setEnabled(true);
   switch (s) {
     case Start:
       start_->refresh();
@@ -101,6 +107,9 @@ void WizardWindow::goTo(int s) {
       break;
     case Export:
       export_->refresh();
+      break;
+    case History:
+      history_->refresh();
       break;
     default:
       break;

@@ -14,12 +14,14 @@ namespace wirecal::ui {
 class WizardWindow : public QMainWindow {
   Q_OBJECT
  public:
-  enum Step { Start = 0, Setup, Teach, Review, Export };
+  enum Step { Start = 0, Setup, Teach, Review, Export, History };
   explicit WizardWindow(SessionController* controller, QWidget* parent = nullptr);
   void goTo(int step);
   int step() const;
   SessionController* controller() const { return c_; }
   TeachPage* teachPage() const { return teach_; }
+  HistoryPage* historyPage() const { return history_; }
+  ReviewPage* reviewPage() const { return review_; }
   // The demo teaches n samples by itself (next demo pose, wait, capture), across the points and robots,
   // and prints "captured K" on stdout after each: for demonstrations and the crash test.
   void startAutopilot(int n);
@@ -38,6 +40,7 @@ class WizardWindow : public QMainWindow {
   TeachPage* teach_;
   ReviewPage* review_;
   ExportPage* export_;
+  HistoryPage* history_;
 };
 
 }  // namespace wirecal::ui

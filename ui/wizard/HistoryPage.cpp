@@ -1,0 +1,440 @@
+#include <QChart>
+#include <QChartView>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDateEdit>
+#include <QDateTimeAxis>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLegendMarker>
+#include <QLineEdit>
+#include <QLineSeries>
+#include <QPushButton>
+#include <QScatterSeries>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QTextBrowser>
+#include <QVBoxLayout>
+#include <QValueAxis>
+#include <set>
+
+#include "ui/wizard/Pages.h"
+#include "ui/wizard/Text.h"
+
+namespace wirecal::ui {
+
+namespace {
+
+enum Column { Date = 0, Name, Cell, Robots, Operator, Status, Samples, Result, Revises, ColumnCount };
+
+QString num(double v, int d) {
+  return QLocale().toString(v, 'f', d);
+}
+
+QString html(const std::string& s) {
+  return qs(s).toHtmlEscaped();
+}
+
+// "KUKA 0.21 mm" for each located robot: the 95 % radius at the tool of the stored result.
+QString resultSummary(const std::optional<std::string>& json) {
+  if (!json) return HistoryPage::tr("not solved");
+  const auto r = session::parseStoredResult(*json, nullptr);
+  if (!r || !r->ok) return HistoryPage::tr("failed");
+  QStringList parts;
+  for (const auto& robot : r->robots)
+    if (!robot.is_reference && robot.has_pose)
+      parts << HistoryPage::tr("%1 r95 %2 mm").arg(qs(robot.name), num(robot.r95_tool_mm, 2));
+  return parts.isEmpty() ? HistoryPage::tr("points only") : parts.join(QStringLiteral(", "));
+}
+
+}  // namespace
+
+HistoryPage::HistoryPage(SessionController* c, QWidget* parent) : QWidget(parent), c_(c) {
+  auto* lay = new QVBoxLayout(this);
+  auto* title = new QLabel(tr("<h2>Session history</h2>"), this);
+  lay->addWidget(title);
+
+  auto* filters = new QHBoxLayout;
+  search_ = new QLineEdit(this);
+  search_->setObjectName(QStringLiteral("historySearch"));
+  search_->setPlaceholderText(tr("Search name, cell, robot, operator, id"));
+  search_->setClearButtonEnabled(true);
+  filters->addWidget(search_, 2);
+  auto combo = [&](const char* name, const QString& label) {
+    filters->addWidget(new QLabel(label, this));
+    auto* box = new QComboBox(this);
+    box->setObjectName(QLatin1String(name));
+    box->setMinimumContentsLength(8);
+    box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    filters->addWidget(box, 1);
+    return box;
+  };
+  cell_ = combo("historyCell", tr("Cell"));
+  robot_ = combo("historyRobot", tr("Robot"));
+  operator_ = combo("historyOperator", tr("Operator"));
+  dates_ = new QCheckBox(tr("From"), this);
+  dates_->setObjectName(QStringLiteral("historyDates"));
+  from_ = new QDateEdit(QDate::currentDate().addMonths(-3), this);
+  to_ = new QDateEdit(QDate::currentDate(), this);
+  from_->setObjectName(QStringLiteral("historyFrom"));
+  to_->setObjectName(QStringLiteral("historyTo"));
+  for (auto* d : {from_, to_}) {
+    d->setCalendarPopup(true);
+    d->setEnabled(false);
+  }
+  filters->addWidget(dates_);
+  filters->addWidget(from_);
+  filters->addWidget(new QLabel(tr("to"), this));
+  filters->addWidget(to_);
+  lay->addLayout(filters);
+
+  auto* split = new QSplitter(Qt::Vertical, this);
+  lay->addWidget(split, 1);
+  table_ = new QTableWidget(0, ColumnCount, split);
+  table_->setObjectName(QStringLiteral("historyTable"));
+  table_->setHorizontalHeaderLabels({tr("Date"), tr("Name"), tr("Cell"), tr("Robots"), tr("Operator"),
+                                     tr("Status"), tr("Samples"), tr("Result (r95 at tool)"), tr("Revises")});
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(true);
+  table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+  table_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+  table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  table_->setSortingEnabled(true);
+
+  auto* bottom = new QSplitter(Qt::Horizontal, split);
+  details_ = new QTextBrowser(bottom);
+  details_->setObjectName(QStringLiteral("historyDetails"));
+  chart_ = new QChartView(bottom);
+  chart_->setObjectName(QStringLiteral("driftChart"));
+  chart_->setRenderHint(QPainter::Antialiasing);
+  chart_->setMinimumHeight(220);
+  bottom->setStretchFactor(0, 1);
+  bottom->setStretchFactor(1, 1);
+  bottom->setSizes({600, 600});
+  split->setStretchFactor(0, 3);
+  split->setStretchFactor(1, 2);
+
+  auto* buttons = new QHBoxLayout;
+  auto button = [&](const char* name, const QString& text, const QString& tip) {
+    auto* b = new QPushButton(text, this);
+    b->setObjectName(QLatin1String(name));
+    b->setToolTip(tip);
+    b->setMinimumHeight(40);
+    buttons->addWidget(b);
+    return b;
+  };
+  open_ = button("historyOpenButton", tr("&Open read-only"),
+                 tr("Review the selected session as it was stored: nothing can be changed."));
+  resolve_ =
+      button("historyResolveButton", tr("Re-&solve with this version"),
+             tr("Solve the stored samples again with this version of WireCal and compare with the stored "
+                "result."));
+  compare_ = button(
+      "historyCompareButton", tr("&Compare two"),
+      tr("Select two solved sessions: the difference of every robot's pose at the tool and the bases."));
+  report_ = button("historyReportButton", tr("&Report (PDF)..."),
+                   tr("Write the calibration report of the selected session."));
+  buttons->addStretch();
+  lay->addLayout(buttons);
+
+  connect(search_, &QLineEdit::textChanged, this, [this] { refresh(); });
+  for (auto* box : {cell_, robot_, operator_})
+    connect(box, &QComboBox::currentIndexChanged, this, [this] { refresh(); });
+  connect(dates_, &QCheckBox::toggled, this, [this](bool on) {
+    from_->setEnabled(on);
+    to_->setEnabled(on);
+    refresh();
+  });
+  for (auto* d : {from_, to_})
+    connect(d, &QDateEdit::dateChanged, this, [this] { refresh(); });
+  connect(table_, &QTableWidget::itemSelectionChanged, this, [this] { selectionChanged(); });
+  connect(table_, &QTableWidget::cellDoubleClicked, this, [this] { openSelected(); });
+  connect(open_, &QPushButton::clicked, this, [this] { openSelected(); });
+  connect(resolve_, &QPushButton::clicked, this, [this] {
+    const auto ids = selectedIds();
+    if (ids.size() != 1) return;
+    details_->setHtml(tr("<p>Solving the stored samples again...</p>"));
+    c_->resolveStoredAsync(ids.front());
+  });
+  connect(c_, &SessionController::resolved, this, [this] { showResolve(); });
+  connect(compare_, &QPushButton::clicked, this, [this] { showComparison(); });
+  connect(report_, &QPushButton::clicked, this, [this] {
+    const auto ids = selectedIds();
+    if (ids.size() != 1) return;
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Save the calibration report"), ids.front() + QStringLiteral(".pdf"), tr("PDF (*.pdf)"));
+    if (!path.isEmpty()) writeReport(ids.front(), path);
+  });
+  connect(c_, &SessionController::reportWritten, this, [this](const QString& path, const QString& error) {
+    if (isVisible())
+      details_->setHtml(
+          error.isEmpty()
+              ? tr("<p>Report written to <b>%1</b>.</p>").arg(path.toHtmlEscaped())
+              : tr("<p><b>The report could not be written:</b> %1</p>").arg(error.toHtmlEscaped()));
+  });
+}
+
+void HistoryPage::setChoices(QComboBox* box, const std::set<std::string>& values) {
+  const QString current = box->currentData().toString();
+  box->blockSignals(true);
+  box->clear();
+  box->addItem(tr("all"), QString());
+  for (const auto& v : values)
+    if (!v.empty()) box->addItem(qs(v), qs(v));
+  const int i = box->findData(current);
+  box->setCurrentIndex(i < 0 ? 0 : i);
+  box->blockSignals(false);
+}
+
+void HistoryPage::refresh() {
+  if (!c_->hasStore()) {
+    table_->setRowCount(0);
+    details_->setHtml(
+        tr("<p><b>The history needs the session database</b>, which could not be opened: %1</p>"
+           "<p>Sessions are kept as files meanwhile; start WireCal with <code>--db FILE</code> to use "
+           "another database.</p>")
+            .arg(c_->storeError().toHtmlEscaped()));
+    return;
+  }
+  // The filter choices come from every stored session.
+  std::set<std::string> cells, robots, operators;
+  for (const auto& r : c_->history({})) {
+    cells.insert(r.cell);
+    operators.insert(r.operator_name);
+    robots.insert(r.robots.begin(), r.robots.end());
+  }
+  setChoices(cell_, cells);
+  setChoices(robot_, robots);
+  setChoices(operator_, operators);
+
+  store::SessionFilter f;
+  f.text = search_->text().trimmed().toStdString();
+  f.cell = cell_->currentData().toString().toStdString();
+  f.robot = robot_->currentData().toString().toStdString();
+  f.operator_name = operator_->currentData().toString().toStdString();
+  if (dates_->isChecked()) {
+    f.from_day = from_->date().toString(Qt::ISODate).toStdString();
+    f.to_day = to_->date().toString(Qt::ISODate).toStdString();
+  }
+  rows_ = c_->history(f);
+  table_->setSortingEnabled(false);
+  table_->clearContents();
+  table_->setRowCount(static_cast<int>(rows_.size()));
+  for (int i = 0; i < static_cast<int>(rows_.size()); ++i) {
+    const auto& r = rows_[static_cast<size_t>(i)];
+    QStringList robots_of;
+    for (const auto& n : r.robots)
+      robots_of << qs(n);
+    const QDateTime when = QDateTime::fromString(qs(r.created), Qt::ISODate);
+    auto* date = new QTableWidgetItem;
+    // A date sorts as a date; it is shown in the operator's locale and time zone.
+    if (when.isValid())
+      date->setData(Qt::DisplayRole, when.toLocalTime());
+    else
+      date->setText(qs(r.created));
+    date->setData(Qt::UserRole, qs(r.id));
+    table_->setItem(i, Date, date);
+    table_->setItem(i, Name, new QTableWidgetItem(qs(r.name)));
+    table_->setItem(i, Cell, new QTableWidgetItem(qs(r.cell)));
+    table_->setItem(i, Robots, new QTableWidgetItem(robots_of.join(QStringLiteral(", "))));
+    table_->setItem(i, Operator, new QTableWidgetItem(qs(r.operator_name)));
+    table_->setItem(i, Status, new QTableWidgetItem(qs(r.status)));
+    auto* samples = new QTableWidgetItem;
+    samples->setData(Qt::DisplayRole, r.samples);
+    table_->setItem(i, Samples, samples);
+    table_->setItem(i, Result, new QTableWidgetItem(resultSummary(r.result_json)));
+    table_->setItem(i, Revises, new QTableWidgetItem(qs(r.revision_of)));
+  }
+  table_->setSortingEnabled(true);
+  if (table_->horizontalHeader()->sortIndicatorSection() == Date && !sorted_) {
+    table_->sortByColumn(Date, Qt::DescendingOrder);  // newest first until the user sorts otherwise
+    sorted_ = true;
+  }
+  if (rows_.empty())
+    details_->setHtml(tr("<p>No session matches the filter.</p>"));
+  else
+    details_->setHtml(
+        tr("<p>%n session(s). Select one to open, re-solve or report it; select two solved ones to "
+           "compare them. The chart shows the drift of the selected session's cell.</p>",
+           nullptr, static_cast<int>(rows_.size())));
+  selectionChanged();
+}
+
+std::vector<QString> HistoryPage::selectedIds() const {
+  std::vector<QString> ids;
+  for (const auto& range : table_->selectedRanges())
+    for (int r = range.topRow(); r <= range.bottomRow(); ++r)
+      if (auto* item = table_->item(r, Date)) ids.push_back(item->data(Qt::UserRole).toString());
+  return ids;
+}
+
+const store::SessionRow* HistoryPage::row(const QString& id) const {
+  for (const auto& r : rows_)
+    if (qs(r.id) == id) return &r;
+  return nullptr;
+}
+
+bool HistoryPage::selectSessions(const std::vector<QString>& ids) {
+  table_->clearSelection();
+  int found = 0;
+  for (int r = 0; r < table_->rowCount(); ++r)
+    for (const auto& id : ids)
+      if (table_->item(r, Date) && table_->item(r, Date)->data(Qt::UserRole).toString() == id) {
+        table_->selectionModel()->select(table_->model()->index(r, 0),
+                                         QItemSelectionModel::Select | QItemSelectionModel::Rows);
+        ++found;
+      }
+  return found == static_cast<int>(ids.size());
+}
+
+void HistoryPage::selectionChanged() {
+  const auto ids = selectedIds();
+  const store::SessionRow* one = ids.size() == 1 ? row(ids.front()) : nullptr;
+  open_->setEnabled(one != nullptr);
+  resolve_->setEnabled(one && one->result_json);
+  report_->setEnabled(one != nullptr);
+  bool two_solved = ids.size() == 2;
+  for (const auto& id : ids)
+    two_solved = two_solved && row(id) && row(id)->result_json;
+  compare_->setEnabled(two_solved);
+  // The drift chart follows the selected session's cell, else the cell filter.
+  QString cell = cell_->currentData().toString();
+  if (!ids.empty()) {
+    if (const auto* r = row(ids.front())) cell = qs(r->cell);
+  } else if (cell.isEmpty() && !rows_.empty()) {
+    cell = qs(rows_.front().cell);  // the newest session's cell
+  }
+  showDrift(cell);
+}
+
+void HistoryPage::openSelected() {
+  const auto ids = selectedIds();
+  if (ids.size() != 1) return;
+  QString error;
+  if (!c_->openReadOnly(ids.front(), &error)) {
+    details_->setHtml(tr("<p><b>Cannot open the session:</b> %1</p>").arg(error.toHtmlEscaped()));
+    return;
+  }
+  Q_EMIT opened();
+}
+
+void HistoryPage::showComparison() {
+  const auto ids = selectedIds();
+  if (ids.size() != 2) return;
+  // Older first: the difference is what changed since.
+  const store::SessionRow *a = row(ids[0]), *b = row(ids[1]);
+  if (!a || !b) return;
+  if (b->created < a->created) std::swap(a, b);
+  const auto cmp = c_->compareSessions(qs(a->id), qs(b->id));
+  QString h = tr("<h3>%1 &rarr; %2</h3>")
+                  .arg(html(a->name + " (" + a->created + ")"), html(b->name + " (" + b->created + ")"));
+  if (!cmp.note.empty()) h += tr("<p><i>%1</i></p>").arg(html(cmp.note));
+  if (!cmp.robots.empty()) {
+    h +=
+        tr("<table border='1' cellpadding='4'><tr><th>Robot</th><th>at the tool (mm)</th><th>at the base "
+           "(mm)</th>"
+           "<th>rotation (deg)</th><th>combined r95 at the tool (mm)</th><th></th></tr>");
+    for (const auto& d : cmp.robots)
+      h += tr("<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5</td><td>%6</td></tr>")
+               .arg(html(d.robot), num(d.at_tool_mm, 3), num(d.at_base_mm, 3), num(d.rotation_deg, 4),
+                    num(d.expected_r95_mm, 3),
+                    d.beyond_uncertainty() ? tr("<b>moved: more than the calibrations can explain</b>")
+                                           : tr("within the uncertainty"));
+    h += QStringLiteral("</table>");
+  }
+  details_->setHtml(h);
+}
+
+void HistoryPage::showResolve() {
+  const auto& o = c_->lastResolve();
+  const store::SessionRow* r = row(o.session_id);
+  QString h = tr("<h3>Re-solved: %1</h3>").arg(r ? html(r->name) : o.session_id.toHtmlEscaped());
+  if (!o.error.isEmpty()) {
+    details_->setHtml(h + tr("<p><b>Not re-solved:</b> %1</p>").arg(o.error.toHtmlEscaped()));
+    return;
+  }
+  h += tr("<p>Stored result by %1 on %2; solved again now by %3 from %4.</p>")
+           .arg(o.stored_software.toHtmlEscaped(), o.stored_created.toHtmlEscaped(),
+                o.current_software.toHtmlEscaped(),
+                o.same_input ? tr("the same samples") : tr("<b>samples that changed since</b>"));
+  if (!o.comparison.note.empty()) h += tr("<p><i>%1</i></p>").arg(html(o.comparison.note));
+  for (const auto& d : o.comparison.robots)
+    h += tr("<p>%1: differs by %2 mm at the tool, %3 mm at the base, %4 deg.</p>")
+             .arg(html(d.robot), num(d.at_tool_mm, 4), num(d.at_base_mm, 4), num(d.rotation_deg, 5));
+  details_->setHtml(h);
+}
+
+void HistoryPage::showDrift(const QString& cell) {
+  auto* chart = new QChart;
+  chart->setTitle(cell.isEmpty() ? tr("Drift: select a session or a cell")
+                                 : tr("Drift of %1 at the tool since its first calibration (mm)").arg(cell));
+  const auto drift = cell.isEmpty() ? std::vector<session::DriftSeries>{} : c_->cellDrift(cell);
+  if (drift.empty()) {
+    if (!cell.isEmpty())
+      chart->setTitle(tr("No solved calibration of %1 with a located robot yet").arg(cell));
+    chart->legend()->hide();
+    QChart* old = chart_->chart();
+    chart_->setChart(chart);
+    delete old;
+    return;
+  }
+  auto* x = new QDateTimeAxis;
+  x->setFormat(QStringLiteral("yyyy-MM-dd"));
+  x->setTickCount(4);
+  auto* y = new QValueAxis;
+  chart->addAxis(x, Qt::AlignBottom);
+  chart->addAxis(y, Qt::AlignLeft);
+  double ymax = 0.1;
+  qint64 t0 = 0, t1 = 0;
+  for (const auto& series : drift) {
+    auto* line = new QLineSeries;
+    line->setName(qs(series.robot));
+    auto* band = new QLineSeries;
+    band->setName(tr("%1 combined r95").arg(qs(series.robot)));
+    QPen pen = band->pen();
+    pen.setStyle(Qt::DashLine);
+    band->setPen(pen);
+    auto* marks = new QScatterSeries;
+    marks->setMarkerSize(9);
+    for (const auto& p : series.points) {
+      const qint64 t = QDateTime::fromString(qs(p.created), Qt::ISODate).toMSecsSinceEpoch();
+      if (t0 == 0 || t < t0) t0 = t;
+      t1 = std::max(t1, t);
+      line->append(static_cast<qreal>(t), p.difference.at_tool_mm);
+      marks->append(static_cast<qreal>(t), p.difference.at_tool_mm);
+      band->append(static_cast<qreal>(t), p.difference.expected_r95_mm);
+      ymax = std::max({ymax, p.difference.at_tool_mm, p.difference.expected_r95_mm});
+    }
+    for (QXYSeries* s : std::initializer_list<QXYSeries*>{line, band, marks}) {
+      chart->addSeries(s);
+      s->attachAxis(x);
+      s->attachAxis(y);
+    }
+    marks->setColor(line->color());
+    band->setColor(line->color());
+  }
+  for (auto* m : chart->legend()->markers())
+    if (m->series()->type() == QAbstractSeries::SeriesTypeScatter) m->setVisible(false);
+  if (t0 == t1) t1 = t0 + 86400000;  // one calibration: a day wide
+  x->setRange(QDateTime::fromMSecsSinceEpoch(t0 - (t1 - t0) / 20),
+              QDateTime::fromMSecsSinceEpoch(t1 + (t1 - t0) / 20));
+  y->setRange(0, 1.15 * ymax);
+  chart->legend()->setAlignment(Qt::AlignBottom);
+  QChart* old = chart_->chart();
+  chart_->setChart(chart);
+  delete old;
+}
+
+void HistoryPage::writeReport(const QString& id, const QString& path) {
+  QString error;
+  if (!c_->openReadOnly(id, &error)) {
+    details_->setHtml(tr("<p><b>Cannot open the session:</b> %1</p>").arg(error.toHtmlEscaped()));
+    return;
+  }
+  details_->setHtml(tr("<p>Writing the report...</p>"));
+  c_->writeReportAsync(path, {});
+}
+
+}  // namespace wirecal::ui
