@@ -13,6 +13,13 @@ target_link_libraries(wirecal_catch_main PUBLIC Catch2::Catch2 PRIVATE WireCal::
 # registered in CTest one by one, with a label per layer (ctest -L core.calib).
 function(wirecal_add_test name label)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  # CTest splits a test name at ';': such a case would be registered as fragments that run nothing.
+  foreach(src IN LISTS ARG_SOURCES)
+    file(STRINGS "${src}" bad REGEX "TEST_CASE\\(\"[^\"]*;")
+    if(bad)
+      message(FATAL_ERROR "${src}: a test name contains ';', which CTest cannot register: ${bad}")
+    endif()
+  endforeach()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE wirecal_catch_main ${ARG_LIBS} WireCal::flags)
   target_compile_definitions(${name} PRIVATE

@@ -81,7 +81,7 @@ TEST_CASE("session import, list, show and export round trip without loss", "[ses
   CHECK(json(s1.out)[QStringLiteral("robots")] == json(s2.out)[QStringLiteral("robots")]);
 }
 
-TEST_CASE("session import is all or nothing; bad databases and ids get clear messages", "[session-cli]") {
+TEST_CASE("session import is all or nothing, and bad databases and ids get clear messages", "[session-cli]") {
   const auto dir = freshDir("errors");
   const std::string db = (dir / "a.sqlite").string();
   const auto bad = dir / "bad.csv";

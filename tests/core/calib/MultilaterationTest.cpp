@@ -91,7 +91,7 @@ TEST_CASE("Noisy fits fall within their reported covariance", "[multilateration]
     CHECK(sum / trials == Approx(3.6).margin(0.6));
 }
 
-TEST_CASE("Gross outliers are rejected and reported; ordinary samples are kept", "[multilateration]") {
+TEST_CASE("Gross outliers are rejected and reported, ordinary samples are kept", "[multilateration]") {
   const Vec3 p(1200, 300, 200);
   PointData pd = makePoint(p, 12, 0.2, 7);
   pd.samples[3].wire_length_mm += 30;
@@ -145,7 +145,7 @@ TEST_CASE("Coplanar teach points are detected and the mirror solution is kept as
   CHECK_FALSE(fit.candidates[0].warnings.empty());
 }
 
-TEST_CASE("Only four samples still solve exactly; three are refused", "[multilateration]") {
+TEST_CASE("Only four samples still solve exactly, three are refused", "[multilateration]") {
   const Vec3 p(900, 900, 0);
   PointData pd = makePoint(p, 4, 0.0, 13);
   const auto fit = fitPoint(pd, MultilaterationOptions{});

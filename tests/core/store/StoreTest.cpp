@@ -146,7 +146,7 @@ TEST_CASE("Store: single samples are saved, replaced and deleted in their own tr
   CHECK_THAT(error, Catch::Contains("FOREIGN KEY"));
 }
 
-TEST_CASE("Store: results and exports are recorded; an exported session is revised, not edited", "[store]") {
+TEST_CASE("Store: results and exports are recorded, and an exported session is revised, not edited", "[store]") {
   const auto dir = freshDir();
   std::string error;
   auto store = store::Store::open((dir / "w.sqlite").string(), &error);
