@@ -10,6 +10,7 @@
 #include <QTimer>
 #include <iostream>
 
+#include "ui/wizard/Language.h"
 #include "ui/wizard/WizardWindow.h"
 
 #include "ui/scene/VtkWidget.h"
@@ -19,10 +20,6 @@ int main(int argc, char** argv) {
   started.start();
   wirecal::ui::VtkWidget::setDefaultFormat();
   QApplication app(argc, argv);
-  // Numbers on screen follow the locale, without thousands separators (coordinates read badly with them).
-  QLocale locale;
-  locale.setNumberOptions(QLocale::OmitGroupSeparator);
-  QLocale::setDefault(locale);
   QApplication::setApplicationName(QStringLiteral("WireCal"));
   QApplication::setApplicationVersion(QStringLiteral(WIRECAL_VERSION));
   QApplication::setOrganizationName(QStringLiteral("WireCal"));
@@ -44,8 +41,14 @@ int main(int argc, char** argv) {
   const QCommandLineOption timing(
       QStringLiteral("print-startup-time"),
       QStringLiteral("Print the time from start to the interactive window, then quit"));
-  cli.addOptions({demo, data, db, autopilot, timing});
+  const QCommandLineOption lang(
+      QStringLiteral("lang"),
+      QStringLiteral("Language: en, de or zh_CN (default: the setting, else the system's)"),
+      QStringLiteral("CODE"));
+  cli.addOptions({demo, data, db, autopilot, timing, lang});
   cli.process(app);
+  // The wizard's language and the locale of numbers on screen.
+  wirecal::ui::installLanguage(&app, cli.value(lang));
 
   QString dir = cli.value(data);
   if (dir.isEmpty()) dir = qEnvironmentVariable("WIRECAL_DATA_DIR");
@@ -66,8 +69,8 @@ int main(int argc, char** argv) {
       window.goTo(wirecal::ui::WizardWindow::Setup);
       if (cli.isSet(autopilot)) window.startAutopilot(cli.value(autopilot).toInt());
     } else {
-      QMessageBox::warning(&window, QStringLiteral("WireCal demo"),
-                           QStringLiteral("The demo could not start: ") + error);
+      QMessageBox::warning(&window, QCoreApplication::translate("main", "WireCal demo"),
+                           QCoreApplication::translate("main", "The demo could not start: %1").arg(error));
     }
   }
   if (cli.isSet(timing))

@@ -7,9 +7,10 @@ add_library(wirecal_ui_wizard STATIC
   ReviewPage.cpp
   ExportPage.cpp
   HistoryPage.cpp
+  Language.cpp
   SceneWidget.cpp
   WizardWindow.cpp
-  Pages.h SessionController.h SceneWidget.h WizardWindow.h Text.h)
+  Pages.h SessionController.h SceneWidget.h WizardWindow.h Text.h Language.h)
 add_library(WireCal::ui_wizard ALIAS wirecal_ui_wizard)
 set_target_properties(wirecal_ui_wizard PROPERTIES AUTOMOC ON)
 target_include_directories(wirecal_ui_wizard PUBLIC ${PROJECT_SOURCE_DIR})
@@ -19,3 +20,21 @@ target_link_libraries(wirecal_ui_wizard
          WireCal::calib
   PRIVATE WireCal::report
   PRIVATE WireCal::flags)
+
+# Translations (Qt Linguist): `cmake --build --preset dev --target update_translations` refreshes the
+# .ts files from the sources; the .qm files are built with the wizard into <build>/translations and
+# installed to share/wirecal/translations.
+find_package(Qt6 6.4 REQUIRED COMPONENTS LinguistTools)
+set(WIRECAL_TS_FILES
+  ${PROJECT_SOURCE_DIR}/resources/translations/wirecal_de.ts
+  ${PROJECT_SOURCE_DIR}/resources/translations/wirecal_zh_CN.ts)
+set_source_files_properties(${WIRECAL_TS_FILES} PROPERTIES OUTPUT_LOCATION ${CMAKE_BINARY_DIR}/translations)
+get_target_property(WIRECAL_WIZARD_SOURCES wirecal_ui_wizard SOURCES)
+list(TRANSFORM WIRECAL_WIZARD_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+qt_add_lupdate(wirecal_ui_wizard TS_FILES ${WIRECAL_TS_FILES}
+  SOURCES ${WIRECAL_WIZARD_SOURCES} ${PROJECT_SOURCE_DIR}/app/gui/main.cpp
+  OPTIONS -no-obsolete -locations none)
+qt_add_lrelease(wirecal_ui_wizard TS_FILES ${WIRECAL_TS_FILES} QM_FILES_OUTPUT_VARIABLE WIRECAL_QM_FILES)
+install(FILES ${WIRECAL_QM_FILES} DESTINATION share/wirecal/translations)
+target_compile_definitions(wirecal_ui_wizard PRIVATE
+  WIRECAL_BUILD_TRANSLATIONS_DIR="${CMAKE_BINARY_DIR}/translations")

@@ -240,7 +240,7 @@ void HistoryPage::refresh() {
     table_->setItem(i, Cell, new QTableWidgetItem(qs(r.cell)));
     table_->setItem(i, Robots, new QTableWidgetItem(robots_of.join(QStringLiteral(", "))));
     table_->setItem(i, Operator, new QTableWidgetItem(qs(r.operator_name)));
-    table_->setItem(i, Status, new QTableWidgetItem(qs(r.status)));
+    table_->setItem(i, Status, new QTableWidgetItem(statusText(r.status)));
     auto* samples = new QTableWidgetItem;
     samples->setData(Qt::DisplayRole, r.samples);
     table_->setItem(i, Samples, samples);

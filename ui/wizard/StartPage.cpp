@@ -1,3 +1,4 @@
+#include <QComboBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -6,7 +7,9 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include "ui/wizard/Language.h"
 #include "ui/wizard/Pages.h"
+#include "ui/wizard/Text.h"
 
 namespace wirecal::ui {
 
@@ -55,6 +58,23 @@ StartPage::StartPage(SessionController* c, QWidget* parent) : QWidget(parent), c
   info_ = new QLabel(this);
   info_->setWordWrap(true);
   lay->addWidget(info_);
+  // The language follows the system unless the operator picks one; it applies at the next start.
+  auto* lang_row = new QHBoxLayout;
+  lang_row->addWidget(new QLabel(tr("Language:"), this));
+  auto* lang = new QComboBox(this);
+  lang->setObjectName(QStringLiteral("languageSetting"));
+  lang->addItem(tr("As the system"), QString());
+  for (const QString& code : availableLanguages())
+    lang->addItem(languageName(code), code);
+  lang->setCurrentIndex(std::max(0, lang->findData(languageSetting())));
+  lang_row->addWidget(lang);
+  auto* lang_note = new QLabel(this);
+  lang_row->addWidget(lang_note, 1);
+  lay->addLayout(lang_row);
+  connect(lang, &QComboBox::currentIndexChanged, this, [lang, lang_note] {
+    setLanguageSetting(lang->currentData().toString());
+    lang_note->setText(tr("The language changes when WireCal is started next."));
+  });
 
   connect(fresh, &QPushButton::clicked, this, [this] {
     c_->newSession();
@@ -120,7 +140,7 @@ void StartPage::refresh() {
     sessions_->setItem(i, 0, name);
     sessions_->setItem(i, 1, new QTableWidgetItem(s.cell));
     sessions_->setItem(i, 2, new QTableWidgetItem(s.operator_name));
-    auto* status = new QTableWidgetItem(s.status);
+    auto* status = new QTableWidgetItem(statusText(s.status.toStdString()));
     status->setData(Qt::UserRole, s.status);  // the stored word, whatever the display language
     sessions_->setItem(i, 3, status);
     sessions_->setItem(i, 4, new QTableWidgetItem(QLocale().toString(s.samples)));
