@@ -2,7 +2,7 @@
 JOBS ?= $(shell nproc)
 SHARED ?= $(abspath ../shared)
 
-.PHONY: all deps build-release build-dev run test asan clean format
+.PHONY: all deps build-release build-dev run test asan clean format package
 
 all: build-release
 
@@ -26,6 +26,11 @@ run: build-release
 
 test: build-dev
 	ctest --preset dev -j $(JOBS)
+
+# The Debian package (CPack) from the release build: build/release/package/wirecal_VERSION_ARCH.deb
+package: build-release
+	cd build/release && cpack -G DEB
+	@ls -1 build/release/package/*.deb
 
 asan: deps
 	cmake --preset asan

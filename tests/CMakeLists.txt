@@ -40,3 +40,10 @@ if(WIRECAL_BUILD_GUI)
   find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
   add_subdirectory(ui)
 endif()
+
+# The Debian package: built from this tree with CPack, unpacked and run (packaging/Packaging.cmake).
+if(WIRECAL_BUILD_GUI AND NOT WIN32)
+  add_test(NAME packaging.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/deb_test.sh ${CMAKE_BINARY_DIR}
+                                      ${WIRECAL_SHARED_DIR})
+  set_tests_properties(packaging.deb PROPERTIES LABELS packaging TIMEOUT 600 RUN_SERIAL ON)
+endif()

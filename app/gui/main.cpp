@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
   cli.addOptions({demo, data, db, autopilot, timing, lang});
   cli.process(app);
   // The wizard's language and the locale of numbers on screen.
-  wirecal::ui::installLanguage(&app, cli.value(lang));
+  QString translation_file;
+  const QString language = wirecal::ui::installLanguage(&app, cli.value(lang), &translation_file);
 
   QString dir = cli.value(data);
   if (dir.isEmpty()) dir = qEnvironmentVariable("WIRECAL_DATA_DIR");
@@ -75,7 +76,9 @@ int main(int argc, char** argv) {
   }
   if (cli.isSet(timing))
     QTimer::singleShot(0, &window, [&] {
-      std::cout << "interactive after " << started.elapsed() << " ms" << std::endl;
+      std::cout << "interactive after " << started.elapsed() << " ms (language " << language.toStdString()
+                << (translation_file.isEmpty() ? std::string() : " from " + translation_file.toStdString()) << ")"
+                << std::endl;
       QApplication::quit();
     });
   return QApplication::exec();

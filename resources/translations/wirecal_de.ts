@@ -2,1179 +2,1420 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>ExportFormat</name>
+    <message>
+        <source>ABB RAPID wobjdata (mm; quaternion q1 = w first, q1 &gt;= 0)</source>
+        <translation>ABB RAPID wobjdata (mm; Quaternion, q1 = w zuerst, q1 &gt;= 0)</translation>
+    </message>
+    <message>
+        <source>ABB system parameters MOC.cfg, ROBOT base frame (metres; u0 = w)</source>
+        <translation>ABB-Systemparameter MOC.cfg, ROBOT-Basiskoordinatensystem (Meter; u0 = w)</translation>
+    </message>
+    <message>
+        <source>KUKA KRL FRAME (mm, deg; R = Rz(A) Ry(B) Rx(C), B in [-90, 90])</source>
+        <translation>KUKA KRL FRAME (mm, °; R = Rz(A) Ry(B) Rx(C), B in [-90, 90])</translation>
+    </message>
+    <message>
+        <source>FANUC user frame (mm, deg; fixed axes R = Rz(R) Ry(P) Rx(W))</source>
+        <translation>FANUC-Benutzerkoordinatensystem (mm, °; feste Achsen R = Rz(R) Ry(P) Rx(W))</translation>
+    </message>
+    <message>
+        <source>Universal Robots script pose p[x, y, z, rx, ry, rz] (metres; rotation vector in rad)</source>
+        <translation>Universal-Robots-Skriptpose p[x, y, z, rx, ry, rz] (Meter; Rotationsvektor in rad)</translation>
+    </message>
+    <message>
+        <source>Staubli VAL3 frame {x, y, z, rx, ry, rz} (mm, deg; R = Rx Ry Rz intrinsic)</source>
+        <translation>Stäubli-VAL3-Frame {x, y, z, rx, ry, rz} (mm, °; R = Rx Ry Rz, mitgedreht)</translation>
+    </message>
+    <message>
+        <source>Yaskawa user frame x, y, z, rx, ry, rz (mm, deg; R = Rz Ry Rx)</source>
+        <translation>Yaskawa-Benutzerkoordinatensystem x, y, z, rx, ry, rz (mm, °; R = Rz Ry Rx)</translation>
+    </message>
+    <message>
+        <source>WireCal transform file {&quot;matrix&quot;: 4x4, &quot;name&quot;: ...} (mm)</source>
+        <translation>WireCal-Transformationsdatei {&quot;matrix&quot;: 4x4, &quot;name&quot;: ...} (mm)</translation>
+    </message>
+    <message>
+        <source>4x4 matrix as CSV, rows (mm)</source>
+        <translation>4x4-Matrix als CSV, zeilenweise (mm)</translation>
+    </message>
+    <message>
+        <source>4x4 matrix as text, rows (mm)</source>
+        <translation>4x4-Matrix als Text, zeilenweise (mm)</translation>
+    </message>
+</context>
+<context>
+    <name>SensorFault</name>
+    <message>
+        <source>Technical detail: %1</source>
+        <translation>Technische Angabe: %1</translation>
+    </message>
+    <message>
+        <source>No reply from the sensor: check the unit id, the baud rate, the wiring and that the sensor is on.</source>
+        <translation>Keine Antwort vom Sensor: Prüfen Sie Geräte-ID, Baudrate, Verkabelung und ob der Sensor eingeschaltet ist.</translation>
+    </message>
+    <message>
+        <source>Corrupted reply: check the cable, the line termination and that the baud rate matches the sensor.</source>
+        <translation>Gestörte Antwort: Prüfen Sie Kabel und Leitungsabschluss und ob die Baudrate zum Sensor passt.</translation>
+    </message>
+    <message>
+        <source>A reply from another device: two devices on the line share the unit id.</source>
+        <translation>Antwort von einem anderen Gerät: Zwei Geräte am Bus haben dieselbe Geräte-ID.</translation>
+    </message>
+    <message>
+        <source>The sensor refused the request: check the register address and the function code.</source>
+        <translation>Der Sensor hat die Anfrage abgelehnt: Prüfen Sie Registeradresse und Funktionscode.</translation>
+    </message>
+    <message>
+        <source>Nothing answers at this address: check the address, the port and that the sensor is on.</source>
+        <translation>Unter dieser Adresse antwortet nichts: Prüfen Sie Adresse und Port und ob der Sensor eingeschaltet ist.</translation>
+    </message>
+    <message>
+        <source>The connection to the sensor dropped: WireCal reconnects by itself; check the cable.</source>
+        <translation>Die Verbindung zum Sensor ist abgebrochen: WireCal verbindet sich selbst neu; prüfen Sie das Kabel.</translation>
+    </message>
+    <message>
+        <source>The serial port does not exist or cannot be opened: check the port name and the USB adapter.</source>
+        <translation>Die serielle Schnittstelle existiert nicht oder lässt sich nicht öffnen: Prüfen Sie den Namen der Schnittstelle und den USB-Adapter.</translation>
+    </message>
+    <message>
+        <source>The sensor sent a malformed reply: check the register count and the word order.</source>
+        <translation>Der Sensor hat eine fehlerhafte Antwort gesendet: Prüfen Sie Registeranzahl und Wortreihenfolge.</translation>
+    </message>
+    <message>
+        <source>The value is outside the plausible range or jumped: check the scale, the offset and the wire.</source>
+        <translation>Der Wert liegt außerhalb des plausiblen Bereichs oder ist gesprungen: Prüfen Sie Skalierung, Offset und Seil.</translation>
+    </message>
+    <message>
+        <source>The value has not changed while the robot moved: the sensor may be frozen; check it.</source>
+        <translation>Der Wert hat sich nicht geändert, obwohl der Roboter sich bewegt hat: Der Sensor hängt möglicherweise; prüfen Sie ihn.</translation>
+    </message>
+    <message>
+        <source>The sensor settings are not valid: correct them on the Setup page.</source>
+        <translation>Die Sensoreinstellungen sind ungültig: Korrigieren Sie sie auf der Seite „Einrichtung“.</translation>
+    </message>
+</context>
+<context>
+    <name>SessionController</name>
+    <message>
+        <source>Point 1: fit the cable exit to the upper position on the tool&apos;s Z axis</source>
+        <translation>Punkt 1: Seilaustritt an die obere Position auf der Z-Achse des Werkzeugs setzen</translation>
+    </message>
+    <message>
+        <source>Point 2: move the cable exit to the lower position on the tool&apos;s Z axis</source>
+        <translation>Punkt 2: Seilaustritt an die untere Position auf der Z-Achse des Werkzeugs versetzen</translation>
+    </message>
+    <message>
+        <source>Point 3: move the cable exit to the position on the tool&apos;s X axis</source>
+        <translation>Punkt 3: Seilaustritt an die Position auf der X-Achse des Werkzeugs versetzen</translation>
+    </message>
+</context>
+<context>
     <name>SessionStatus</name>
     <message>
         <source>teaching</source>
-        <translation type="unfinished"></translation>
+        <translation>Teachen</translation>
     </message>
     <message>
         <source>solved</source>
-        <translation type="unfinished"></translation>
+        <translation>berechnet</translation>
     </message>
     <message>
         <source>exported</source>
-        <translation type="unfinished"></translation>
+        <translation>exportiert</translation>
     </message>
 </context>
 <context>
     <name>main</name>
     <message>
         <source>WireCal demo</source>
-        <translation type="unfinished"></translation>
+        <translation>WireCal-Demo</translation>
     </message>
     <message>
         <source>The demo could not start: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Demo konnte nicht gestartet werden: %1</translation>
     </message>
 </context>
 <context>
     <name>wirecal::ui::ExportPage</name>
     <message>
         <source>For &amp;robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Für &amp;Roboter</translation>
     </message>
     <message>
         <source>&amp;What</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Inhalt</translation>
     </message>
     <message>
         <source>&amp;Format</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ausgabeformat</translation>
     </message>
     <message>
         <source>Export anyway, because:</source>
-        <translation type="unfinished"></translation>
+        <translation>Trotzdem exportieren, weil:</translation>
     </message>
     <message>
         <source>state the reason (it is written into the file&apos;s header)</source>
-        <translation type="unfinished"></translation>
+        <translation>Begründung angeben (sie wird in den Dateikopf geschrieben)</translation>
     </message>
     <message>
         <source>&amp;Copy to clipboard</source>
-        <translation type="unfinished"></translation>
+        <translation>In die Zwischenablage &amp;kopieren</translation>
     </message>
     <message>
         <source>&amp;Save to file...</source>
-        <translation type="unfinished"></translation>
+        <translation>In Datei &amp;speichern...</translation>
     </message>
     <message>
         <source>its base pose in the reference robot&apos;s frame</source>
-        <translation type="unfinished"></translation>
+        <translation>seine Basispose im Koordinatensystem des Bezugsroboters</translation>
     </message>
     <message>
         <source>the calibration tool frame G as its work object / user frame</source>
-        <translation type="unfinished"></translation>
+        <translation>das Kalibrierwerkzeug-Koordinatensystem G als Werkobjekt / Benutzerkoordinatensystem</translation>
     </message>
     <message>
         <source>robot %1&apos;s base as its user frame</source>
-        <translation type="unfinished"></translation>
+        <translation>die Basis von Roboter %1 als Benutzerkoordinatensystem</translation>
     </message>
     <message>
         <source>clipboard</source>
-        <translation type="unfinished"></translation>
+        <translation>Zwischenablage</translation>
     </message>
     <message>
         <source>Copied to the clipboard.</source>
-        <translation type="unfinished"></translation>
+        <translation>In die Zwischenablage kopiert.</translation>
     </message>
     <message>
         <source>Save the export</source>
-        <translation type="unfinished"></translation>
+        <translation>Export speichern</translation>
     </message>
     <message>
         <source>Saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 gespeichert</translation>
     </message>
     <message>
         <source>Nothing to export: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Nichts zu exportieren: %1</translation>
     </message>
     <message>
         <source>The acceptance gate failed; exporting with the stated reason.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Abnahmeprüfung ist fehlgeschlagen; Export mit der angegebenen Begründung.</translation>
     </message>
     <message>
         <source>Blocked: the acceptance gate failed (validation samples do not agree with the result). Teach more or better poses, or state a reason to export anyway.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gesperrt: Die Abnahmeprüfung ist fehlgeschlagen (die Validierungsmesswerte stimmen nicht mit dem Ergebnis überein). Teachen Sie mehr oder bessere Posen, oder geben Sie eine Begründung an, um trotzdem zu exportieren.</translation>
     </message>
     <message>
         <source>Read back from the text within %1 mm and %2 deg.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aus dem Text zurückgelesen: Übereinstimmung innerhalb von %1 mm und %2°.</translation>
     </message>
 </context>
 <context>
     <name>wirecal::ui::HistoryPage</name>
     <message>
         <source>not solved</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht berechnet</translation>
     </message>
     <message>
         <source>failed</source>
-        <translation type="unfinished"></translation>
+        <translation>fehlgeschlagen</translation>
     </message>
     <message>
         <source>%1 r95 %2 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 r95 %2 mm</translation>
     </message>
     <message>
         <source>points only</source>
-        <translation type="unfinished"></translation>
+        <translation>nur Punkte</translation>
     </message>
     <message>
         <source>&lt;h2&gt;Session history&lt;/h2&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h2&gt;Sitzungsverlauf&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>Search name, cell, robot, operator, id</source>
-        <translation type="unfinished"></translation>
+        <translation>Suche: Bezeichnung, Zelle, Roboter, Bediener, ID</translation>
     </message>
     <message>
         <source>Cell</source>
-        <translation type="unfinished"></translation>
+        <translation>Zelle</translation>
     </message>
     <message>
         <source>Robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboter</translation>
     </message>
     <message>
         <source>Operator</source>
-        <translation type="unfinished"></translation>
+        <translation>Bediener</translation>
     </message>
     <message>
         <source>From</source>
-        <translation type="unfinished"></translation>
+        <translation>Von</translation>
     </message>
     <message>
         <source>to</source>
-        <translation type="unfinished"></translation>
+        <translation>bis</translation>
     </message>
     <message>
         <source>Date</source>
-        <translation type="unfinished"></translation>
+        <translation>Datum</translation>
     </message>
     <message>
         <source>Name</source>
-        <translation type="unfinished"></translation>
+        <translation>Bezeichnung</translation>
     </message>
     <message>
         <source>Robots</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboter</translation>
     </message>
     <message>
         <source>Status</source>
-        <translation type="unfinished"></translation>
+        <translation>Zustand</translation>
     </message>
     <message>
         <source>Samples</source>
-        <translation type="unfinished"></translation>
+        <translation>Messwerte</translation>
     </message>
     <message>
         <source>Result (r95 at tool)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ergebnis (r95 am Werkzeug)</translation>
     </message>
     <message>
         <source>Revises</source>
-        <translation type="unfinished"></translation>
+        <translation>Revision von</translation>
     </message>
     <message>
         <source>&amp;Open read-only</source>
-        <translation type="unfinished"></translation>
+        <translation>Schreibgeschützt ö&amp;ffnen</translation>
     </message>
     <message>
         <source>Review the selected session as it was stored: nothing can be changed.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die ausgewählte Sitzung so prüfen, wie sie gespeichert wurde: Es kann nichts geändert werden.</translation>
     </message>
     <message>
         <source>Re-&amp;solve with this version</source>
-        <translation type="unfinished"></translation>
+        <translation>Mit dieser Version neu &amp;berechnen</translation>
     </message>
     <message>
         <source>Solve the stored samples again with this version of WireCal and compare with the stored result.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die gespeicherten Messwerte mit dieser WireCal-Version neu berechnen und mit dem gespeicherten Ergebnis vergleichen.</translation>
     </message>
     <message>
         <source>&amp;Compare two</source>
-        <translation type="unfinished"></translation>
+        <translation>Zwei &amp;vergleichen</translation>
     </message>
     <message>
         <source>Select two solved sessions: the difference of every robot&apos;s pose at the tool and the bases.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie zwei berechnete Sitzungen aus: die Abweichung der Pose jedes Roboters am Werkzeug und an den Basen.</translation>
     </message>
     <message>
         <source>&amp;Report (PDF)...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Protokoll (PDF)...</translation>
     </message>
     <message>
         <source>Write the calibration report of the selected session.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Kalibrierprotokoll der ausgewählten Sitzung erstellen.</translation>
     </message>
     <message>
         <source>&lt;p&gt;Solving the stored samples again...&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;Die gespeicherten Messwerte werden neu berechnet...&lt;/p&gt;</translation>
     </message>
     <message>
         <source>Save the calibration report</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibrierprotokoll speichern</translation>
     </message>
     <message>
         <source>PDF (*.pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>PDF-Datei (*.pdf)</translation>
     </message>
     <message>
         <source>&lt;p&gt;Report written to &lt;b&gt;%1&lt;/b&gt;.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;Protokoll gespeichert unter &lt;b&gt;%1&lt;/b&gt;.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;The report could not be written:&lt;/b&gt; %1&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;&lt;b&gt;Das Protokoll konnte nicht geschrieben werden:&lt;/b&gt; %1&lt;/p&gt;</translation>
     </message>
     <message>
         <source>all</source>
-        <translation type="unfinished"></translation>
+        <translation>alle</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;The history needs the session database&lt;/b&gt;, which could not be opened: %1&lt;/p&gt;&lt;p&gt;Sessions are kept as files meanwhile; start WireCal with &lt;code&gt;--db FILE&lt;/code&gt; to use another database.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;&lt;b&gt;Der Verlauf benötigt die Sitzungsdatenbank&lt;/b&gt;, die nicht geöffnet werden konnte: %1&lt;/p&gt;&lt;p&gt;Sitzungen werden vorerst als Dateien gespeichert; starten Sie WireCal mit &lt;code&gt;--db DATEI&lt;/code&gt;, um eine andere Datenbank zu verwenden.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;No session matches the filter.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;Keine Sitzung entspricht dem Filter.&lt;/p&gt;</translation>
     </message>
     <message numerus="yes">
         <source>&lt;p&gt;%n session(s). Select one to open, re-solve or report it; select two solved ones to compare them. The chart shows the drift of the selected session&apos;s cell.&lt;/p&gt;</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>&lt;p&gt;%n Sitzung. Wählen Sie eine aus, um sie zu öffnen, neu zu berechnen oder ein Protokoll zu erstellen; wählen Sie zwei berechnete aus, um sie zu vergleichen. Das Diagramm zeigt die Drift der Zelle der ausgewählten Sitzung.&lt;/p&gt;</numerusform>
+            <numerusform>&lt;p&gt;%n Sitzungen. Wählen Sie eine aus, um sie zu öffnen, neu zu berechnen oder ein Protokoll zu erstellen; wählen Sie zwei berechnete aus, um sie zu vergleichen. Das Diagramm zeigt die Drift der Zelle der ausgewählten Sitzung.&lt;/p&gt;</numerusform>
         </translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;Cannot open the session:&lt;/b&gt; %1&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;&lt;b&gt;Die Sitzung kann nicht geöffnet werden:&lt;/b&gt; %1&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;h3&gt;%1 &amp;rarr; %2&lt;/h3&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;%1 &amp;rarr; %2&lt;/h3&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;i&gt;%1&lt;/i&gt;&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;&lt;i&gt;%1&lt;/i&gt;&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;table border=&apos;1&apos; cellpadding=&apos;4&apos;&gt;&lt;tr&gt;&lt;th&gt;Robot&lt;/th&gt;&lt;th&gt;at the tool (mm)&lt;/th&gt;&lt;th&gt;at the base (mm)&lt;/th&gt;&lt;th&gt;rotation (deg)&lt;/th&gt;&lt;th&gt;combined r95 at the tool (mm)&lt;/th&gt;&lt;th&gt;&lt;/th&gt;&lt;/tr&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;table border=&apos;1&apos; cellpadding=&apos;4&apos;&gt;&lt;tr&gt;&lt;th&gt;Roboter&lt;/th&gt;&lt;th&gt;am Werkzeug (mm)&lt;/th&gt;&lt;th&gt;an der Basis (mm)&lt;/th&gt;&lt;th&gt;Rotation (°)&lt;/th&gt;&lt;th&gt;kombiniertes r95 am Werkzeug (mm)&lt;/th&gt;&lt;th&gt;&lt;/th&gt;&lt;/tr&gt;</translation>
     </message>
     <message>
         <source>&lt;tr&gt;&lt;td&gt;%1&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;td&gt;%3&lt;/td&gt;&lt;td&gt;%4&lt;/td&gt;&lt;td&gt;%5&lt;/td&gt;&lt;td&gt;%6&lt;/td&gt;&lt;/tr&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;tr&gt;&lt;td&gt;%1&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;td&gt;%3&lt;/td&gt;&lt;td&gt;%4&lt;/td&gt;&lt;td&gt;%5&lt;/td&gt;&lt;td&gt;%6&lt;/td&gt;&lt;/tr&gt;</translation>
     </message>
     <message>
         <source>&lt;b&gt;moved: more than the calibrations can explain&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;verschoben: mehr, als die Kalibrierungen erklären können&lt;/b&gt;</translation>
     </message>
     <message>
         <source>within the uncertainty</source>
-        <translation type="unfinished"></translation>
+        <translation>innerhalb der Unsicherheit</translation>
     </message>
     <message>
         <source>&lt;h3&gt;Re-solved: %1&lt;/h3&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;Neu berechnet: %1&lt;/h3&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;Not re-solved:&lt;/b&gt; %1&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;&lt;b&gt;Nicht neu berechnet:&lt;/b&gt; %1&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;Stored result by %1 on %2; solved again now by %3 from %4.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;Gespeichertes Ergebnis von %1 am %2; jetzt neu berechnet von %3 aus %4.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>the same samples</source>
-        <translation type="unfinished"></translation>
+        <translation>denselben Messwerten</translation>
     </message>
     <message>
         <source>&lt;b&gt;samples that changed since&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;seitdem geänderten Messwerten&lt;/b&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;%1: differs by %2 mm at the tool, %3 mm at the base, %4 deg.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;%1: weicht um %2 mm am Werkzeug, %3 mm an der Basis und %4° ab.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>Drift: select a session or a cell</source>
-        <translation type="unfinished"></translation>
+        <translation>Drift: Sitzung oder Zelle auswählen</translation>
     </message>
     <message>
         <source>Drift of %1 at the tool since its first calibration (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Drift der Zelle %1 am Werkzeug seit ihrer ersten Kalibrierung (mm)</translation>
     </message>
     <message>
         <source>No solved calibration of %1 with a located robot yet</source>
-        <translation type="unfinished"></translation>
+        <translation>Für %1 gibt es noch keine berechnete Kalibrierung mit lokalisiertem Roboter</translation>
     </message>
     <message>
         <source>%1 combined r95</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kombiniertes r95</translation>
     </message>
     <message>
         <source>&lt;p&gt;Writing the report...&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;Protokoll wird erstellt...&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
     <name>wirecal::ui::LiveReadout</name>
     <message>
         <source>--</source>
-        <translation type="unfinished"></translation>
+        <translation>--</translation>
     </message>
     <message>
         <source>SENSOR OFF</source>
-        <translation type="unfinished"></translation>
+        <translation>SENSOR AUS</translation>
     </message>
     <message>
         <source>The sensor is not connected: set it up and test the connection on the Setup page.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Sensor ist nicht verbunden: Richten Sie ihn auf der Seite „Einrichtung“ ein und testen Sie die Verbindung.</translation>
     </message>
     <message>
         <source>%1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 mm</translation>
     </message>
     <message>
         <source>CONNECTING</source>
-        <translation type="unfinished"></translation>
+        <translation>VERBINDUNGSAUFBAU</translation>
     </message>
     <message>
         <source>SENSOR FAULT</source>
-        <translation type="unfinished"></translation>
+        <translation>SENSORFEHLER</translation>
     </message>
     <message>
         <source>STALE VALUE</source>
-        <translation type="unfinished"></translation>
+        <translation>VERALTETER WERT</translation>
     </message>
     <message>
         <source>IMPLAUSIBLE</source>
-        <translation type="unfinished"></translation>
+        <translation>UNPLAUSIBEL</translation>
     </message>
     <message>
         <source>STEADY: capture</source>
-        <translation type="unfinished"></translation>
+        <translation>STABIL: erfassen</translation>
     </message>
     <message>
         <source>spread %1 mm over the last %2 readings</source>
-        <translation type="unfinished"></translation>
+        <translation>Streuung %1 mm über die letzten %2 Messungen</translation>
     </message>
     <message>
         <source>SETTLING: wait</source>
-        <translation type="unfinished"></translation>
+        <translation>EINSCHWINGEN: warten</translation>
     </message>
     <message>
         <source>%1 of %2 readings since the robot moved</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 von %2 Messungen seit der Roboterbewegung</translation>
     </message>
     <message>
         <source>MOVING: wait</source>
-        <translation type="unfinished"></translation>
+        <translation>BEWEGUNG: warten</translation>
     </message>
     <message>
         <source>spread %1 mm: wait until the robot stands still</source>
-        <translation type="unfinished"></translation>
+        <translation>Streuung %1 mm: Warten Sie, bis der Roboter stillsteht</translation>
     </message>
     <message>
         <source>manual</source>
-        <translation type="unfinished"></translation>
+        <translation>manuell</translation>
     </message>
     <message>
         <source>MANUAL ENTRY</source>
-        <translation type="unfinished"></translation>
+        <translation>MANUELLE EINGABE</translation>
     </message>
     <message>
         <source>Type the wire length read from the sensor&apos;s display.</source>
-        <translation type="unfinished"></translation>
+        <translation>Geben Sie die am Sensordisplay abgelesene Seillänge ein.</translation>
+    </message>
+    <message>
+        <source>connecting to the sensor</source>
+        <translation>Verbindung zum Sensor wird aufgebaut</translation>
     </message>
 </context>
 <context>
     <name>wirecal::ui::ReviewPage</name>
     <message>
         <source>Point of use (reference frame, mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Einsatzpunkt (Bezugskoordinatensystem, mm)</translation>
     </message>
     <message>
         <source>x, y, z, e.g. 1200, 0, 300</source>
-        <translation type="unfinished"></translation>
+        <translation>x, y, z, z. B. 1200, 0, 300</translation>
     </message>
     <message>
         <source>&amp;Apply</source>
-        <translation type="unfinished"></translation>
+        <translation>Ü&amp;bernehmen</translation>
     </message>
     <message>
         <source>&amp;Report (PDF)...</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Protokoll (PDF)...</translation>
     </message>
     <message>
         <source>The calibration report for the quality record: session, results, checks, the 3D view.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Kalibrierprotokoll für die Qualitätsdokumentation: Sitzung, Ergebnisse, Prüfungen, 3D-Ansicht.</translation>
     </message>
     <message>
         <source>Robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboter</translation>
     </message>
     <message>
         <source>Point</source>
-        <translation type="unfinished"></translation>
+        <translation>Punkt</translation>
     </message>
     <message>
         <source>Position (mm, robot frame)</source>
-        <translation type="unfinished"></translation>
+        <translation>Position (mm, Roboterkoordinatensystem)</translation>
     </message>
     <message>
         <source>RMS (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>RMS-Wert (mm)</translation>
     </message>
     <message>
         <source>sd (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>sd (mm)</translation>
     </message>
     <message>
         <source>Used</source>
-        <translation type="unfinished"></translation>
+        <translation>Verwendet</translation>
     </message>
     <message>
         <source>Rejected samples</source>
-        <translation type="unfinished"></translation>
+        <translation>Verworfene Messwerte</translation>
     </message>
     <message>
         <source>Save the calibration report</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibrierprotokoll speichern</translation>
     </message>
     <message>
         <source>PDF (*.pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>PDF-Datei (*.pdf)</translation>
     </message>
     <message>
         <source>Report written to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Protokoll gespeichert unter %1</translation>
     </message>
     <message>
         <source>Calibration report</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibrierprotokoll</translation>
     </message>
     <message>
         <source>The report could not be written: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Protokoll konnte nicht geschrieben werden: %1</translation>
     </message>
     <message>
         <source>&lt;p&gt;Solving ...&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;Berechnung läuft ...&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;Nothing to review yet: every robot needs at least 4 samples at each of the three points.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;Noch nichts auszuwerten: Jeder Roboter benötigt mindestens 4 Messwerte an jedem der drei Punkte.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;h3&gt;Teaching is not complete&lt;/h3&gt;&lt;p&gt;%1&lt;/p&gt;&lt;p&gt;The points fitted so far are listed below.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;Das Teachen ist nicht abgeschlossen&lt;/h3&gt;&lt;p&gt;%1&lt;/p&gt;&lt;p&gt;Die bisher angepassten Punkte sind unten aufgeführt.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;h3 style=&apos;color:#b91c1c&apos;&gt;The calibration failed&lt;/h3&gt;&lt;p&gt;%1&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3 style=&apos;color:#b91c1c&apos;&gt;Die Kalibrierung ist fehlgeschlagen&lt;/h3&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;h3&gt;Robot bases in the frame of %1&lt;/h3&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;Roboterbasen im Koordinatensystem von %1&lt;/h3&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;: not located.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;: nicht lokalisiert.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;: X %2, Y %3, Z %4 mm; A %5, B %6, C %7 deg (Rz Ry Rx)&lt;br&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;: X %2, Y %3, Z %4 mm; A %5, B %6, C %7° (Rz Ry Rx)&lt;br&gt;</translation>
     </message>
     <message>
         <source>1 sd: translation %1, %2, %3 mm; rotation %4, %5, %6 deg&lt;br&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>1 sd: Translation %1, %2, %3 mm; Rotation %4, %5, %6°&lt;br&gt;</translation>
     </message>
     <message>
         <source>Uncertainty: at the tool sd %1 mm (95 %: %2 mm); at the robot&apos;s base sd %3 mm (95 %: %4 mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Unsicherheit: am Werkzeug sd %1 mm (95 %: %2 mm); an der Roboterbasis sd %3 mm (95 %: %4 mm)</translation>
     </message>
     <message>
         <source>; at the point of use sd %1 mm (95 %: %2 mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>; am Einsatzpunkt sd %1 mm (95 %: %2 mm)</translation>
     </message>
     <message>
         <source>&lt;h3&gt;Checks&lt;/h3&gt;&lt;ul&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;Prüfungen&lt;/h3&gt;&lt;ul&gt;</translation>
     </message>
     <message>
         <source>&lt;li&gt;Distance P%1-P%2: %3spread %4 mm&lt;/li&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;li&gt;Abstand P%1-P%2: %3Streuung %4 mm&lt;/li&gt;</translation>
     </message>
     <message>
         <source>&lt;li&gt;Split-half repeatability %1 (%2): %3 mm, %4 deg&lt;/li&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;li&gt;Wiederholbarkeit der Datenhälften %1 (%2): %3 mm, %4°&lt;/li&gt;</translation>
     </message>
     <message>
         <source>&lt;li&gt;Split-half %1: %2&lt;/li&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;li&gt;Datenhälften %1: %2&lt;/li&gt;</translation>
     </message>
     <message>
         <source>&lt;li&gt;Acceptance gate: no validation samples (mark some captures as validation to check the result independently)&lt;/li&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;li&gt;Abnahmeprüfung: keine Validierungsmesswerte (markieren Sie einige Erfassungen als Validierung, um das Ergebnis unabhängig zu prüfen)&lt;/li&gt;</translation>
     </message>
     <message>
         <source>&lt;li&gt;Acceptance gate: %1 of %2 validation samples within their threshold: &lt;b&gt;%3&lt;/b&gt;&lt;/li&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;li&gt;Abnahmeprüfung: %1 von %2 Validierungsmesswerten innerhalb ihres Grenzwerts: &lt;b&gt;%3&lt;/b&gt;&lt;/li&gt;</translation>
     </message>
     <message>
         <source>passed</source>
-        <translation type="unfinished"></translation>
+        <translation>bestanden</translation>
     </message>
     <message>
         <source>FAILED</source>
-        <translation type="unfinished"></translation>
+        <translation>NICHT BESTANDEN</translation>
     </message>
     <message>
         <source>&lt;h3&gt;Warnings&lt;/h3&gt;&lt;ul&gt;&lt;li&gt;%1&lt;/li&gt;&lt;/ul&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;Warnungen&lt;/h3&gt;&lt;ul&gt;&lt;li&gt;%1&lt;/li&gt;&lt;/ul&gt;</translation>
     </message>
     <message>
         <source>Residual per sample (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Residuum je Messwert (mm)</translation>
     </message>
     <message>
         <source>rejected</source>
-        <translation type="unfinished"></translation>
+        <translation>verworfen</translation>
     </message>
     <message>
         <source>residual (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Residuum (mm)</translation>
     </message>
     <message>
         <source>sample</source>
-        <translation type="unfinished"></translation>
+        <translation>Messwert</translation>
+    </message>
+</context>
+<context>
+    <name>wirecal::ui::SceneView</name>
+    <message>
+        <source>Wire colour: |measured - predicted length| from 0 (green) to %1 mm or more (red). Grey: not solved yet. Dark grey dashes: rejected (outlier, stale or disabled).</source>
+        <translation>Seilfarbe: |gemessene - berechnete Länge| von 0 (grün) bis %1 mm oder mehr (rot). Grau: noch nicht berechnet. Dunkelgrau gestrichelt: verworfen (Ausreißer, veraltet oder deaktiviert).</translation>
+    </message>
+    <message>
+        <source>Robots</source>
+        <translation>Roboter</translation>
+    </message>
+    <message>
+        <source>Show the robots: bodies and base frames (X red, Y green, Z blue)</source>
+        <translation>Roboter anzeigen: Körper und Basiskoordinatensysteme (X rot, Y grün, Z blau)</translation>
+    </message>
+    <message>
+        <source>Tool frame</source>
+        <translation>Werkzeug-KS</translation>
+    </message>
+    <message>
+        <source>Show the calibration tool&apos;s frame G</source>
+        <translation>Koordinatensystem G des Kalibrierwerkzeugs anzeigen</translation>
+    </message>
+    <message>
+        <source>Points</source>
+        <translation>Punkte</translation>
+    </message>
+    <message>
+        <source>Show the calibration points (cable exits) P1, P2, P3</source>
+        <translation>Kalibrierpunkte (Seilaustritte) P1, P2, P3 anzeigen</translation>
+    </message>
+    <message>
+        <source>Teach points</source>
+        <translation>Teachpunkte</translation>
+    </message>
+    <message>
+        <source>Show the teach points (the robot&apos;s TCP at each sample)</source>
+        <translation>Teach-Punkte anzeigen (TCP des Roboters bei jedem Messwert)</translation>
+    </message>
+    <message>
+        <source>Wires</source>
+        <translation>Seile</translation>
+    </message>
+    <message>
+        <source>Show the wires from teach point to calibration point, coloured by residual</source>
+        <translation>Seile vom Teach-Punkt zum Kalibrierpunkt anzeigen, nach Residuum eingefärbt</translation>
+    </message>
+    <message>
+        <source>Labels</source>
+        <translation>Namen</translation>
+    </message>
+    <message>
+        <source>Show the names of robots, tool frame and points</source>
+        <translation>Namen von Robotern, Werkzeugkoordinatensystem und Punkten anzeigen</translation>
+    </message>
+    <message>
+        <source>Reset view</source>
+        <translation>Gesamtansicht</translation>
+    </message>
+    <message>
+        <source>Look at the whole cell again (Home or R in the 3D view)</source>
+        <translation>Wieder die ganze Zelle zeigen (Pos1 oder R in der 3D-Ansicht)</translation>
+    </message>
+    <message>
+        <source>Save PNG...</source>
+        <translation>PNG...</translation>
+    </message>
+    <message>
+        <source>Save the 3D view as a PNG image</source>
+        <translation>Die 3D-Ansicht als PNG-Bild speichern</translation>
+    </message>
+    <message>
+        <source>Save 3D view</source>
+        <translation>3D-Ansicht speichern</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG-Bilder (*.png)</translation>
+    </message>
+    <message>
+        <source>Wire residual: 0</source>
+        <translation>Seilresiduum: 0</translation>
+    </message>
+    <message>
+        <source>Drag: rotate. Middle drag or Shift+drag: pan. Wheel or right drag: zoom.
+Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
+        <translation>Ziehen: drehen. Mittlere Taste oder Umschalt+Ziehen: verschieben. Mausrad oder rechte Taste: zoomen.
+Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>Cannot save %1: the 3D view is unavailable on this PC.</source>
+        <translation>%1 kann nicht gespeichert werden: Die 3D-Ansicht ist auf diesem PC nicht verfügbar.</translation>
+    </message>
+    <message>
+        <source>Cannot save %1: the 3D view has not been shown yet.</source>
+        <translation>%1 kann nicht gespeichert werden: Die 3D-Ansicht wurde noch nicht angezeigt.</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
 </context>
 <context>
     <name>wirecal::ui::SessionController</name>
     <message>
         <source>The session database cannot be used: %1. Sessions are saved as files in %2 instead.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Sitzungsdatenbank kann nicht verwendet werden: %1. Sitzungen werden stattdessen als Dateien in %2 gespeichert.</translation>
     </message>
     <message>
         <source>This session has no stored result to compare with.</source>
-        <translation type="unfinished"></translation>
+        <translation>Für diese Sitzung gibt es kein gespeichertes Ergebnis zum Vergleich.</translation>
     </message>
     <message>
         <source>Could not start a revision: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Revision konnte nicht angelegt werden: %1</translation>
     </message>
     <message>
         <source>Session %1 was exported: this change starts revision %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung %1 wurde exportiert: Diese Änderung legt Revision %2 an</translation>
     </message>
     <message>
         <source>Could not save the session: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Sitzung konnte nicht gespeichert werden: %1</translation>
     </message>
     <message>
         <source>cannot write the demo scene to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>die Demo-Szene kann nicht nach %1 geschrieben werden</translation>
     </message>
     <message>
         <source>the demo is not running</source>
-        <translation type="unfinished"></translation>
+        <translation>die Demo läuft nicht</translation>
     </message>
     <message>
         <source>cannot start the sensor simulator %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>der Sensorsimulator %1 kann nicht gestartet werden: %2</translation>
     </message>
     <message>
         <source>the sensor simulator did not start: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>der Sensorsimulator ist nicht gestartet: %1</translation>
     </message>
     <message>
         <source>robot %1 is not part of the demo cell</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboter %1 gehört nicht zur Demo-Zelle</translation>
     </message>
     <message>
         <source>This session is open read-only: start a new revision to add samples.</source>
-        <translation type="unfinished"></translation>
+        <translation>Diese Sitzung ist schreibgeschützt geöffnet: Legen Sie eine neue Revision an, um Messwerte hinzuzufügen.</translation>
     </message>
     <message>
         <source>Unknown robot %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Unbekannter Roboter %1.</translation>
     </message>
     <message>
         <source>Enter the TCP position (X, Y, Z in mm) from the pendant first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Geben Sie zuerst die TCP-Position (X, Y, Z in mm) vom Handbediengerät ein.</translation>
     </message>
     <message>
         <source>Enter the wire length in mm.</source>
-        <translation type="unfinished"></translation>
+        <translation>Geben Sie die Seillänge in mm ein.</translation>
     </message>
     <message>
         <source>The sensor is not connected: go back to Setup and test the connection.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Sensor ist nicht verbunden: Gehen Sie zurück zur Einrichtung und testen Sie die Verbindung.</translation>
     </message>
     <message>
         <source>Captured sample %1 of point %2 for %3: %4 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>Messwert %1 von Punkt %2 für %3 erfasst: %4 mm</translation>
     </message>
     <message>
         <source>Could not record the result: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Ergebnis konnte nicht gespeichert werden: %1</translation>
     </message>
     <message>
         <source>Solve the calibration first (Review page).</source>
-        <translation type="unfinished"></translation>
+        <translation>Berechnen Sie zuerst die Kalibrierung (Seite „Auswertung“).</translation>
     </message>
     <message>
         <source>Could not record the export: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Export konnte nicht protokolliert werden: %1</translation>
     </message>
     <message>
         <source>Exported %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 exportiert (%2)</translation>
+    </message>
+    <message>
+        <source>Robot %1</source>
+        <translation>Roboter %1</translation>
     </message>
 </context>
 <context>
     <name>wirecal::ui::SetupPage</name>
     <message>
         <source>Session</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzung</translation>
     </message>
     <message>
         <source>Session &amp;name</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzungs&amp;bezeichnung</translation>
     </message>
     <message>
         <source>&amp;Cell</source>
-        <translation type="unfinished"></translation>
+        <translation>Ze&amp;lle</translation>
     </message>
     <message>
         <source>&amp;Operator</source>
-        <translation type="unfinished"></translation>
+        <translation>Bedie&amp;ner</translation>
     </message>
     <message>
         <source>Robots (two or more)</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboter (zwei oder mehr)</translation>
     </message>
     <message>
         <source>Name</source>
-        <translation type="unfinished"></translation>
+        <translation>Bezeichnung</translation>
     </message>
     <message>
         <source>Brand (pendant convention, export format)</source>
-        <translation type="unfinished"></translation>
+        <translation>Hersteller (Konvention des Handbediengeräts, Exportformat)</translation>
     </message>
     <message>
         <source>&amp;Add robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboter &amp;hinzufügen</translation>
     </message>
     <message>
         <source>&amp;Remove robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboter &amp;entfernen</translation>
     </message>
     <message>
         <source>Reference robot (results are in its base frame)</source>
-        <translation type="unfinished"></translation>
+        <translation>Bezugsroboter (Ergebnisse im Koordinatensystem seiner Basis)</translation>
     </message>
     <message>
         <source>Calibration tool: nominal cable exits in the tool frame G (optional, mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kalibrierwerkzeug: Nennpositionen der Seilaustritte im Werkzeugkoordinatensystem G (optional, mm)</translation>
     </message>
     <message>
         <source>x, y, z in mm, e.g. %1</source>
-        <translation type="unfinished"></translation>
+        <translation>x, y, z in mm, z. B. %1</translation>
     </message>
     <message>
         <source>Point %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Punkt %1</translation>
     </message>
     <message>
         <source>Wire sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>Seilzugsensor</translation>
     </message>
     <message>
         <source>Modbus TCP</source>
-        <translation type="unfinished"></translation>
+        <translation>Modbus TCP</translation>
     </message>
     <message>
         <source>Modbus RTU (serial)</source>
-        <translation type="unfinished"></translation>
+        <translation>Modbus RTU (seriell)</translation>
     </message>
     <message>
         <source>Manual entry of wire lengths</source>
-        <translation type="unfinished"></translation>
+        <translation>Manuelle Eingabe der Seillängen</translation>
     </message>
     <message>
         <source>Demo simulator</source>
-        <translation type="unfinished"></translation>
+        <translation>Demo-Simulator</translation>
     </message>
     <message>
         <source>Connection</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbindung</translation>
     </message>
     <message>
         <source>Preset</source>
-        <translation type="unfinished"></translation>
+        <translation>Voreinstellung</translation>
     </message>
     <message>
         <source>Host</source>
-        <translation type="unfinished"></translation>
+        <translation>Host-Adresse</translation>
     </message>
     <message>
         <source>Port</source>
-        <translation type="unfinished"></translation>
+        <translation>TCP-Port</translation>
     </message>
     <message>
         <source>Serial device</source>
-        <translation type="unfinished"></translation>
+        <translation>Serielle Schnittstelle</translation>
     </message>
     <message>
         <source>Baud</source>
-        <translation type="unfinished"></translation>
+        <translation>Baudrate</translation>
     </message>
     <message>
         <source>Parity</source>
-        <translation type="unfinished"></translation>
+        <translation>Parität</translation>
     </message>
     <message>
         <source>Stop bits</source>
-        <translation type="unfinished"></translation>
+        <translation>Stoppbits</translation>
     </message>
     <message>
         <source>03 holding registers</source>
-        <translation type="unfinished"></translation>
+        <translation>03 Holding-Register</translation>
     </message>
     <message>
         <source>04 input registers</source>
-        <translation type="unfinished"></translation>
+        <translation>04 Input-Register</translation>
     </message>
     <message>
         <source>Unit id</source>
-        <translation type="unfinished"></translation>
+        <translation>Geräte-ID</translation>
     </message>
     <message>
         <source>Function</source>
-        <translation type="unfinished"></translation>
+        <translation>Funktion</translation>
     </message>
     <message>
         <source>0-based address: Modicon 40001 is 0</source>
-        <translation type="unfinished"></translation>
+        <translation>0-basierte Adresse: Modicon 40001 ist 0</translation>
     </message>
     <message>
         <source>Register (0-based)</source>
-        <translation type="unfinished"></translation>
+        <translation>Register (0-basiert)</translation>
     </message>
     <message>
         <source>Data type</source>
-        <translation type="unfinished"></translation>
+        <translation>Datentyp</translation>
     </message>
     <message>
         <source>Word order differs between drivers of the same device: watch the live value while choosing</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Wortreihenfolge unterscheidet sich zwischen Treibern desselben Geräts: Beobachten Sie beim Auswählen den Live-Wert</translation>
     </message>
     <message>
         <source> mm/count</source>
-        <translation type="unfinished"></translation>
+        <translation> mm/Inkrement</translation>
     </message>
     <message>
         <source>Word order</source>
-        <translation type="unfinished"></translation>
+        <translation>Wortreihenfolge</translation>
     </message>
     <message>
         <source>Scale</source>
-        <translation type="unfinished"></translation>
+        <translation>Skalierung</translation>
     </message>
     <message>
         <source> mm</source>
-        <translation type="unfinished"></translation>
+        <translation> mm</translation>
     </message>
     <message>
         <source> ms</source>
-        <translation type="unfinished"></translation>
+        <translation> ms</translation>
     </message>
     <message>
         <source>Offset</source>
-        <translation type="unfinished"></translation>
+        <translation>Versatz</translation>
     </message>
     <message>
         <source>Timeout</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeitlimit</translation>
     </message>
     <message>
         <source>Poll interval</source>
-        <translation type="unfinished"></translation>
+        <translation>Abfrageintervall</translation>
     </message>
     <message>
         <source>&amp;Test connection</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbindung &amp;testen</translation>
     </message>
     <message>
         <source>Robot %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboter %1</translation>
     </message>
     <message>
         <source>A calibration needs at least two robots.</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Kalibrierung benötigt mindestens zwei Roboter.</translation>
     </message>
     <message>
         <source>Reading %1 ...</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 wird gelesen ...</translation>
     </message>
     <message>
         <source>Demo: a simulated sensor serves the wire length of a simulated cell.</source>
-        <translation type="unfinished"></translation>
+        <translation>Demo: Ein simulierter Sensor liefert die Seillänge einer simulierten Zelle.</translation>
     </message>
     <message>
         <source>Robot %1 has no name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboter %1 hat keine Bezeichnung.</translation>
     </message>
     <message>
         <source>Two robots are named %1: give each a unique name.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zwei Roboter heißen %1: Geben Sie jedem eine eindeutige Bezeichnung.</translation>
     </message>
     <message>
         <source>Point %1&apos;s nominal position is not x, y, z in mm: &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Nennposition von Punkt %1 ist nicht im Format x, y, z in mm: &apos;%2&apos;</translation>
     </message>
     <message>
         <source>The demo simulator runs only in a demo session: start one from the Start page.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Demo-Simulator läuft nur in einer Demo-Sitzung: Starten Sie eine auf der Startseite.</translation>
     </message>
     <message>
         <source>Sensor settings: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Sensoreinstellungen: %1</translation>
     </message>
 </context>
 <context>
     <name>wirecal::ui::StartPage</name>
     <message>
         <source>&lt;h2&gt;Calibrate robots against each other&lt;/h2&gt;&lt;p&gt;Teach every robot&apos;s TCP to ten or more poses around each of the three cable-exit positions of the calibration tool while WireCal reads the wire length. WireCal then finds where every robot&apos;s base is.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h2&gt;Roboter gegeneinander kalibrieren&lt;/h2&gt;&lt;p&gt;Teachen Sie den TCP jedes Roboters auf zehn oder mehr Posen um jede der drei Seilaustrittspositionen des Kalibrierwerkzeugs, während WireCal die Seillänge liest. WireCal ermittelt daraus die Lage der Basis jedes Roboters.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&amp;New calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Neue Kalibrierung</translation>
     </message>
     <message>
         <source>&amp;Demo (no hardware)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Demo (ohne Hardware)</translation>
     </message>
     <message>
         <source>Starts a simulated sensor and cell with two robots: click through the whole calibration.</source>
-        <translation type="unfinished"></translation>
+        <translation>Startet einen simulierten Sensor und eine Zelle mit zwei Robotern: Klicken Sie sich durch die gesamte Kalibrierung.</translation>
     </message>
     <message>
         <source>Session &amp;history</source>
-        <translation type="unfinished"></translation>
+        <translation>Sitzungs&amp;verlauf</translation>
     </message>
     <message>
         <source>Find, compare and re-solve earlier calibrations; see a cell&apos;s drift; write reports.</source>
-        <translation type="unfinished"></translation>
+        <translation>Frühere Kalibrierungen finden, vergleichen und neu berechnen; die Drift einer Zelle ansehen; Protokolle erstellen.</translation>
     </message>
     <message>
         <source>&lt;b&gt;Earlier sessions&lt;/b&gt; (unfinished ones can be resumed)</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Frühere Sitzungen&lt;/b&gt; (unvollständige können fortgesetzt werden)</translation>
     </message>
     <message>
         <source>Name</source>
-        <translation type="unfinished"></translation>
+        <translation>Bezeichnung</translation>
     </message>
     <message>
         <source>Cell</source>
-        <translation type="unfinished"></translation>
+        <translation>Zelle</translation>
     </message>
     <message>
         <source>Operator</source>
-        <translation type="unfinished"></translation>
+        <translation>Bediener</translation>
     </message>
     <message>
         <source>Status</source>
-        <translation type="unfinished"></translation>
+        <translation>Zustand</translation>
     </message>
     <message>
         <source>Samples</source>
-        <translation type="unfinished"></translation>
+        <translation>Messwerte</translation>
     </message>
     <message>
         <source>&amp;Resume / open selected</source>
-        <translation type="unfinished"></translation>
+        <translation>Auswahl &amp;fortsetzen / öffnen</translation>
     </message>
     <message>
         <source>Language:</source>
-        <translation type="unfinished"></translation>
+        <translation>Sprache:</translation>
     </message>
     <message>
         <source>As the system</source>
-        <translation type="unfinished"></translation>
+        <translation>Systemsprache</translation>
     </message>
     <message>
         <source>The language changes when WireCal is started next.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Sprache wird beim nächsten Start von WireCal umgestellt.</translation>
     </message>
     <message>
         <source>WireCal demo</source>
-        <translation type="unfinished"></translation>
+        <translation>WireCal-Demo</translation>
     </message>
     <message>
         <source>The demo could not start: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Demo konnte nicht gestartet werden: %1</translation>
     </message>
     <message>
         <source>Select a session in the list first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen Sie zuerst eine Sitzung in der Liste aus.</translation>
     </message>
     <message>
         <source>Exported session</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportierte Sitzung</translation>
     </message>
     <message>
         <source>This session was exported to the robots. Review it read-only, or start a revision: a new session with the same samples, linked to this one, that you can change.</source>
-        <translation type="unfinished"></translation>
+        <translation>Diese Sitzung wurde an die Roboter exportiert. Prüfen Sie sie schreibgeschützt, oder legen Sie eine Revision an: eine neue Sitzung mit denselben Messwerten, die mit dieser verknüpft ist und die Sie ändern können.</translation>
     </message>
     <message>
         <source>&amp;Review read-only</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Schreibgeschützt prüfen</translation>
     </message>
     <message>
         <source>Start a &amp;revision</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Revision anlegen</translation>
     </message>
     <message>
         <source>This session was exported: it is open read-only.</source>
-        <translation type="unfinished"></translation>
+        <translation>Diese Sitzung wurde exportiert: Sie ist schreibgeschützt geöffnet.</translation>
     </message>
     <message>
         <source>Cannot open the session: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Sitzung kann nicht geöffnet werden: %1</translation>
     </message>
     <message>
         <source>No earlier sessions yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Noch keine früheren Sitzungen.</translation>
     </message>
 </context>
 <context>
     <name>wirecal::ui::TeachPage</name>
     <message>
         <source>Point %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Punkt %1</translation>
     </message>
     <message>
         <source>Robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboter</translation>
     </message>
     <message>
         <source>TCP position from the pendant (robot base frame)</source>
-        <translation type="unfinished"></translation>
+        <translation>TCP vom Handbediengerät (Basis-KS des Roboters)</translation>
     </message>
     <message>
         <source> mm</source>
-        <translation type="unfinished"></translation>
+        <translation> mm</translation>
     </message>
     <message>
         <source>or paste: X 1295.78 Y -46.49 Z 1042.74</source>
-        <translation type="unfinished"></translation>
+        <translation>oder einfügen: X 1295.78 Y -46.49 Z 1042.74</translation>
     </message>
     <message>
         <source>Accepts &apos;X 1295.78 Y -46.49 Z 1042.74&apos;, &apos;[1295.78, -46.49, 1042.74]&apos; and spreadsheet cells</source>
-        <translation type="unfinished"></translation>
+        <translation>Akzeptiert &apos;X 1295.78 Y -46.49 Z 1042.74&apos;, &apos;[1295.78, -46.49, 1042.74]&apos; und Tabellenzellen</translation>
     </message>
     <message>
         <source>Paste</source>
-        <translation type="unfinished"></translation>
+        <translation>Einfügen</translation>
     </message>
     <message>
         <source>Wire length</source>
-        <translation type="unfinished"></translation>
+        <translation>Seillänge</translation>
     </message>
     <message>
         <source>Next &amp;demo pose</source>
-        <translation type="unfinished"></translation>
+        <translation>Nächste &amp;Demo-Pose</translation>
     </message>
     <message>
         <source>The virtual pendant moves the simulated robot and fills in its TCP</source>
-        <translation type="unfinished"></translation>
+        <translation>Das virtuelle Handbediengerät bewegt den simulierten Roboter und trägt seinen TCP ein</translation>
     </message>
     <message>
         <source>&amp;Capture (Enter)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Erfassen (Enter)</translation>
     </message>
     <message>
         <source>&amp;Validation sample (held out)</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Validierungsmesswert (zurückgehalten)</translation>
     </message>
     <message>
         <source>A validation sample is left out of the fit; the acceptance gate compares its wire length with the one the result predicts</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Validierungsmesswert wird bei der Ausgleichsrechnung nicht verwendet; die Abnahmeprüfung vergleicht seine Seillänge mit der vom Ergebnis vorhergesagten</translation>
     </message>
     <message>
         <source>#</source>
-        <translation type="unfinished"></translation>
+        <translation>Nr.</translation>
     </message>
     <message>
         <source>Wire (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Seil (mm)</translation>
     </message>
     <message>
         <source>X (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>X (mm)</translation>
     </message>
     <message>
         <source>Y (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Y (mm)</translation>
     </message>
     <message>
         <source>Z (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Z (mm)</translation>
     </message>
     <message>
         <source>Residual (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Residuum (mm)</translation>
     </message>
     <message>
         <source>Status</source>
-        <translation type="unfinished"></translation>
+        <translation>Zustand</translation>
     </message>
     <message>
         <source>&amp;Reject / restore</source>
-        <translation type="unfinished"></translation>
+        <translation>Ve&amp;rwerfen / wiederherstellen</translation>
     </message>
     <message>
         <source>De&amp;lete</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Löschen</translation>
     </message>
     <message>
         <source>&amp;Undo delete</source>
-        <translation type="unfinished"></translation>
+        <translation>Löschen rück&amp;gängig</translation>
     </message>
     <message>
         <source>Guidance</source>
-        <translation type="unfinished"></translation>
+        <translation>Anleitung</translation>
     </message>
     <message>
         <source>quality %p %</source>
-        <translation type="unfinished"></translation>
+        <translation>Qualität %p %</translation>
     </message>
     <message>
         <source>The demo robot moved: wait for STEADY, then capture.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Demo-Roboter hat sich bewegt: Warten Sie auf STABIL, dann erfassen.</translation>
     </message>
     <message>
         <source>rejected by the operator</source>
-        <translation type="unfinished"></translation>
+        <translation>vom Bediener verworfen</translation>
     </message>
     <message>
         <source>Sample %1 deleted. Undo brings it back.</source>
-        <translation type="unfinished"></translation>
+        <translation>Messwert %1 gelöscht. Rückgängig stellt ihn wieder her.</translation>
     </message>
     <message>
         <source>&lt;b&gt;%1&lt;/b&gt; &amp;mdash; then teach %2 to ten or more poses 300-950 mm from the cable exit, spread in all directions, and capture each while the value is steady.</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;%1&lt;/b&gt; &amp;mdash; teachen Sie dann %2 auf zehn oder mehr Posen in 300-950 mm Abstand vom Seilaustritt, in alle Richtungen verteilt, und erfassen Sie jede, sobald der Wert stabil ist.</translation>
     </message>
     <message>
         <source>Capture the median of the last readings (Enter)</source>
-        <translation type="unfinished"></translation>
+        <translation>Median der letzten Messungen erfassen (Enter)</translation>
     </message>
     <message>
         <source>Capture is disabled while the sensor is not reading</source>
-        <translation type="unfinished"></translation>
+        <translation>Erfassen ist deaktiviert, solange der Sensor keine Werte liefert</translation>
     </message>
     <message>
         <source>Capture is not possible now: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Erfassen ist jetzt nicht möglich: %1</translation>
     </message>
     <message>
         <source>rejected: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>verworfen: %1</translation>
     </message>
     <message>
         <source>validation</source>
-        <translation type="unfinished"></translation>
+        <translation>Validierung</translation>
     </message>
     <message>
         <source>used</source>
-        <translation type="unfinished"></translation>
+        <translation>verwendet</translation>
     </message>
     <message>
         <source>%1 samples. At least 4 are needed for a first estimate, 10 or more for a good one.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Messwerte. Mindestens 4 sind für eine erste Schätzung nötig, 10 oder mehr für eine gute.</translation>
     </message>
     <message>
         <source>Point sd now %1 mm (target %2 mm).</source>
-        <translation type="unfinished"></translation>
+        <translation>Punkt-sd jetzt %1 mm (Ziel %2 mm).</translation>
     </message>
     <message>
         <source>About %1 more samples needed.</source>
-        <translation type="unfinished"></translation>
+        <translation>Noch etwa %1 Messwerte nötig.</translation>
     </message>
     <message>
         <source>Target reached; teach %1 more to have ten.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ziel erreicht; teachen Sie noch %1, um zehn zu haben.</translation>
     </message>
     <message>
         <source>Target reached.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ziel erreicht.</translation>
     </message>
     <message>
         <source>Next pose: about X %1, Y %2, Z %3 mm (robot frame), direction from the exit (%4, %5, %6).</source>
-        <translation type="unfinished"></translation>
+        <translation>Nächste Pose: etwa X %1, Y %2, Z %3 mm (Roboterkoordinatensystem), Richtung vom Austritt (%4, %5, %6).</translation>
     </message>
     <message>
         <source>The teach points lie close to one plane: vary the height.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Teach-Punkte liegen nahe einer Ebene: Variieren Sie die Höhe.</translation>
+    </message>
+</context>
+<context>
+    <name>wirecal::ui::VtkWidget</name>
+    <message>
+        <source>3D view unavailable: this PC&apos;s OpenGL is older than 3.2</source>
+        <translation>3D-Ansicht nicht verfügbar: Das OpenGL dieses PCs ist älter als 3.2</translation>
+    </message>
+    <message>
+        <source>(found: %1)</source>
+        <translation>(gefunden: %1)</translation>
+    </message>
+    <message>
+        <source>3D view unavailable: no GUI application</source>
+        <translation>3D-Ansicht nicht verfügbar: keine GUI-Anwendung</translation>
+    </message>
+    <message>
+        <source>no OpenGL context could be created</source>
+        <translation>es konnte kein OpenGL-Kontext erzeugt werden</translation>
     </message>
 </context>
 <context>
     <name>wirecal::ui::WizardWindow</name>
     <message>
         <source>1  Start</source>
-        <translation type="unfinished"></translation>
+        <translation>1  Startseite</translation>
     </message>
     <message>
         <source>2  Setup</source>
-        <translation type="unfinished"></translation>
+        <translation>2  Einrichtung</translation>
     </message>
     <message>
         <source>3  Teach</source>
-        <translation type="unfinished"></translation>
+        <translation>3  Teachen</translation>
     </message>
     <message>
         <source>4  Review</source>
-        <translation type="unfinished"></translation>
+        <translation>4  Auswertung</translation>
     </message>
     <message>
         <source>5  Export</source>
-        <translation type="unfinished"></translation>
+        <translation>5  Exportieren</translation>
     </message>
     <message>
         <source>History</source>
-        <translation type="unfinished"></translation>
+        <translation>Verlauf</translation>
     </message>
     <message>
         <source>&lt; &amp;Back</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt; &amp;Zurück</translation>
     </message>
     <message>
         <source>&amp;Next &gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Weiter &gt;</translation>
     </message>
     <message>
         <source>Ready</source>
-        <translation type="unfinished"></translation>
+        <translation>Bereit</translation>
     </message>
     <message>
         <source>Setup</source>
-        <translation type="unfinished"></translation>
+        <translation>Einrichtung</translation>
     </message>
     <message>
         <source>WireCal - %1%2</source>
-        <translation type="unfinished"></translation>
+        <translation>WireCal – %1%2</translation>
     </message>
     <message>
         <source> (read-only)</source>
-        <translation type="unfinished"></translation>
+        <translation> (schreibgeschützt)</translation>
     </message>
 </context>
 </TS>

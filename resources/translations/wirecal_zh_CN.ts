@@ -2,1178 +2,1419 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>ExportFormat</name>
+    <message>
+        <source>ABB RAPID wobjdata (mm; quaternion q1 = w first, q1 &gt;= 0)</source>
+        <translation>ABB RAPID wobjdata（mm；四元数 q1 = w 在前，q1 &gt;= 0）</translation>
+    </message>
+    <message>
+        <source>ABB system parameters MOC.cfg, ROBOT base frame (metres; u0 = w)</source>
+        <translation>ABB 系统参数 MOC.cfg，ROBOT 基座坐标系（米；u0 = w）</translation>
+    </message>
+    <message>
+        <source>KUKA KRL FRAME (mm, deg; R = Rz(A) Ry(B) Rx(C), B in [-90, 90])</source>
+        <translation>KUKA KRL FRAME（mm，度；R = Rz(A) Ry(B) Rx(C)，B 在 [-90, 90]）</translation>
+    </message>
+    <message>
+        <source>FANUC user frame (mm, deg; fixed axes R = Rz(R) Ry(P) Rx(W))</source>
+        <translation>FANUC 用户坐标系（mm，度；固定轴 R = Rz(R) Ry(P) Rx(W)）</translation>
+    </message>
+    <message>
+        <source>Universal Robots script pose p[x, y, z, rx, ry, rz] (metres; rotation vector in rad)</source>
+        <translation>Universal Robots 脚本位姿 p[x, y, z, rx, ry, rz]（米；旋转向量，弧度）</translation>
+    </message>
+    <message>
+        <source>Staubli VAL3 frame {x, y, z, rx, ry, rz} (mm, deg; R = Rx Ry Rz intrinsic)</source>
+        <translation>Staubli VAL3 坐标系 {x, y, z, rx, ry, rz}（mm，度；R = Rx Ry Rz，动轴）</translation>
+    </message>
+    <message>
+        <source>Yaskawa user frame x, y, z, rx, ry, rz (mm, deg; R = Rz Ry Rx)</source>
+        <translation>Yaskawa 用户坐标系 x, y, z, rx, ry, rz（mm，度；R = Rz Ry Rx）</translation>
+    </message>
+    <message>
+        <source>WireCal transform file {&quot;matrix&quot;: 4x4, &quot;name&quot;: ...} (mm)</source>
+        <translation>WireCal 变换文件 {&quot;matrix&quot;: 4x4, &quot;name&quot;: ...}（mm）</translation>
+    </message>
+    <message>
+        <source>4x4 matrix as CSV, rows (mm)</source>
+        <translation>4x4 矩阵，CSV 格式，按行（mm）</translation>
+    </message>
+    <message>
+        <source>4x4 matrix as text, rows (mm)</source>
+        <translation>4x4 矩阵，文本格式，按行（mm）</translation>
+    </message>
+</context>
+<context>
+    <name>SensorFault</name>
+    <message>
+        <source>Technical detail: %1</source>
+        <translation>技术细节：%1</translation>
+    </message>
+    <message>
+        <source>No reply from the sensor: check the unit id, the baud rate, the wiring and that the sensor is on.</source>
+        <translation>传感器无应答：请检查从站地址、波特率、接线以及传感器是否通电。</translation>
+    </message>
+    <message>
+        <source>Corrupted reply: check the cable, the line termination and that the baud rate matches the sensor.</source>
+        <translation>应答数据损坏：请检查电缆、终端电阻以及波特率是否与传感器一致。</translation>
+    </message>
+    <message>
+        <source>A reply from another device: two devices on the line share the unit id.</source>
+        <translation>收到其他设备的应答：总线上有两台设备使用了相同的从站地址。</translation>
+    </message>
+    <message>
+        <source>The sensor refused the request: check the register address and the function code.</source>
+        <translation>传感器拒绝了请求：请检查寄存器地址和功能码。</translation>
+    </message>
+    <message>
+        <source>Nothing answers at this address: check the address, the port and that the sensor is on.</source>
+        <translation>该地址无响应：请检查地址、端口以及传感器是否通电。</translation>
+    </message>
+    <message>
+        <source>The connection to the sensor dropped: WireCal reconnects by itself; check the cable.</source>
+        <translation>与传感器的连接已断开：WireCal 会自动重连；请检查电缆。</translation>
+    </message>
+    <message>
+        <source>The serial port does not exist or cannot be opened: check the port name and the USB adapter.</source>
+        <translation>串口不存在或无法打开：请检查串口名称和 USB 转换器。</translation>
+    </message>
+    <message>
+        <source>The sensor sent a malformed reply: check the register count and the word order.</source>
+        <translation>传感器发送了格式错误的应答：请检查寄存器数量和字顺序。</translation>
+    </message>
+    <message>
+        <source>The value is outside the plausible range or jumped: check the scale, the offset and the wire.</source>
+        <translation>数值超出合理范围或发生跳变：请检查比例系数、零点偏移和拉线。</translation>
+    </message>
+    <message>
+        <source>The value has not changed while the robot moved: the sensor may be frozen; check it.</source>
+        <translation>机器人移动时数值没有变化：传感器可能已卡死，请检查。</translation>
+    </message>
+    <message>
+        <source>The sensor settings are not valid: correct them on the Setup page.</source>
+        <translation>传感器设置无效：请在“设置”页面中更正。</translation>
+    </message>
+</context>
+<context>
+    <name>SessionController</name>
+    <message>
+        <source>Point 1: fit the cable exit to the upper position on the tool&apos;s Z axis</source>
+        <translation>标定点 1：将出线口装在工具 Z 轴上的上方位置</translation>
+    </message>
+    <message>
+        <source>Point 2: move the cable exit to the lower position on the tool&apos;s Z axis</source>
+        <translation>标定点 2：将出线口移到工具 Z 轴上的下方位置</translation>
+    </message>
+    <message>
+        <source>Point 3: move the cable exit to the position on the tool&apos;s X axis</source>
+        <translation>标定点 3：将出线口移到工具 X 轴上的位置</translation>
+    </message>
+</context>
+<context>
     <name>SessionStatus</name>
     <message>
         <source>teaching</source>
-        <translation type="unfinished"></translation>
+        <translation>示教中</translation>
     </message>
     <message>
         <source>solved</source>
-        <translation type="unfinished"></translation>
+        <translation>已求解</translation>
     </message>
     <message>
         <source>exported</source>
-        <translation type="unfinished"></translation>
+        <translation>已导出</translation>
     </message>
 </context>
 <context>
     <name>main</name>
     <message>
         <source>WireCal demo</source>
-        <translation type="unfinished"></translation>
+        <translation>WireCal 演示</translation>
     </message>
     <message>
         <source>The demo could not start: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>演示无法启动：%1</translation>
     </message>
 </context>
 <context>
     <name>wirecal::ui::ExportPage</name>
     <message>
         <source>For &amp;robot</source>
-        <translation type="unfinished"></translation>
+        <translation>目标机器人(&amp;R)</translation>
     </message>
     <message>
         <source>&amp;What</source>
-        <translation type="unfinished"></translation>
+        <translation>导出内容(&amp;W)</translation>
     </message>
     <message>
         <source>&amp;Format</source>
-        <translation type="unfinished"></translation>
+        <translation>格式(&amp;F)</translation>
     </message>
     <message>
         <source>Export anyway, because:</source>
-        <translation type="unfinished"></translation>
+        <translation>仍然导出，原因：</translation>
     </message>
     <message>
         <source>state the reason (it is written into the file&apos;s header)</source>
-        <translation type="unfinished"></translation>
+        <translation>说明原因（将写入文件头）</translation>
     </message>
     <message>
         <source>&amp;Copy to clipboard</source>
-        <translation type="unfinished"></translation>
+        <translation>复制到剪贴板(&amp;C)</translation>
     </message>
     <message>
         <source>&amp;Save to file...</source>
-        <translation type="unfinished"></translation>
+        <translation>保存到文件(&amp;S)...</translation>
     </message>
     <message>
         <source>its base pose in the reference robot&apos;s frame</source>
-        <translation type="unfinished"></translation>
+        <translation>其在参考机器人坐标系中的基座位姿</translation>
     </message>
     <message>
         <source>the calibration tool frame G as its work object / user frame</source>
-        <translation type="unfinished"></translation>
+        <translation>以标定工具坐标系 G 作为其工件坐标系 / 用户坐标系</translation>
     </message>
     <message>
         <source>robot %1&apos;s base as its user frame</source>
-        <translation type="unfinished"></translation>
+        <translation>以机器人 %1 的基座作为其用户坐标系</translation>
     </message>
     <message>
         <source>clipboard</source>
-        <translation type="unfinished"></translation>
+        <translation>剪贴板</translation>
     </message>
     <message>
         <source>Copied to the clipboard.</source>
-        <translation type="unfinished"></translation>
+        <translation>已复制到剪贴板。</translation>
     </message>
     <message>
         <source>Save the export</source>
-        <translation type="unfinished"></translation>
+        <translation>保存导出内容</translation>
     </message>
     <message>
         <source>Saved %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已保存 %1</translation>
     </message>
     <message>
         <source>Nothing to export: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无可导出内容：%1</translation>
     </message>
     <message>
         <source>The acceptance gate failed; exporting with the stated reason.</source>
-        <translation type="unfinished"></translation>
+        <translation>验收检查未通过；将按所述原因导出。</translation>
     </message>
     <message>
         <source>Blocked: the acceptance gate failed (validation samples do not agree with the result). Teach more or better poses, or state a reason to export anyway.</source>
-        <translation type="unfinished"></translation>
+        <translation>已阻止：验收检查未通过（验证样本与结果不一致）。请示教更多或更好的位姿，或说明原因后仍然导出。</translation>
     </message>
     <message>
         <source>Read back from the text within %1 mm and %2 deg.</source>
-        <translation type="unfinished"></translation>
+        <translation>已从文本回读校验：偏差在 %1 mm 和 %2 度以内。</translation>
     </message>
 </context>
 <context>
     <name>wirecal::ui::HistoryPage</name>
     <message>
         <source>not solved</source>
-        <translation type="unfinished"></translation>
+        <translation>未求解</translation>
     </message>
     <message>
         <source>failed</source>
-        <translation type="unfinished"></translation>
+        <translation>失败</translation>
     </message>
     <message>
         <source>%1 r95 %2 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 r95 %2 mm</translation>
     </message>
     <message>
         <source>points only</source>
-        <translation type="unfinished"></translation>
+        <translation>仅标定点</translation>
     </message>
     <message>
         <source>&lt;h2&gt;Session history&lt;/h2&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h2&gt;会话历史&lt;/h2&gt;</translation>
     </message>
     <message>
         <source>Search name, cell, robot, operator, id</source>
-        <translation type="unfinished"></translation>
+        <translation>搜索名称、工作站、机器人、操作员、ID</translation>
     </message>
     <message>
         <source>Cell</source>
-        <translation type="unfinished"></translation>
+        <translation>工作站</translation>
     </message>
     <message>
         <source>Robot</source>
-        <translation type="unfinished"></translation>
+        <translation>机器人</translation>
     </message>
     <message>
         <source>Operator</source>
-        <translation type="unfinished"></translation>
+        <translation>操作员</translation>
     </message>
     <message>
         <source>From</source>
-        <translation type="unfinished"></translation>
+        <translation>从</translation>
     </message>
     <message>
         <source>to</source>
-        <translation type="unfinished"></translation>
+        <translation>至</translation>
     </message>
     <message>
         <source>Date</source>
-        <translation type="unfinished"></translation>
+        <translation>日期</translation>
     </message>
     <message>
         <source>Name</source>
-        <translation type="unfinished"></translation>
+        <translation>名称</translation>
     </message>
     <message>
         <source>Robots</source>
-        <translation type="unfinished"></translation>
+        <translation>机器人</translation>
     </message>
     <message>
         <source>Status</source>
-        <translation type="unfinished"></translation>
+        <translation>状态</translation>
     </message>
     <message>
         <source>Samples</source>
-        <translation type="unfinished"></translation>
+        <translation>样本</translation>
     </message>
     <message>
         <source>Result (r95 at tool)</source>
-        <translation type="unfinished"></translation>
+        <translation>结果（工具处 r95）</translation>
     </message>
     <message>
         <source>Revises</source>
-        <translation type="unfinished"></translation>
+        <translation>修订自</translation>
     </message>
     <message>
         <source>&amp;Open read-only</source>
-        <translation type="unfinished"></translation>
+        <translation>以只读方式打开(&amp;O)</translation>
     </message>
     <message>
         <source>Review the selected session as it was stored: nothing can be changed.</source>
-        <translation type="unfinished"></translation>
+        <translation>按存储时的原样查看所选会话：不能进行任何更改。</translation>
     </message>
     <message>
         <source>Re-&amp;solve with this version</source>
-        <translation type="unfinished"></translation>
+        <translation>用此版本重新求解(&amp;S)</translation>
     </message>
     <message>
         <source>Solve the stored samples again with this version of WireCal and compare with the stored result.</source>
-        <translation type="unfinished"></translation>
+        <translation>用此版本的 WireCal 重新求解已存储的样本，并与已存储的结果进行比较。</translation>
     </message>
     <message>
         <source>&amp;Compare two</source>
-        <translation type="unfinished"></translation>
+        <translation>比较两个(&amp;C)</translation>
     </message>
     <message>
         <source>Select two solved sessions: the difference of every robot&apos;s pose at the tool and the bases.</source>
-        <translation type="unfinished"></translation>
+        <translation>选择两个已求解的会话：比较每台机器人在工具处和基座处的位姿差异。</translation>
     </message>
     <message>
         <source>&amp;Report (PDF)...</source>
-        <translation type="unfinished"></translation>
+        <translation>报告 (PDF)(&amp;R)...</translation>
     </message>
     <message>
         <source>Write the calibration report of the selected session.</source>
-        <translation type="unfinished"></translation>
+        <translation>生成所选会话的标定报告。</translation>
     </message>
     <message>
         <source>&lt;p&gt;Solving the stored samples again...&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;正在重新求解已存储的样本...&lt;/p&gt;</translation>
     </message>
     <message>
         <source>Save the calibration report</source>
-        <translation type="unfinished"></translation>
+        <translation>保存标定报告</translation>
     </message>
     <message>
         <source>PDF (*.pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>PDF 文件 (*.pdf)</translation>
     </message>
     <message>
         <source>&lt;p&gt;Report written to &lt;b&gt;%1&lt;/b&gt;.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;报告已写入 &lt;b&gt;%1&lt;/b&gt;。&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;The report could not be written:&lt;/b&gt; %1&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;&lt;b&gt;无法写入报告：&lt;/b&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
         <source>all</source>
-        <translation type="unfinished"></translation>
+        <translation>全部</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;The history needs the session database&lt;/b&gt;, which could not be opened: %1&lt;/p&gt;&lt;p&gt;Sessions are kept as files meanwhile; start WireCal with &lt;code&gt;--db FILE&lt;/code&gt; to use another database.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;&lt;b&gt;历史记录需要会话数据库&lt;/b&gt;，但该数据库无法打开：%1&lt;/p&gt;&lt;p&gt;在此期间会话以文件形式保存；使用 &lt;code&gt;--db FILE&lt;/code&gt; 启动 WireCal 可使用其他数据库。&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;No session matches the filter.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;没有与筛选条件匹配的会话。&lt;/p&gt;</translation>
     </message>
     <message numerus="yes">
         <source>&lt;p&gt;%n session(s). Select one to open, re-solve or report it; select two solved ones to compare them. The chart shows the drift of the selected session&apos;s cell.&lt;/p&gt;</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>&lt;p&gt;共 %n 个会话。选择一个会话可将其打开、重新求解或生成报告；选择两个已求解的会话可进行比较。图表显示所选会话所属工作站的漂移。&lt;/p&gt;</numerusform>
         </translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;Cannot open the session:&lt;/b&gt; %1&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;&lt;b&gt;无法打开会话：&lt;/b&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;h3&gt;%1 &amp;rarr; %2&lt;/h3&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;%1 &amp;rarr; %2&lt;/h3&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;i&gt;%1&lt;/i&gt;&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;&lt;i&gt;%1&lt;/i&gt;&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;table border=&apos;1&apos; cellpadding=&apos;4&apos;&gt;&lt;tr&gt;&lt;th&gt;Robot&lt;/th&gt;&lt;th&gt;at the tool (mm)&lt;/th&gt;&lt;th&gt;at the base (mm)&lt;/th&gt;&lt;th&gt;rotation (deg)&lt;/th&gt;&lt;th&gt;combined r95 at the tool (mm)&lt;/th&gt;&lt;th&gt;&lt;/th&gt;&lt;/tr&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;table border=&apos;1&apos; cellpadding=&apos;4&apos;&gt;&lt;tr&gt;&lt;th&gt;机器人&lt;/th&gt;&lt;th&gt;工具处 (mm)&lt;/th&gt;&lt;th&gt;基座处 (mm)&lt;/th&gt;&lt;th&gt;旋转 (度)&lt;/th&gt;&lt;th&gt;工具处合成 r95 (mm)&lt;/th&gt;&lt;th&gt;&lt;/th&gt;&lt;/tr&gt;</translation>
     </message>
     <message>
         <source>&lt;tr&gt;&lt;td&gt;%1&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;td&gt;%3&lt;/td&gt;&lt;td&gt;%4&lt;/td&gt;&lt;td&gt;%5&lt;/td&gt;&lt;td&gt;%6&lt;/td&gt;&lt;/tr&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;tr&gt;&lt;td&gt;%1&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;td&gt;%3&lt;/td&gt;&lt;td&gt;%4&lt;/td&gt;&lt;td&gt;%5&lt;/td&gt;&lt;td&gt;%6&lt;/td&gt;&lt;/tr&gt;</translation>
     </message>
     <message>
         <source>&lt;b&gt;moved: more than the calibrations can explain&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;已移动：超出标定不确定度所能解释的范围&lt;/b&gt;</translation>
     </message>
     <message>
         <source>within the uncertainty</source>
-        <translation type="unfinished"></translation>
+        <translation>在不确定度范围内</translation>
     </message>
     <message>
         <source>&lt;h3&gt;Re-solved: %1&lt;/h3&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;重新求解：%1&lt;/h3&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;Not re-solved:&lt;/b&gt; %1&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;&lt;b&gt;未重新求解：&lt;/b&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;Stored result by %1 on %2; solved again now by %3 from %4.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;已存储的结果由 %1 于 %2 求得；现由 %3 基于%4重新求解。&lt;/p&gt;</translation>
     </message>
     <message>
         <source>the same samples</source>
-        <translation type="unfinished"></translation>
+        <translation>相同的样本</translation>
     </message>
     <message>
         <source>&lt;b&gt;samples that changed since&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;此后已更改的样本&lt;/b&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;%1: differs by %2 mm at the tool, %3 mm at the base, %4 deg.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;%1：工具处相差 %2 mm，基座处相差 %3 mm，旋转相差 %4 度。&lt;/p&gt;</translation>
     </message>
     <message>
         <source>Drift: select a session or a cell</source>
-        <translation type="unfinished"></translation>
+        <translation>漂移：请选择一个会话或工作站</translation>
     </message>
     <message>
         <source>Drift of %1 at the tool since its first calibration (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 工具处自首次标定以来的漂移 (mm)</translation>
     </message>
     <message>
         <source>No solved calibration of %1 with a located robot yet</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 尚无已定位机器人的已求解标定</translation>
     </message>
     <message>
         <source>%1 combined r95</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 合成 r95</translation>
     </message>
     <message>
         <source>&lt;p&gt;Writing the report...&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;正在生成报告...&lt;/p&gt;</translation>
     </message>
 </context>
 <context>
     <name>wirecal::ui::LiveReadout</name>
     <message>
         <source>--</source>
-        <translation type="unfinished"></translation>
+        <translation>--</translation>
     </message>
     <message>
         <source>SENSOR OFF</source>
-        <translation type="unfinished"></translation>
+        <translation>传感器未连接</translation>
     </message>
     <message>
         <source>The sensor is not connected: set it up and test the connection on the Setup page.</source>
-        <translation type="unfinished"></translation>
+        <translation>传感器未连接：请在设置页配置传感器并测试连接。</translation>
     </message>
     <message>
         <source>%1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 mm</translation>
     </message>
     <message>
         <source>CONNECTING</source>
-        <translation type="unfinished"></translation>
+        <translation>正在连接</translation>
     </message>
     <message>
         <source>SENSOR FAULT</source>
-        <translation type="unfinished"></translation>
+        <translation>传感器故障</translation>
     </message>
     <message>
         <source>STALE VALUE</source>
-        <translation type="unfinished"></translation>
+        <translation>数值过期</translation>
     </message>
     <message>
         <source>IMPLAUSIBLE</source>
-        <translation type="unfinished"></translation>
+        <translation>数值不合理</translation>
     </message>
     <message>
         <source>STEADY: capture</source>
-        <translation type="unfinished"></translation>
+        <translation>稳定：可以采集</translation>
     </message>
     <message>
         <source>spread %1 mm over the last %2 readings</source>
-        <translation type="unfinished"></translation>
+        <translation>最近 %2 个读数的波动为 %1 mm</translation>
     </message>
     <message>
         <source>SETTLING: wait</source>
-        <translation type="unfinished"></translation>
+        <translation>趋稳中：请等待</translation>
     </message>
     <message>
         <source>%1 of %2 readings since the robot moved</source>
-        <translation type="unfinished"></translation>
+        <translation>机器人移动后已获得 %1 / %2 个读数</translation>
     </message>
     <message>
         <source>MOVING: wait</source>
-        <translation type="unfinished"></translation>
+        <translation>运动中：请等待</translation>
     </message>
     <message>
         <source>spread %1 mm: wait until the robot stands still</source>
-        <translation type="unfinished"></translation>
+        <translation>波动 %1 mm：请等待机器人静止</translation>
     </message>
     <message>
         <source>manual</source>
-        <translation type="unfinished"></translation>
+        <translation>手动</translation>
     </message>
     <message>
         <source>MANUAL ENTRY</source>
-        <translation type="unfinished"></translation>
+        <translation>手动输入</translation>
     </message>
     <message>
         <source>Type the wire length read from the sensor&apos;s display.</source>
-        <translation type="unfinished"></translation>
+        <translation>请输入从传感器显示屏上读取的拉线长度。</translation>
+    </message>
+    <message>
+        <source>connecting to the sensor</source>
+        <translation>正在连接传感器</translation>
     </message>
 </context>
 <context>
     <name>wirecal::ui::ReviewPage</name>
     <message>
         <source>Point of use (reference frame, mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>作业点（参考坐标系，mm）</translation>
     </message>
     <message>
         <source>x, y, z, e.g. 1200, 0, 300</source>
-        <translation type="unfinished"></translation>
+        <translation>x, y, z，例如 1200, 0, 300</translation>
     </message>
     <message>
         <source>&amp;Apply</source>
-        <translation type="unfinished"></translation>
+        <translation>应用(&amp;A)</translation>
     </message>
     <message>
         <source>&amp;Report (PDF)...</source>
-        <translation type="unfinished"></translation>
+        <translation>报告 (PDF)(&amp;R)...</translation>
     </message>
     <message>
         <source>The calibration report for the quality record: session, results, checks, the 3D view.</source>
-        <translation type="unfinished"></translation>
+        <translation>用于质量记录的标定报告：会话、结果、检查、三维视图。</translation>
     </message>
     <message>
         <source>Robot</source>
-        <translation type="unfinished"></translation>
+        <translation>机器人</translation>
     </message>
     <message>
         <source>Point</source>
-        <translation type="unfinished"></translation>
+        <translation>标定点</translation>
     </message>
     <message>
         <source>Position (mm, robot frame)</source>
-        <translation type="unfinished"></translation>
+        <translation>位置（mm，机器人坐标系）</translation>
     </message>
     <message>
         <source>RMS (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>均方根 RMS (mm)</translation>
     </message>
     <message>
         <source>sd (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>标准差 sd (mm)</translation>
     </message>
     <message>
         <source>Used</source>
-        <translation type="unfinished"></translation>
+        <translation>已使用</translation>
     </message>
     <message>
         <source>Rejected samples</source>
-        <translation type="unfinished"></translation>
+        <translation>已剔除的样本</translation>
     </message>
     <message>
         <source>Save the calibration report</source>
-        <translation type="unfinished"></translation>
+        <translation>保存标定报告</translation>
     </message>
     <message>
         <source>PDF (*.pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>PDF 文件 (*.pdf)</translation>
     </message>
     <message>
         <source>Report written to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>报告已写入 %1</translation>
     </message>
     <message>
         <source>Calibration report</source>
-        <translation type="unfinished"></translation>
+        <translation>标定报告</translation>
     </message>
     <message>
         <source>The report could not be written: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无法写入报告：%1</translation>
     </message>
     <message>
         <source>&lt;p&gt;Solving ...&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;正在求解...&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;Nothing to review yet: every robot needs at least 4 samples at each of the three points.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;尚无可审查的内容：每台机器人在三个标定点上各需至少 4 个样本。&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;h3&gt;Teaching is not complete&lt;/h3&gt;&lt;p&gt;%1&lt;/p&gt;&lt;p&gt;The points fitted so far are listed below.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;示教尚未完成&lt;/h3&gt;&lt;p&gt;%1&lt;/p&gt;&lt;p&gt;以下列出目前已拟合的标定点。&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;h3 style=&apos;color:#b91c1c&apos;&gt;The calibration failed&lt;/h3&gt;&lt;p&gt;%1&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3 style=&apos;color:#b91c1c&apos;&gt;标定失败&lt;/h3&gt;&lt;p&gt;%1&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;h3&gt;Robot bases in the frame of %1&lt;/h3&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;%1 坐标系中的机器人基座&lt;/h3&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;: not located.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;：未定位。&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;: X %2, Y %3, Z %4 mm; A %5, B %6, C %7 deg (Rz Ry Rx)&lt;br&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;：X %2，Y %3，Z %4 mm；A %5，B %6，C %7 度 (Rz Ry Rx)&lt;br&gt;</translation>
     </message>
     <message>
         <source>1 sd: translation %1, %2, %3 mm; rotation %4, %5, %6 deg&lt;br&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>1 sd：平移 %1, %2, %3 mm；旋转 %4, %5, %6 度&lt;br&gt;</translation>
     </message>
     <message>
         <source>Uncertainty: at the tool sd %1 mm (95 %: %2 mm); at the robot&apos;s base sd %3 mm (95 %: %4 mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>不确定度：工具处 sd %1 mm（95%：%2 mm）；机器人基座处 sd %3 mm（95%：%4 mm）</translation>
     </message>
     <message>
         <source>; at the point of use sd %1 mm (95 %: %2 mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>；作业点处 sd %1 mm（95%：%2 mm）</translation>
     </message>
     <message>
         <source>&lt;h3&gt;Checks&lt;/h3&gt;&lt;ul&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;检查&lt;/h3&gt;&lt;ul&gt;</translation>
     </message>
     <message>
         <source>&lt;li&gt;Distance P%1-P%2: %3spread %4 mm&lt;/li&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;li&gt;距离 P%1-P%2：%3极差 %4 mm&lt;/li&gt;</translation>
     </message>
     <message>
         <source>&lt;li&gt;Split-half repeatability %1 (%2): %3 mm, %4 deg&lt;/li&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;li&gt;分半重复性 %1 (%2)：%3 mm，%4 度&lt;/li&gt;</translation>
     </message>
     <message>
         <source>&lt;li&gt;Split-half %1: %2&lt;/li&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;li&gt;分半检验 %1：%2&lt;/li&gt;</translation>
     </message>
     <message>
         <source>&lt;li&gt;Acceptance gate: no validation samples (mark some captures as validation to check the result independently)&lt;/li&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;li&gt;验收检查：无验证样本（将部分采集标记为验证样本，可独立检查结果）&lt;/li&gt;</translation>
     </message>
     <message>
         <source>&lt;li&gt;Acceptance gate: %1 of %2 validation samples within their threshold: &lt;b&gt;%3&lt;/b&gt;&lt;/li&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;li&gt;验收检查：%2 个验证样本中有 %1 个在其阈值以内：&lt;b&gt;%3&lt;/b&gt;&lt;/li&gt;</translation>
     </message>
     <message>
         <source>passed</source>
-        <translation type="unfinished"></translation>
+        <translation>通过</translation>
     </message>
     <message>
         <source>FAILED</source>
-        <translation type="unfinished"></translation>
+        <translation>未通过</translation>
     </message>
     <message>
         <source>&lt;h3&gt;Warnings&lt;/h3&gt;&lt;ul&gt;&lt;li&gt;%1&lt;/li&gt;&lt;/ul&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h3&gt;警告&lt;/h3&gt;&lt;ul&gt;&lt;li&gt;%1&lt;/li&gt;&lt;/ul&gt;</translation>
     </message>
     <message>
         <source>Residual per sample (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>各样本残差 (mm)</translation>
     </message>
     <message>
         <source>rejected</source>
-        <translation type="unfinished"></translation>
+        <translation>已剔除</translation>
     </message>
     <message>
         <source>residual (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>残差 (mm)</translation>
     </message>
     <message>
         <source>sample</source>
-        <translation type="unfinished"></translation>
+        <translation>样本</translation>
+    </message>
+</context>
+<context>
+    <name>wirecal::ui::SceneView</name>
+    <message>
+        <source>Wire colour: |measured - predicted length| from 0 (green) to %1 mm or more (red). Grey: not solved yet. Dark grey dashes: rejected (outlier, stale or disabled).</source>
+        <translation>拉线颜色：|测量长度 - 预测长度|，从 0（绿色）到 %1 mm 及以上（红色）。灰色：尚未求解。深灰色虚线：已剔除（异常值、过期读数或已禁用）。</translation>
+    </message>
+    <message>
+        <source>Robots</source>
+        <translation>机器人</translation>
+    </message>
+    <message>
+        <source>Show the robots: bodies and base frames (X red, Y green, Z blue)</source>
+        <translation>显示机器人：本体和基座坐标系（X 红，Y 绿，Z 蓝）</translation>
+    </message>
+    <message>
+        <source>Tool frame</source>
+        <translation>工具坐标系</translation>
+    </message>
+    <message>
+        <source>Show the calibration tool&apos;s frame G</source>
+        <translation>显示标定工具坐标系 G</translation>
+    </message>
+    <message>
+        <source>Points</source>
+        <translation>标定点</translation>
+    </message>
+    <message>
+        <source>Show the calibration points (cable exits) P1, P2, P3</source>
+        <translation>显示标定点（出线口）P1、P2、P3</translation>
+    </message>
+    <message>
+        <source>Teach points</source>
+        <translation>示教点</translation>
+    </message>
+    <message>
+        <source>Show the teach points (the robot&apos;s TCP at each sample)</source>
+        <translation>显示示教点（每个样本时机器人的 TCP）</translation>
+    </message>
+    <message>
+        <source>Wires</source>
+        <translation>拉线</translation>
+    </message>
+    <message>
+        <source>Show the wires from teach point to calibration point, coloured by residual</source>
+        <translation>显示从示教点到标定点的拉线，按残差着色</translation>
+    </message>
+    <message>
+        <source>Labels</source>
+        <translation>标签</translation>
+    </message>
+    <message>
+        <source>Show the names of robots, tool frame and points</source>
+        <translation>显示机器人、工具坐标系和标定点的名称</translation>
+    </message>
+    <message>
+        <source>Reset view</source>
+        <translation>重置视图</translation>
+    </message>
+    <message>
+        <source>Look at the whole cell again (Home or R in the 3D view)</source>
+        <translation>重新显示整个工作站（在三维视图中按 Home 或 R）</translation>
+    </message>
+    <message>
+        <source>Save PNG...</source>
+        <translation>保存 PNG...</translation>
+    </message>
+    <message>
+        <source>Save the 3D view as a PNG image</source>
+        <translation>将三维视图保存为 PNG 图像</translation>
+    </message>
+    <message>
+        <source>Save 3D view</source>
+        <translation>保存三维视图</translation>
+    </message>
+    <message>
+        <source>PNG images (*.png)</source>
+        <translation>PNG 图像 (*.png)</translation>
+    </message>
+    <message>
+        <source>Wire residual: 0</source>
+        <translation>拉线残差：0</translation>
+    </message>
+    <message>
+        <source>Drag: rotate. Middle drag or Shift+drag: pan. Wheel or right drag: zoom.
+Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
+        <translation>拖动：旋转。中键拖动或 Shift+拖动：平移。滚轮或右键拖动：缩放。
+方向键：旋转。+ 和 -：缩放。Home 或 R：重置视图。</translation>
+    </message>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>Cannot save %1: the 3D view is unavailable on this PC.</source>
+        <translation>无法保存 %1：此电脑上三维视图不可用。</translation>
+    </message>
+    <message>
+        <source>Cannot save %1: the 3D view has not been shown yet.</source>
+        <translation>无法保存 %1：三维视图尚未显示。</translation>
+    </message>
+    <message>
+        <source>Cannot write %1: %2</source>
+        <translation>无法写入 %1：%2</translation>
     </message>
 </context>
 <context>
     <name>wirecal::ui::SessionController</name>
     <message>
         <source>The session database cannot be used: %1. Sessions are saved as files in %2 instead.</source>
-        <translation type="unfinished"></translation>
+        <translation>会话数据库无法使用：%1。会话将改为以文件形式保存在 %2 中。</translation>
     </message>
     <message>
         <source>This session has no stored result to compare with.</source>
-        <translation type="unfinished"></translation>
+        <translation>此会话没有可供比较的已存储结果。</translation>
     </message>
     <message>
         <source>Could not start a revision: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无法开始修订：%1</translation>
     </message>
     <message>
         <source>Session %1 was exported: this change starts revision %2</source>
-        <translation type="unfinished"></translation>
+        <translation>会话 %1 已导出：此更改将开始修订 %2</translation>
     </message>
     <message>
         <source>Could not save the session: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无法保存会话：%1</translation>
     </message>
     <message>
         <source>cannot write the demo scene to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无法将演示场景写入 %1</translation>
     </message>
     <message>
         <source>the demo is not running</source>
-        <translation type="unfinished"></translation>
+        <translation>演示未在运行</translation>
     </message>
     <message>
         <source>cannot start the sensor simulator %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>无法启动传感器模拟器 %1：%2</translation>
     </message>
     <message>
         <source>the sensor simulator did not start: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>传感器模拟器未启动：%1</translation>
     </message>
     <message>
         <source>robot %1 is not part of the demo cell</source>
-        <translation type="unfinished"></translation>
+        <translation>机器人 %1 不属于演示工作站</translation>
     </message>
     <message>
         <source>This session is open read-only: start a new revision to add samples.</source>
-        <translation type="unfinished"></translation>
+        <translation>此会话以只读方式打开：请开始新修订以添加样本。</translation>
     </message>
     <message>
         <source>Unknown robot %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>未知机器人 %1。</translation>
     </message>
     <message>
         <source>Enter the TCP position (X, Y, Z in mm) from the pendant first.</source>
-        <translation type="unfinished"></translation>
+        <translation>请先输入示教器上显示的 TCP 位置（X、Y、Z，单位 mm）。</translation>
     </message>
     <message>
         <source>Enter the wire length in mm.</source>
-        <translation type="unfinished"></translation>
+        <translation>请输入拉线长度（mm）。</translation>
     </message>
     <message>
         <source>The sensor is not connected: go back to Setup and test the connection.</source>
-        <translation type="unfinished"></translation>
+        <translation>传感器未连接：请返回设置页测试连接。</translation>
     </message>
     <message>
         <source>Captured sample %1 of point %2 for %3: %4 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>已为 %3 采集标定点 %2 的第 %1 个样本：%4 mm</translation>
     </message>
     <message>
         <source>Could not record the result: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无法记录结果：%1</translation>
     </message>
     <message>
         <source>Solve the calibration first (Review page).</source>
-        <translation type="unfinished"></translation>
+        <translation>请先求解标定（审查页）。</translation>
     </message>
     <message>
         <source>Could not record the export: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无法记录导出：%1</translation>
     </message>
     <message>
         <source>Exported %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>已导出 %1（%2）</translation>
+    </message>
+    <message>
+        <source>Robot %1</source>
+        <translation>机器人 %1</translation>
     </message>
 </context>
 <context>
     <name>wirecal::ui::SetupPage</name>
     <message>
         <source>Session</source>
-        <translation type="unfinished"></translation>
+        <translation>会话</translation>
     </message>
     <message>
         <source>Session &amp;name</source>
-        <translation type="unfinished"></translation>
+        <translation>会话名称(&amp;N)</translation>
     </message>
     <message>
         <source>&amp;Cell</source>
-        <translation type="unfinished"></translation>
+        <translation>工作站(&amp;C)</translation>
     </message>
     <message>
         <source>&amp;Operator</source>
-        <translation type="unfinished"></translation>
+        <translation>操作员(&amp;O)</translation>
     </message>
     <message>
         <source>Robots (two or more)</source>
-        <translation type="unfinished"></translation>
+        <translation>机器人（两台或以上）</translation>
     </message>
     <message>
         <source>Name</source>
-        <translation type="unfinished"></translation>
+        <translation>名称</translation>
     </message>
     <message>
         <source>Brand (pendant convention, export format)</source>
-        <translation type="unfinished"></translation>
+        <translation>品牌（示教器约定、导出格式）</translation>
     </message>
     <message>
         <source>&amp;Add robot</source>
-        <translation type="unfinished"></translation>
+        <translation>添加机器人(&amp;A)</translation>
     </message>
     <message>
         <source>&amp;Remove robot</source>
-        <translation type="unfinished"></translation>
+        <translation>移除机器人(&amp;R)</translation>
     </message>
     <message>
         <source>Reference robot (results are in its base frame)</source>
-        <translation type="unfinished"></translation>
+        <translation>参考机器人（结果以其基座坐标系表示）</translation>
     </message>
     <message>
         <source>Calibration tool: nominal cable exits in the tool frame G (optional, mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>标定工具：工具坐标系 G 中的名义出线口位置（可选，mm）</translation>
     </message>
     <message>
         <source>x, y, z in mm, e.g. %1</source>
-        <translation type="unfinished"></translation>
+        <translation>x, y, z，单位 mm，例如 %1</translation>
     </message>
     <message>
         <source>Point %1</source>
-        <translation type="unfinished"></translation>
+        <translation>标定点 %1</translation>
     </message>
     <message>
         <source>Wire sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>拉线传感器</translation>
     </message>
     <message>
         <source>Modbus TCP</source>
-        <translation type="unfinished"></translation>
+        <translation>Modbus TCP（以太网）</translation>
     </message>
     <message>
         <source>Modbus RTU (serial)</source>
-        <translation type="unfinished"></translation>
+        <translation>Modbus RTU（串口）</translation>
     </message>
     <message>
         <source>Manual entry of wire lengths</source>
-        <translation type="unfinished"></translation>
+        <translation>手动输入拉线长度</translation>
     </message>
     <message>
         <source>Demo simulator</source>
-        <translation type="unfinished"></translation>
+        <translation>演示模拟器</translation>
     </message>
     <message>
         <source>Connection</source>
-        <translation type="unfinished"></translation>
+        <translation>连接</translation>
     </message>
     <message>
         <source>Preset</source>
-        <translation type="unfinished"></translation>
+        <translation>预设</translation>
     </message>
     <message>
         <source>Host</source>
-        <translation type="unfinished"></translation>
+        <translation>主机</translation>
     </message>
     <message>
         <source>Port</source>
-        <translation type="unfinished"></translation>
+        <translation>端口</translation>
     </message>
     <message>
         <source>Serial device</source>
-        <translation type="unfinished"></translation>
+        <translation>串口设备</translation>
     </message>
     <message>
         <source>Baud</source>
-        <translation type="unfinished"></translation>
+        <translation>波特率</translation>
     </message>
     <message>
         <source>Parity</source>
-        <translation type="unfinished"></translation>
+        <translation>校验位</translation>
     </message>
     <message>
         <source>Stop bits</source>
-        <translation type="unfinished"></translation>
+        <translation>停止位</translation>
     </message>
     <message>
         <source>03 holding registers</source>
-        <translation type="unfinished"></translation>
+        <translation>03 保持寄存器</translation>
     </message>
     <message>
         <source>04 input registers</source>
-        <translation type="unfinished"></translation>
+        <translation>04 输入寄存器</translation>
     </message>
     <message>
         <source>Unit id</source>
-        <translation type="unfinished"></translation>
+        <translation>从站地址 (Unit id)</translation>
     </message>
     <message>
         <source>Function</source>
-        <translation type="unfinished"></translation>
+        <translation>功能码</translation>
     </message>
     <message>
         <source>0-based address: Modicon 40001 is 0</source>
-        <translation type="unfinished"></translation>
+        <translation>从 0 开始的地址：Modicon 40001 对应 0</translation>
     </message>
     <message>
         <source>Register (0-based)</source>
-        <translation type="unfinished"></translation>
+        <translation>寄存器（从 0 开始）</translation>
     </message>
     <message>
         <source>Data type</source>
-        <translation type="unfinished"></translation>
+        <translation>数据类型</translation>
     </message>
     <message>
         <source>Word order differs between drivers of the same device: watch the live value while choosing</source>
-        <translation type="unfinished"></translation>
+        <translation>同一设备的不同驱动程序字序可能不同：选择时请观察实时数值</translation>
     </message>
     <message>
         <source> mm/count</source>
-        <translation type="unfinished"></translation>
+        <translation> mm/计数</translation>
     </message>
     <message>
         <source>Word order</source>
-        <translation type="unfinished"></translation>
+        <translation>字序</translation>
     </message>
     <message>
         <source>Scale</source>
-        <translation type="unfinished"></translation>
+        <translation>比例系数</translation>
     </message>
     <message>
         <source> mm</source>
-        <translation type="unfinished"></translation>
+        <translation> mm</translation>
     </message>
     <message>
         <source> ms</source>
-        <translation type="unfinished"></translation>
+        <translation> ms</translation>
     </message>
     <message>
         <source>Offset</source>
-        <translation type="unfinished"></translation>
+        <translation>偏移量</translation>
     </message>
     <message>
         <source>Timeout</source>
-        <translation type="unfinished"></translation>
+        <translation>超时</translation>
     </message>
     <message>
         <source>Poll interval</source>
-        <translation type="unfinished"></translation>
+        <translation>轮询间隔</translation>
     </message>
     <message>
         <source>&amp;Test connection</source>
-        <translation type="unfinished"></translation>
+        <translation>测试连接(&amp;T)</translation>
     </message>
     <message>
         <source>Robot %1</source>
-        <translation type="unfinished"></translation>
+        <translation>机器人 %1</translation>
     </message>
     <message>
         <source>A calibration needs at least two robots.</source>
-        <translation type="unfinished"></translation>
+        <translation>标定至少需要两台机器人。</translation>
     </message>
     <message>
         <source>Reading %1 ...</source>
-        <translation type="unfinished"></translation>
+        <translation>正在读取 %1 ...</translation>
     </message>
     <message>
         <source>Demo: a simulated sensor serves the wire length of a simulated cell.</source>
-        <translation type="unfinished"></translation>
+        <translation>演示：由模拟传感器提供仿真工作站的拉线长度。</translation>
     </message>
     <message>
         <source>Robot %1 has no name.</source>
-        <translation type="unfinished"></translation>
+        <translation>机器人 %1 没有名称。</translation>
     </message>
     <message>
         <source>Two robots are named %1: give each a unique name.</source>
-        <translation type="unfinished"></translation>
+        <translation>有两台机器人都命名为 %1：请为每台机器人指定唯一的名称。</translation>
     </message>
     <message>
         <source>Point %1&apos;s nominal position is not x, y, z in mm: &apos;%2&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>标定点 %1 的名义位置不是以 mm 为单位的 x, y, z：&apos;%2&apos;</translation>
     </message>
     <message>
         <source>The demo simulator runs only in a demo session: start one from the Start page.</source>
-        <translation type="unfinished"></translation>
+        <translation>演示模拟器仅在演示会话中运行：请从开始页启动演示。</translation>
     </message>
     <message>
         <source>Sensor settings: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>传感器设置：%1</translation>
     </message>
 </context>
 <context>
     <name>wirecal::ui::StartPage</name>
     <message>
         <source>&lt;h2&gt;Calibrate robots against each other&lt;/h2&gt;&lt;p&gt;Teach every robot&apos;s TCP to ten or more poses around each of the three cable-exit positions of the calibration tool while WireCal reads the wire length. WireCal then finds where every robot&apos;s base is.&lt;/p&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;h2&gt;机器人相互标定&lt;/h2&gt;&lt;p&gt;在 WireCal 读取拉线长度的同时，将每台机器人的 TCP 示教到标定工具三个出线口位置周围各十个或更多位姿。随后 WireCal 将计算出每台机器人基座的位置。&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&amp;New calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>新建标定(&amp;N)</translation>
     </message>
     <message>
         <source>&amp;Demo (no hardware)</source>
-        <translation type="unfinished"></translation>
+        <translation>演示（无硬件）(&amp;D)</translation>
     </message>
     <message>
         <source>Starts a simulated sensor and cell with two robots: click through the whole calibration.</source>
-        <translation type="unfinished"></translation>
+        <translation>启动一个模拟传感器和包含两台机器人的仿真工作站：逐步体验完整的标定流程。</translation>
     </message>
     <message>
         <source>Session &amp;history</source>
-        <translation type="unfinished"></translation>
+        <translation>会话历史(&amp;H)</translation>
     </message>
     <message>
         <source>Find, compare and re-solve earlier calibrations; see a cell&apos;s drift; write reports.</source>
-        <translation type="unfinished"></translation>
+        <translation>查找、比较并重新求解以往的标定；查看工作站的漂移；生成报告。</translation>
     </message>
     <message>
         <source>&lt;b&gt;Earlier sessions&lt;/b&gt; (unfinished ones can be resumed)</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;以往的会话&lt;/b&gt;（未完成的会话可以继续）</translation>
     </message>
     <message>
         <source>Name</source>
-        <translation type="unfinished"></translation>
+        <translation>名称</translation>
     </message>
     <message>
         <source>Cell</source>
-        <translation type="unfinished"></translation>
+        <translation>工作站</translation>
     </message>
     <message>
         <source>Operator</source>
-        <translation type="unfinished"></translation>
+        <translation>操作员</translation>
     </message>
     <message>
         <source>Status</source>
-        <translation type="unfinished"></translation>
+        <translation>状态</translation>
     </message>
     <message>
         <source>Samples</source>
-        <translation type="unfinished"></translation>
+        <translation>样本</translation>
     </message>
     <message>
         <source>&amp;Resume / open selected</source>
-        <translation type="unfinished"></translation>
+        <translation>继续 / 打开所选会话(&amp;R)</translation>
     </message>
     <message>
         <source>Language:</source>
-        <translation type="unfinished"></translation>
+        <translation>语言：</translation>
     </message>
     <message>
         <source>As the system</source>
-        <translation type="unfinished"></translation>
+        <translation>跟随系统</translation>
     </message>
     <message>
         <source>The language changes when WireCal is started next.</source>
-        <translation type="unfinished"></translation>
+        <translation>下次启动 WireCal 时语言才会更改。</translation>
     </message>
     <message>
         <source>WireCal demo</source>
-        <translation type="unfinished"></translation>
+        <translation>WireCal 演示</translation>
     </message>
     <message>
         <source>The demo could not start: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>演示无法启动：%1</translation>
     </message>
     <message>
         <source>Select a session in the list first.</source>
-        <translation type="unfinished"></translation>
+        <translation>请先在列表中选择一个会话。</translation>
     </message>
     <message>
         <source>Exported session</source>
-        <translation type="unfinished"></translation>
+        <translation>已导出的会话</translation>
     </message>
     <message>
         <source>This session was exported to the robots. Review it read-only, or start a revision: a new session with the same samples, linked to this one, that you can change.</source>
-        <translation type="unfinished"></translation>
+        <translation>此会话已导出到机器人。可以只读方式审查，或开始新修订：即一个包含相同样本、与本会话关联且可以修改的新会话。</translation>
     </message>
     <message>
         <source>&amp;Review read-only</source>
-        <translation type="unfinished"></translation>
+        <translation>只读审查(&amp;R)</translation>
     </message>
     <message>
         <source>Start a &amp;revision</source>
-        <translation type="unfinished"></translation>
+        <translation>开始新修订(&amp;R)</translation>
     </message>
     <message>
         <source>This session was exported: it is open read-only.</source>
-        <translation type="unfinished"></translation>
+        <translation>此会话已导出：已以只读方式打开。</translation>
     </message>
     <message>
         <source>Cannot open the session: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无法打开会话：%1</translation>
     </message>
     <message>
         <source>No earlier sessions yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>尚无以往的会话。</translation>
     </message>
 </context>
 <context>
     <name>wirecal::ui::TeachPage</name>
     <message>
         <source>Point %1</source>
-        <translation type="unfinished"></translation>
+        <translation>标定点 %1</translation>
     </message>
     <message>
         <source>Robot</source>
-        <translation type="unfinished"></translation>
+        <translation>机器人</translation>
     </message>
     <message>
         <source>TCP position from the pendant (robot base frame)</source>
-        <translation type="unfinished"></translation>
+        <translation>示教器上的 TCP 位置（机器人基座坐标系）</translation>
     </message>
     <message>
         <source> mm</source>
-        <translation type="unfinished"></translation>
+        <translation> mm</translation>
     </message>
     <message>
         <source>or paste: X 1295.78 Y -46.49 Z 1042.74</source>
-        <translation type="unfinished"></translation>
+        <translation>或粘贴：X 1295.78 Y -46.49 Z 1042.74</translation>
     </message>
     <message>
         <source>Accepts &apos;X 1295.78 Y -46.49 Z 1042.74&apos;, &apos;[1295.78, -46.49, 1042.74]&apos; and spreadsheet cells</source>
-        <translation type="unfinished"></translation>
+        <translation>可接受 &apos;X 1295.78 Y -46.49 Z 1042.74&apos;、&apos;[1295.78, -46.49, 1042.74]&apos; 及电子表格单元格</translation>
     </message>
     <message>
         <source>Paste</source>
-        <translation type="unfinished"></translation>
+        <translation>粘贴</translation>
     </message>
     <message>
         <source>Wire length</source>
-        <translation type="unfinished"></translation>
+        <translation>拉线长度</translation>
     </message>
     <message>
         <source>Next &amp;demo pose</source>
-        <translation type="unfinished"></translation>
+        <translation>下一个演示位姿(&amp;D)</translation>
     </message>
     <message>
         <source>The virtual pendant moves the simulated robot and fills in its TCP</source>
-        <translation type="unfinished"></translation>
+        <translation>虚拟示教器移动仿真机器人并自动填入其 TCP</translation>
     </message>
     <message>
         <source>&amp;Capture (Enter)</source>
-        <translation type="unfinished"></translation>
+        <translation>采集 (Enter)(&amp;C)</translation>
     </message>
     <message>
         <source>&amp;Validation sample (held out)</source>
-        <translation type="unfinished"></translation>
+        <translation>验证样本（不参与拟合）(&amp;V)</translation>
     </message>
     <message>
         <source>A validation sample is left out of the fit; the acceptance gate compares its wire length with the one the result predicts</source>
-        <translation type="unfinished"></translation>
+        <translation>验证样本不参与拟合；验收检查会将其拉线长度与结果预测的长度进行比较</translation>
     </message>
     <message>
         <source>#</source>
-        <translation type="unfinished"></translation>
+        <translation>序号</translation>
     </message>
     <message>
         <source>Wire (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>拉线 (mm)</translation>
     </message>
     <message>
         <source>X (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>X (mm)</translation>
     </message>
     <message>
         <source>Y (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Y (mm)</translation>
     </message>
     <message>
         <source>Z (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Z (mm)</translation>
     </message>
     <message>
         <source>Residual (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>残差 (mm)</translation>
     </message>
     <message>
         <source>Status</source>
-        <translation type="unfinished"></translation>
+        <translation>状态</translation>
     </message>
     <message>
         <source>&amp;Reject / restore</source>
-        <translation type="unfinished"></translation>
+        <translation>剔除 / 恢复(&amp;R)</translation>
     </message>
     <message>
         <source>De&amp;lete</source>
-        <translation type="unfinished"></translation>
+        <translation>删除(&amp;L)</translation>
     </message>
     <message>
         <source>&amp;Undo delete</source>
-        <translation type="unfinished"></translation>
+        <translation>撤销删除(&amp;U)</translation>
     </message>
     <message>
         <source>Guidance</source>
-        <translation type="unfinished"></translation>
+        <translation>操作指导</translation>
     </message>
     <message>
         <source>quality %p %</source>
-        <translation type="unfinished"></translation>
+        <translation>质量 %p %</translation>
     </message>
     <message>
         <source>The demo robot moved: wait for STEADY, then capture.</source>
-        <translation type="unfinished"></translation>
+        <translation>演示机器人已移动：请等待显示“稳定”后再采集。</translation>
     </message>
     <message>
         <source>rejected by the operator</source>
-        <translation type="unfinished"></translation>
+        <translation>已被操作员剔除</translation>
     </message>
     <message>
         <source>Sample %1 deleted. Undo brings it back.</source>
-        <translation type="unfinished"></translation>
+        <translation>样本 %1 已删除。撤销可将其恢复。</translation>
     </message>
     <message>
         <source>&lt;b&gt;%1&lt;/b&gt; &amp;mdash; then teach %2 to ten or more poses 300-950 mm from the cable exit, spread in all directions, and capture each while the value is steady.</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;%1&lt;/b&gt; &amp;mdash; 然后将 %2 示教到距出线口 300-950 mm 的十个或更多位姿，向各个方向分散分布，并在数值稳定时逐个采集。</translation>
     </message>
     <message>
         <source>Capture the median of the last readings (Enter)</source>
-        <translation type="unfinished"></translation>
+        <translation>采集最近读数的中位数 (Enter)</translation>
     </message>
     <message>
         <source>Capture is disabled while the sensor is not reading</source>
-        <translation type="unfinished"></translation>
+        <translation>传感器未在读数时无法采集</translation>
     </message>
     <message>
         <source>Capture is not possible now: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>当前无法采集：%1</translation>
     </message>
     <message>
         <source>rejected: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已剔除：%1</translation>
     </message>
     <message>
         <source>validation</source>
-        <translation type="unfinished"></translation>
+        <translation>验证</translation>
     </message>
     <message>
         <source>used</source>
-        <translation type="unfinished"></translation>
+        <translation>已使用</translation>
     </message>
     <message>
         <source>%1 samples. At least 4 are needed for a first estimate, 10 or more for a good one.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 个样本。初步估计至少需要 4 个，良好估计需要 10 个或更多。</translation>
     </message>
     <message>
         <source>Point sd now %1 mm (target %2 mm).</source>
-        <translation type="unfinished"></translation>
+        <translation>当前标定点 sd 为 %1 mm（目标 %2 mm）。</translation>
     </message>
     <message>
         <source>About %1 more samples needed.</source>
-        <translation type="unfinished"></translation>
+        <translation>大约还需要 %1 个样本。</translation>
     </message>
     <message>
         <source>Target reached; teach %1 more to have ten.</source>
-        <translation type="unfinished"></translation>
+        <translation>已达到目标；再示教 %1 个即可达到十个。</translation>
     </message>
     <message>
         <source>Target reached.</source>
-        <translation type="unfinished"></translation>
+        <translation>已达到目标。</translation>
     </message>
     <message>
         <source>Next pose: about X %1, Y %2, Z %3 mm (robot frame), direction from the exit (%4, %5, %6).</source>
-        <translation type="unfinished"></translation>
+        <translation>下一个位姿：约 X %1，Y %2，Z %3 mm（机器人坐标系），相对出线口的方向 (%4, %5, %6)。</translation>
     </message>
     <message>
         <source>The teach points lie close to one plane: vary the height.</source>
-        <translation type="unfinished"></translation>
+        <translation>示教点几乎位于同一平面内：请改变高度。</translation>
+    </message>
+</context>
+<context>
+    <name>wirecal::ui::VtkWidget</name>
+    <message>
+        <source>3D view unavailable: this PC&apos;s OpenGL is older than 3.2</source>
+        <translation>三维视图不可用：此电脑的 OpenGL 版本低于 3.2</translation>
+    </message>
+    <message>
+        <source>(found: %1)</source>
+        <translation>（检测到：%1）</translation>
+    </message>
+    <message>
+        <source>3D view unavailable: no GUI application</source>
+        <translation>三维视图不可用：没有图形界面应用程序</translation>
+    </message>
+    <message>
+        <source>no OpenGL context could be created</source>
+        <translation>无法创建 OpenGL 上下文</translation>
     </message>
 </context>
 <context>
     <name>wirecal::ui::WizardWindow</name>
     <message>
         <source>1  Start</source>
-        <translation type="unfinished"></translation>
+        <translation>1  开始</translation>
     </message>
     <message>
         <source>2  Setup</source>
-        <translation type="unfinished"></translation>
+        <translation>2  设置</translation>
     </message>
     <message>
         <source>3  Teach</source>
-        <translation type="unfinished"></translation>
+        <translation>3  示教</translation>
     </message>
     <message>
         <source>4  Review</source>
-        <translation type="unfinished"></translation>
+        <translation>4  审查</translation>
     </message>
     <message>
         <source>5  Export</source>
-        <translation type="unfinished"></translation>
+        <translation>5  导出</translation>
     </message>
     <message>
         <source>History</source>
-        <translation type="unfinished"></translation>
+        <translation>历史</translation>
     </message>
     <message>
         <source>&lt; &amp;Back</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt; 上一步(&amp;B)</translation>
     </message>
     <message>
         <source>&amp;Next &gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>下一步(&amp;N) &gt;</translation>
     </message>
     <message>
         <source>Ready</source>
-        <translation type="unfinished"></translation>
+        <translation>就绪</translation>
     </message>
     <message>
         <source>Setup</source>
-        <translation type="unfinished"></translation>
+        <translation>设置</translation>
     </message>
     <message>
         <source>WireCal - %1%2</source>
-        <translation type="unfinished"></translation>
+        <translation>WireCal - %1%2</translation>
     </message>
     <message>
         <source> (read-only)</source>
-        <translation type="unfinished"></translation>
+        <translation> (只读)</translation>
     </message>
 </context>
 </TS>

@@ -633,13 +633,18 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Imp
     d_->buttons.append(b);
   }
   bar->addStretch(1);
+  // The colour legend on a row of its own, so that the tool bar fits narrow windows and long words.
+  auto* legend = new QHBoxLayout;
+  legend->setContentsMargins(4, 0, 4, 2);
+  legend->addStretch(1);
   auto* legend_text = new QLabel(tr("Wire residual: 0"), this);
   d_->legend_scale = new QLabel(this);
   auto* legend_max = new QLabel(this);
   d_->legend_max = legend_max;
-  bar->addWidget(legend_text);
-  bar->addWidget(d_->legend_scale);
-  bar->addWidget(legend_max);
+  legend->addWidget(legend_text);
+  legend->addWidget(d_->legend_scale);
+  legend->addWidget(legend_max);
+  layout->addLayout(legend);
 
   d_->stack = new QStackedWidget(this);
   layout->addWidget(d_->stack, 1);

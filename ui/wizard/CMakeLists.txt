@@ -8,9 +8,10 @@ add_library(wirecal_ui_wizard STATIC
   ExportPage.cpp
   HistoryPage.cpp
   Language.cpp
+  CoreText.cpp
   SceneWidget.cpp
   WizardWindow.cpp
-  Pages.h SessionController.h SceneWidget.h WizardWindow.h Text.h Language.h)
+  Pages.h SessionController.h SceneWidget.h WizardWindow.h Text.h Language.h CoreText.h)
 add_library(WireCal::ui_wizard ALIAS wirecal_ui_wizard)
 set_target_properties(wirecal_ui_wizard PROPERTIES AUTOMOC ON)
 target_include_directories(wirecal_ui_wizard PUBLIC ${PROJECT_SOURCE_DIR})
@@ -31,8 +32,10 @@ set(WIRECAL_TS_FILES
 set_source_files_properties(${WIRECAL_TS_FILES} PROPERTIES OUTPUT_LOCATION ${CMAKE_BINARY_DIR}/translations)
 get_target_property(WIRECAL_WIZARD_SOURCES wirecal_ui_wizard SOURCES)
 list(TRANSFORM WIRECAL_WIZARD_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+get_target_property(WIRECAL_SCENE_SOURCES wirecal_ui_scene SOURCES)
+list(TRANSFORM WIRECAL_SCENE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/../scene/)
 qt_add_lupdate(wirecal_ui_wizard TS_FILES ${WIRECAL_TS_FILES}
-  SOURCES ${WIRECAL_WIZARD_SOURCES} ${PROJECT_SOURCE_DIR}/app/gui/main.cpp
+  SOURCES ${WIRECAL_WIZARD_SOURCES} ${WIRECAL_SCENE_SOURCES} ${PROJECT_SOURCE_DIR}/app/gui/main.cpp
   OPTIONS -no-obsolete -locations none)
 qt_add_lrelease(wirecal_ui_wizard TS_FILES ${WIRECAL_TS_FILES} QM_FILES_OUTPUT_VARIABLE WIRECAL_QM_FILES)
 install(FILES ${WIRECAL_QM_FILES} DESTINATION share/wirecal/translations)

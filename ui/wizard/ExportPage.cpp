@@ -15,6 +15,7 @@
 #include <QVBoxLayout>
 
 #include "session/AtomicFile.h"
+#include "ui/wizard/CoreText.h"
 #include "ui/wizard/Pages.h"
 #include "ui/wizard/Text.h"
 
@@ -30,9 +31,7 @@ ExportPage::ExportPage(SessionController* c, QWidget* parent) : QWidget(parent),
   format_ = new QComboBox(this);
   format_->setObjectName(QStringLiteral("exportFormat"));
   for (auto f : exporters::allFormats())
-    format_->addItem(QStringLiteral("%1 - %2").arg(QString::fromLatin1(exporters::formatName(f)),
-                                                   QString::fromLatin1(exporters::formatDescription(f))),
-                     static_cast<int>(f));
+    format_->addItem(formatLabel(f), static_cast<int>(f));
   form->addRow(tr("For &robot"), robot_);
   form->addRow(tr("&What"), what_);
   form->addRow(tr("&Format"), format_);

@@ -6,6 +6,7 @@
 #include <QLocale>
 #include <QSettings>
 #include <QTranslator>
+#include <vector>
 
 namespace wirecal::ui {
 
@@ -16,8 +17,9 @@ QStringList translationDirs() {
   const QString env = qEnvironmentVariable("WIRECAL_TRANSLATIONS_DIR");
   if (!env.isEmpty()) dirs << env;
   const QDir exe(QCoreApplication::applicationDirPath());
-  dirs << exe.filePath(QStringLiteral("../share/wirecal/translations"))
-       << exe.filePath(QStringLiteral("../translations")) << QStringLiteral(WIRECAL_BUILD_TRANSLATIONS_DIR);
+  dirs << QDir::cleanPath(exe.filePath(QStringLiteral("../share/wirecal/translations")))
+       << QDir::cleanPath(exe.filePath(QStringLiteral("../translations")))
+       << QStringLiteral(WIRECAL_BUILD_TRANSLATIONS_DIR);
   return dirs;
 }
 
@@ -41,7 +43,14 @@ void setLanguageSetting(const QString& code) {
   QSettings().setValue(QStringLiteral("language"), code);
 }
 
-QString installLanguage(QCoreApplication* app, const QString& requested) {
+QString installLanguage(QCoreApplication* app, const QString& requested, QString* loaded_from) {
+  // A second call replaces the first language (the wizard's tests switch languages).
+  static std::vector<QTranslator*> installed;
+  for (QTranslator* t : installed) {
+    QCoreApplication::removeTranslator(t);
+    delete t;
+  }
+  installed.clear();
   QString code = requested.isEmpty() ? languageSetting() : requested;
   if (code.isEmpty()) {
     // The system's language, if the wizard speaks it.
@@ -61,6 +70,7 @@ QString installLanguage(QCoreApplication* app, const QString& requested) {
   for (const QString& dir : translationDirs())
     if (wizard->load(QStringLiteral("wirecal_") + code, dir)) {
       found = true;
+      if (loaded_from) *loaded_from = wizard->filePath();
       break;
     }
   if (!found) {
@@ -68,12 +78,15 @@ QString installLanguage(QCoreApplication* app, const QString& requested) {
     return QStringLiteral("en");
   }
   QCoreApplication::installTranslator(wizard);
+  installed.push_back(wizard);
   auto* qt = new QTranslator(app);  // Qt's own strings (standard buttons), when installed
   if (qt->load(QLocale(code), QStringLiteral("qtbase"), QStringLiteral("_"),
-               QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+               QLibraryInfo::path(QLibraryInfo::TranslationsPath))) {
     QCoreApplication::installTranslator(qt);
-  else
+    installed.push_back(qt);
+  } else {
     delete qt;
+  }
   return code;
 }
 

@@ -23,6 +23,7 @@ void setLanguageSetting(const QString& code);
 // Installs the translations (the wizard's and Qt's own, for standard dialogs) for `code`, "" = the
 // setting, else the system's language. Sets the default locale to match (numbers without thousands
 // separators). Returns the language in use ("en" when no translation was found).
-QString installLanguage(QCoreApplication* app, const QString& code = {});
+// `loaded_from`, when given, receives the translation file that was loaded (empty for English).
+QString installLanguage(QCoreApplication* app, const QString& code = {}, QString* loaded_from = nullptr);
 
 }  // namespace wirecal::ui

@@ -2,6 +2,7 @@
 #include <QLabel>
 #include <QVBoxLayout>
 
+#include "ui/wizard/CoreText.h"
 #include "ui/wizard/Pages.h"
 
 namespace wirecal::ui {
@@ -58,23 +59,27 @@ void LiveReadout::show(const sensor::SensorStatus& s, bool running) {
       return;
     case sensor::PollState::Connecting:
       pill(tr("CONNECTING"), "#b45309");
-      detail_->setText(
-          QString::fromStdString(s.fault ? s.fault.message : std::string("connecting to the sensor")));
+      detail_->setText(s.fault ? faultText(s.fault) : tr("connecting to the sensor"));
+      detail_->setToolTip(faultDetail(s.fault));
       return;
     case sensor::PollState::Fault:
       pill(tr("SENSOR FAULT"), "#b91c1c");
-      detail_->setText(QString::fromStdString(s.fault.message));
+      detail_->setText(faultText(s.fault));
+      detail_->setToolTip(faultDetail(s.fault));
       return;
     case sensor::PollState::Ok:
       break;
   }
   if (s.stale) {
     pill(tr("STALE VALUE"), "#b91c1c");
-    detail_->setText(QString::fromStdString(s.fault.message));
+    detail_->setText(s.fault ? faultText(s.fault) : faultText({sensor::FaultKind::Stale, {}, 0}));
+    detail_->setToolTip(faultDetail(s.fault));
   } else if (s.fault) {
     pill(tr("IMPLAUSIBLE"), "#b91c1c");
-    detail_->setText(QString::fromStdString(s.fault.message));
+    detail_->setText(faultText(s.fault));
+    detail_->setToolTip(faultDetail(s.fault));
   } else if (s.steady) {
+    detail_->setToolTip({});
     pill(tr("STEADY: capture"), "#15803d");
     detail_->setText(tr("spread %1 mm over the last %2 readings")
                          .arg(QLocale().toString(s.spread_mm, 'f', 2))

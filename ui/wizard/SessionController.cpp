@@ -23,10 +23,14 @@ namespace wirecal::ui {
 
 namespace {
 
-const char* kDefaultInstructions[3] = {
-    "Point 1: fit the cable exit to the upper position on the tool's Z axis",
-    "Point 2: move the cable exit to the lower position on the tool's Z axis",
-    "Point 3: move the cable exit to the position on the tool's X axis",
+// The instructions a new session starts with, in the operator's language (stored as shown).
+const char* const kDefaultInstructions[3] = {
+    QT_TRANSLATE_NOOP("SessionController",
+                      "Point 1: fit the cable exit to the upper position on the tool's Z axis"),
+    QT_TRANSLATE_NOOP("SessionController",
+                      "Point 2: move the cable exit to the lower position on the tool's Z axis"),
+    QT_TRANSLATE_NOOP("SessionController",
+                      "Point 3: move the cable exit to the position on the tool's X axis"),
 };
 
 // The sensor settings as stored in the session (one preset object).
@@ -75,10 +79,14 @@ void SessionController::newSession() {
   session_.created = session::nowIso8601();
   session_.name = "Calibration " + session_.created.substr(0, 10);
   session_.status = "teaching";
-  session_.robots = {{"Robot 1", "abb"}, {"Robot 2", "kuka"}};
-  session_.reference = "Robot 1";
+  // Default names in the operator's language; the operator renames them on the Setup page.
+  session_.robots = {{tr("Robot %1").arg(1).toStdString(), "abb"},
+                     {tr("Robot %1").arg(2).toStdString(), "kuka"}};
+  session_.reference = session_.robots.front().name;
   for (int k = 1; k <= 3; ++k)
-    session_.points.push_back({k, std::nullopt, kDefaultInstructions[k - 1]});
+    session_.points.push_back(
+        {k, std::nullopt,
+         QCoreApplication::translate("SessionController", kDefaultInstructions[k - 1]).toStdString()});
   read_only_ = false;
   deleted_.clear();
   result_.reset();
@@ -386,7 +394,9 @@ bool SessionController::startDemo(QString* error) {
   session_.reference = session_.robots.front().name;
   for (int k = 1; k <= 3; ++k) {
     const auto& n = demo_->nominal_G_mm[static_cast<size_t>(k - 1)];
-    session_.points.push_back({k, geometry::Vec3(n[0], n[1], n[2]), kDefaultInstructions[k - 1]});
+    session_.points.push_back(
+        {k, geometry::Vec3(n[0], n[1], n[2]),
+         QCoreApplication::translate("SessionController", kDefaultInstructions[k - 1]).toStdString()});
   }
   deleted_.clear();
   demo_next_.clear();
