@@ -11,6 +11,7 @@ option(WIRECAL_BUILD_TESTS "Build the tests" ON)
 option(WIRECAL_WERROR "Treat warnings as errors" OFF)
 option(WIRECAL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WIRECAL_BUILD_GUI "Build the wizard (Qt 6 Widgets, VTK 9.1)" ON)
+option(WIRECAL_BUILD_FUZZ "Build the libFuzzer targets of the parsers (tests/fuzz; Clang, ASan + UBSan)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -32,6 +33,16 @@ if(WIRECAL_SANITIZE)
   # GCC 12 reports false -Wmaybe-uninitialized inside libstdc++ (std::function in std::regex, used by
   # Catch2) once sanitizers are on; the dev preset keeps the warning.
   target_compile_options(wirecal_flags INTERFACE -Wno-maybe-uninitialized)
+endif()
+if(WIRECAL_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "WIRECAL_BUILD_FUZZ needs Clang (libFuzzer); use the fuzz preset")
+  endif()
+  # Every library is instrumented for coverage and checked by ASan/UBSan; only the fuzz executables
+  # link libFuzzer's main (tests/fuzz). WIRECAL_SANITIZE is not used: its flags are GCC's.
+  target_compile_options(wirecal_flags INTERFACE -fsanitize=address,undefined,fuzzer-no-link
+                                                 -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(wirecal_flags INTERFACE -fsanitize=address,undefined)
 endif()
 target_compile_definitions(wirecal_flags INTERFACE
   WIRECAL_VERSION="${PROJECT_VERSION}"
@@ -57,6 +68,9 @@ if(WIRECAL_BUILD_GUI)
   add_subdirectory(ui)
 endif()
 add_subdirectory(app)
+if(WIRECAL_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(WIRECAL_BUILD_TESTS)
   enable_testing()
