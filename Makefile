@@ -24,8 +24,16 @@ run: build-release
 	else echo "make run: no display; solving the paper's data with wirecal-cli instead"; \
 	./build/release/app/wirecal-cli solve --input $(SHARED)/data/mao2023/dual_robot.csv --reference KUKA; fi
 
-test: build-dev
+test: build-dev fuzz
 	ctest --preset dev -j $(JOBS)
+
+# The parsers' libFuzzer targets (Clang, ASan + UBSan), FUZZ_SECONDS each on the committed seeds.
+.PHONY: fuzz
+FUZZ_SECONDS ?= 20
+fuzz: deps
+	cmake --preset fuzz
+	cmake --build --preset fuzz -j $(JOBS)
+	FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_JOBS=$(JOBS) bash tests/fuzz/run.sh build/fuzz
 
 asan: deps
 	cmake --preset asan
