@@ -4,6 +4,8 @@
 #include <charconv>
 #include <set>
 
+#include "session/CsvTable.h"
+
 namespace wirecal::session {
 
 namespace {
@@ -12,8 +14,12 @@ std::string num(double v) {
   const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest text that reads back exactly
   return std::string(buf, r.ptr);
 }
+// Quoted whenever the reader would not give back the same text unquoted: a comma, quote or line end
+// inside, a blank at either end (unquoted fields are trimmed) or a leading '#' (a comment line).
 std::string field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos && (s.empty() || s[0] != '#')) return s;
+  if (s.find_first_of(",\"\n\r") == std::string::npos && trimCsvBlanks(s).size() == s.size() &&
+      (s.empty() || s[0] != '#'))
+    return s;
   std::string out = "\"";
   for (char c : s)
     out += c == '"' ? std::string("\"\"") : std::string(1, c);

@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "session/CsvExport.h"
 #include "session/CsvImport.h"
 
 using wirecal::session::ImportError;
@@ -18,6 +19,7 @@ using wirecal::session::importMeasurementCsv;
 using wirecal::session::importMeasurementCsvFile;
 using wirecal::session::ImportResult;
 using wirecal::session::Session;
+using wirecal::session::sessionToCsv;
 using wirecal::session::Vec3;
 
 namespace {
@@ -721,4 +723,25 @@ TEST_CASE("ImportError text", "[csv][error]") {
     REQUIRE(std::holds_alternative<ImportError>(r));
     CHECK(std::get<ImportError>(r).source == "<input>");
   }
+}
+
+TEST_CASE("export: quoted blanks at the ends of values and column names survive", "[csv][export]") {
+  // fuzz_measurement_csv: the import keeps the blanks of a quoted value, the export wrote it unquoted
+  // and the next import trimmed them, so robot " A" came back as "A" and note column "said " as "said".
+  const Session s = expectSession(
+      "robot,point,sample,wire_length_mm,x_mm,y_mm,z_mm,\"said \",raw\n"
+      "\" A\",1,1,500,1,2,3,\"\tok \",\" #4499\"\n"
+      "\"  #B\",1,1,500,1,2,3,x,\n");
+  REQUIRE(s.samples.size() == 2);
+  REQUIRE(s.samples[0].robot == " A");
+  REQUIRE(s.samples[1].robot == "  #B");  // not a comment line once written
+  const Session back = expectSession(sessionToCsv(s));
+  REQUIRE(back.samples.size() == 2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    CHECK(back.samples[i].robot == s.samples[i].robot);
+    CHECK(back.samples[i].raw == s.samples[i].raw);
+    CHECK(back.samples[i].notes == s.samples[i].notes);
+  }
+  CHECK(back.samples[0].notes.front() == std::make_pair(std::string("said "), std::string("\tok ")));
+  CHECK(back.samples[0].raw == " #4499");
 }
