@@ -25,6 +25,12 @@ std::string field(const std::string& s) {
     out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
+// For the comment line: a line break in a session's name would end the comment and start the header.
+std::string oneLine(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
 }  // namespace
 
 std::string sessionToCsv(const Session& s) {
@@ -33,7 +39,7 @@ std::string sessionToCsv(const Session& s) {
   for (const auto& x : s.samples)
     for (const auto& [k, v] : x.notes)
       if (seen.insert(k).second) note_columns.push_back(k);
-  std::string out = "# WireCal session " + s.id + ": " + s.name + "\n";
+  std::string out = "# WireCal session " + oneLine(s.id) + ": " + oneLine(s.name) + "\n";
   out += "robot,point,sample,wire_length_mm,x_mm,y_mm,z_mm,enabled,timestamp,raw,validation";
   for (const auto& k : note_columns)
     out += "," + field(k);

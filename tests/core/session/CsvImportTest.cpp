@@ -745,3 +745,17 @@ TEST_CASE("export: quoted blanks at the ends of values and column names survive"
   CHECK(back.samples[0].notes.front() == std::make_pair(std::string("said "), std::string("\tok ")));
   CHECK(back.samples[0].raw == " #4499");
 }
+
+TEST_CASE("export: a line break in the session's name or id stays inside the comment line", "[csv][export]") {
+  // fuzz_session_file: a session file may name a session "Cell 4\nrobot,..."; the comment line ended at
+  // the line break and the rest of the name became the header of the export.
+  Session s = expectSession(kHeader + "ABB,1,1,500,1,2,3\n");
+  s.id = "id\r\n2";
+  s.name = "Cell 4\nrobot,point,sample,wire_length_mm,x_mm,y_mm,z_mm,comment";
+  const std::string csv = sessionToCsv(s);
+  CHECK(csv.rfind("# WireCal session id  2: Cell 4 robot,point,", 0) == 0);
+  const Session back = expectSession(csv);
+  REQUIRE(back.samples.size() == 1);
+  CHECK(back.samples[0].notes.empty());
+  CHECK(back.samples[0].robot == "ABB");
+}
