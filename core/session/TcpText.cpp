@@ -16,6 +16,7 @@ const char* kNum = R"([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)";
 }  // namespace
 
 std::optional<geometry::Vec3> parseTcpText(const std::string& raw) {
+  if (raw.size() > kMaxTcpTextLength) return std::nullopt;
   std::string text = raw;
   // Labelled: X .. Y .. Z ..
   {

@@ -163,3 +163,13 @@ TEST_CASE("The scene model maps every teach point and wire into the reference fr
   CHECK(e.wires.empty());
   CHECK((e.teach_points[0].p_ref_mm - Vec3(100, 0, 0)).norm() < 1e-12);
 }
+
+TEST_CASE("Pasted TCP text longer than a pendant line is refused, not a stack overflow", "[session]") {
+  // fuzz_tcp_text: std::regex recursed once per digit or blank and a paste of ~30000 of them crashed.
+  CHECK_FALSE(parseTcpText(std::string(300000, '1')));
+  CHECK_FALSE(parseTcpText("X" + std::string(300000, ' ') + "1 Y 2 Z 3"));
+  CHECK_FALSE(parseTcpText("X 1 Y 2 Z 3" + std::string(kMaxTcpTextLength, ' ')));
+  const std::string padded = "X 1 Y 2 Z 3" + std::string(kMaxTcpTextLength - 11, ' ');
+  REQUIRE(padded.size() == kMaxTcpTextLength);
+  CHECK(parseTcpText(padded) == Vec3(1, 2, 3));
+}
