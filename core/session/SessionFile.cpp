@@ -6,6 +6,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QRandomGenerator>
+#include <QStringDecoder>
 #include <cmath>
 
 #include "session/AtomicFile.h"
@@ -16,8 +17,18 @@ namespace {
 
 constexpr const char* kSchema = "wirecal.session/1";
 
+// Qt decodes UTF-8 dropping a byte order mark (U+FEFF) at the start of a string, in QString::fromUtf8
+// and in QJsonDocument's parser alike, so a name starting with one lost it and could then clash with
+// another. Strings are decoded keeping it, and the JSON text spells it as the escape \ufeff, which the
+// parser keeps.
 QString q(const std::string& s) {
-  return QString::fromStdString(s);
+  QStringDecoder utf8(QStringDecoder::Utf8, QStringDecoder::Flag::ConvertInitialBom);
+  return utf8(QByteArrayView(s.data(), static_cast<qsizetype>(s.size())));
+}
+std::string text(const QJsonDocument& d, QJsonDocument::JsonFormat format) {
+  QByteArray out = d.toJson(format);
+  out.replace("\xEF\xBB\xBF", "\\ufeff");  // U+FEFF occurs only inside strings
+  return out.toStdString();
 }
 std::string s(const QJsonValue& v) {
   return v.toString().toStdString();
@@ -52,7 +63,8 @@ std::string sessionToJson(const Session& ss) {
   root[k("reference")] = q(ss.reference);
   root[k("status")] = q(ss.status);
   if (!ss.sensor.empty()) {
-    const QJsonDocument d = QJsonDocument::fromJson(QByteArray::fromStdString(ss.sensor));
+    const QJsonDocument d =
+        QJsonDocument::fromJson(QByteArray::fromStdString(ss.sensor).replace("\xEF\xBB\xBF", "\\ufeff"));
     if (d.isObject()) root[k("sensor")] = d.object();
   }
   QJsonArray robots;
@@ -85,7 +97,7 @@ std::string sessionToJson(const Session& ss) {
     samples.append(o);
   }
   root[k("samples")] = samples;
-  return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
+  return text(QJsonDocument(root), QJsonDocument::Indented);
 }
 
 std::optional<Session> sessionFromJson(const std::string& json, std::string* error) {
@@ -110,7 +122,7 @@ std::optional<Session> sessionFromJson(const std::string& json, std::string* err
   ss.reference = s(root[k("reference")]);
   ss.status = s(root[k("status")]);
   if (root[k("sensor")].isObject())
-    ss.sensor = QJsonDocument(root[k("sensor")].toObject()).toJson(QJsonDocument::Compact).toStdString();
+    ss.sensor = text(QJsonDocument(root[k("sensor")].toObject()), QJsonDocument::Compact);
   auto readVec = [](const QJsonValue& v, Vec3& out) {
     const QJsonArray a = v.toArray();
     if (a.size() != 3) return false;

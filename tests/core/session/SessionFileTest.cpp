@@ -173,3 +173,33 @@ TEST_CASE("Pasted TCP text longer than a pendant line is refused, not a stack ov
   REQUIRE(padded.size() == kMaxTcpTextLength);
   CHECK(parseTcpText(padded) == Vec3(1, 2, 3));
 }
+
+TEST_CASE("Text that starts with U+FEFF survives the session file", "[session]") {
+  // fuzz_measurement_csv, fuzz_session_file: Qt's UTF-8 decoding drops a leading byte order mark, so
+  // robot "\ufeffABB" came back as "ABB" (and clashed with a robot of that name).
+  const std::string bom = "\xEF\xBB\xBF";
+  Session s = sample();
+  s.name = bom + bom + "Cell 4";
+  s.sensor = R"({"name":")" + bom + R"(x"})";
+  s.robots[0].name = bom + "ABB";
+  s.robots.push_back({"ABB", "abb"});
+  for (auto& x : s.samples) {
+    if (x.robot == "ABB") x.robot = bom + "ABB";
+    x.notes = {{bom + "comment", bom}};
+  }
+  s.samples.front().robot = "ABB";
+  std::string error;
+  const auto back = sessionFromJson(sessionToJson(s), &error);
+  REQUIRE(back);
+  CHECK(back->name == s.name);
+  CHECK(back->sensor == R"({"name":"\ufeffx"})");  // the same JSON, the character escaped
+  REQUIRE(back->robots.size() == 3);
+  CHECK(back->robots[0].name == bom + "ABB");
+  CHECK(back->robots[2].name == "ABB");
+  REQUIRE(back->samples.size() == s.samples.size());
+  for (std::size_t i = 0; i < s.samples.size(); ++i) {
+    CHECK(back->samples[i].robot == s.samples[i].robot);
+    CHECK(back->samples[i].notes == s.samples[i].notes);
+  }
+  CHECK(sessionToJson(*back) == sessionToJson(s));
+}
