@@ -24,13 +24,21 @@ run: build-release
 	else echo "make run: no display; solving the paper's data with wirecal-cli instead"; \
 	./build/release/app/wirecal-cli solve --input $(SHARED)/data/mao2023/dual_robot.csv --reference KUKA; fi
 
-test: build-dev
+test: build-dev fuzz
 	ctest --preset dev -j $(JOBS)
 
 # The Debian package (CPack) from the release build: build/release/package/wirecal_VERSION_ARCH.deb
 package: build-release
 	cd build/release && cpack -G DEB
 	@ls -1 build/release/package/*.deb
+
+# The parsers' libFuzzer targets (Clang, ASan + UBSan), FUZZ_SECONDS each on the committed seeds.
+.PHONY: fuzz
+FUZZ_SECONDS ?= 20
+fuzz: deps
+	cmake --preset fuzz
+	cmake --build --preset fuzz -j $(JOBS)
+	FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_JOBS=$(JOBS) bash tests/fuzz/run.sh build/fuzz
 
 asan: deps
 	cmake --preset asan

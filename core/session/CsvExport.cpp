@@ -4,6 +4,8 @@
 #include <charconv>
 #include <set>
 
+#include "session/CsvTable.h"
+
 namespace wirecal::session {
 
 namespace {
@@ -12,12 +14,22 @@ std::string num(double v) {
   const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest text that reads back exactly
   return std::string(buf, r.ptr);
 }
+// Quoted whenever the reader would not give back the same text unquoted: a comma, quote or line end
+// inside, a blank at either end (unquoted fields are trimmed) or a leading '#' (a comment line).
 std::string field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos && (s.empty() || s[0] != '#')) return s;
+  if (s.find_first_of(",\"\n\r") == std::string::npos && trimCsvBlanks(s).size() == s.size() &&
+      (s.empty() || s[0] != '#'))
+    return s;
   std::string out = "\"";
   for (char c : s)
     out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
+}
+// For the comment line: a line break in a session's name would end the comment and start the header.
+std::string oneLine(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
 }
 }  // namespace
 
@@ -27,7 +39,7 @@ std::string sessionToCsv(const Session& s) {
   for (const auto& x : s.samples)
     for (const auto& [k, v] : x.notes)
       if (seen.insert(k).second) note_columns.push_back(k);
-  std::string out = "# WireCal session " + s.id + ": " + s.name + "\n";
+  std::string out = "# WireCal session " + oneLine(s.id) + ": " + oneLine(s.name) + "\n";
   out += "robot,point,sample,wire_length_mm,x_mm,y_mm,z_mm,enabled,timestamp,raw,validation";
   for (const auto& k : note_columns)
     out += "," + field(k);
