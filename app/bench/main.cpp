@@ -1,5 +1,5 @@
 // wirecal-bench: speed and accuracy figures of the calibration engine, measured on this machine.
-//   wirecal-bench [--json] [--quick]
+//   wirecal-bench [--json] [--quick] [--only PREFIX]
 // Entries: solve/paper_dual (the complete default solve of the paper's dual-robot data, reference
 // KUKA), solve/samples_N (a synthetic two-robot cell with N samples per point), accuracy/METHOD (RMS
 // error at the tool of each frame method over seeded synthetic cells, as a ratio to the Cramer-Rao
@@ -167,21 +167,29 @@ int samplesToTarget(bool guided, unsigned seed, double target_mm) {
 
 int main(int argc, char** argv) {
   bool json = false, quick = false;
+  std::string only;  // run only the entries whose name starts with this (profiling one entry)
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--json") {
       json = true;
     } else if (a == "--quick") {
       quick = true;
+    } else if (a == "--only" && i + 1 < argc) {
+      only = argv[++i];
     } else {
-      std::cerr << "usage: wirecal-bench [--json] [--quick]\n";
+      std::cerr << "usage: wirecal-bench [--json] [--quick] [--only PREFIX]\n";
       return 2;
     }
   }
+  // An entry group runs when its name and the prefix agree as far as the shorter of the two goes.
+  const auto wanted = [&](const std::string& name) {
+    const size_t k = std::min(name.size(), only.size());
+    return name.compare(0, k, only, 0, k) == 0;
+  };
   std::vector<Entry> entries;
 
   // The paper's dual-robot data, the complete default solve.
-  {
+  if (wanted("solve/paper_dual")) {
     const std::string path = sharedDir() + "/data/mao2023/dual_robot.csv";
     auto imported = session::importMeasurementCsvFile(path);
     if (auto* e = std::get_if<session::ImportError>(&imported)) {
@@ -198,6 +206,7 @@ int main(int argc, char** argv) {
 
   // Cost against samples per point.
   for (int n : {10, 100, 1000, 10000}) {
+    if (!wanted("solve/samples_" + std::to_string(n))) continue;
     testing::CellSpec spec;
     spec.samples_per_point = n;
     const auto cell = testing::makeCell(spec);
@@ -212,7 +221,7 @@ int main(int argc, char** argv) {
   }
 
   // Accuracy at the tool against the Cramer-Rao bound, every frame method, seeded cells.
-  {
+  if (wanted("accuracy/")) {
     const int trials = quick ? 20 : 200;
     const calib::FrameMethod methods[] = {calib::FrameMethod::Joint, calib::FrameMethod::Register,
                                           calib::FrameMethod::Points, calib::FrameMethod::Paper};
@@ -248,7 +257,7 @@ int main(int argc, char** argv) {
   }
 
   // Operator time: samples that guided and random poses need to reach a target at the tool.
-  {
+  if (wanted("guidance/")) {
     const int seeds = quick ? 3 : 20;
     const double target = 0.2;
     double guided = 0, random = 0;
@@ -264,7 +273,7 @@ int main(int argc, char** argv) {
   }
 
   // TCP calibration from 6 poses.
-  {
+  if (wanted("tcp/")) {
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> u(-1, 1);
     std::vector<calib::FlangePose> poses;
@@ -283,8 +292,9 @@ int main(int argc, char** argv) {
   }
 
   // The live sensor: throughput over TCP loopback and change-to-subscriber latency.
-  for (const auto& s : bench::sensorBenchmarks(quick))
-    entries.push_back({s.name, s.median_us, s.runs, s.extra});
+  if (wanted("sensor/"))
+    for (const auto& s : bench::sensorBenchmarks(quick))
+      entries.push_back({s.name, s.median_us, s.runs, s.extra});
 
   if (json) {
     std::ostringstream o;
