@@ -213,7 +213,28 @@ struct Robust {
   std::vector<int> inliers;  // indices into the fit set
   bool ok = false;
   bool used_global = false;
+  bool repeat = false;  // reached a state of an earlier start: its result is this one's
 };
+
+// A state of the outlier confirmation: the inlier set and its fit. From a given state the rest of the
+// confirmation is determined, so a start that reaches a state an earlier start passed through ends
+// where that start ended, and need not be followed further. Fits of one inlier set from different
+// starts agree to well below this distance when they reach the same minimum; different minima of
+// the same samples (the mirror through the teach plane) lie millimetres to metres apart.
+constexpr double kSameStateMm = 1e-5;
+struct ConfirmState {
+  std::vector<char> in;
+  Vec3 p;
+};
+using VisitedStates = std::vector<ConfirmState>;
+
+// True when (in, p) was visited before; else records it.
+bool seenBefore(VisitedStates& visited, const std::vector<char>& in, const Vec3& p) {
+  for (const auto& v : visited)
+    if ((v.p - p).norm() < kSameStateMm && v.in == in) return true;
+  visited.push_back({in, p});
+  return false;
+}
 
 // Least median of squares over 4-sample subsets (all of them for small sets, a fixed-seed random
 // selection for large ones): a start that up to half the samples being faulty cannot pull.
@@ -268,8 +289,9 @@ bool lmedsStart(const FitSet& set, const Vec3* linear, Vec3& best) {
 // tukey == false: plain least squares from the start, then the one-at-a-time confirmation starting
 // from every sample (rejects only what is significant). tukey == true: a Tukey biweight fit from the
 // start first, whose tentative outliers the confirmation then re-admits or keeps out.
+// `visited` holds the confirmation states of the earlier starts of the same point (see ConfirmState).
 Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, const MultilaterationOptions& o,
-                 bool tukey) {
+                 bool tukey, VisitedStates& visited) {
   Robust out;
   std::vector<int> all(set.tcp.size());
   for (size_t i = 0; i < all.size(); ++i)
@@ -296,7 +318,10 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
   out.p = p;
   out.inliers = all;
   out.ok = true;
-  if (!o.robust) return out;
+  if (!o.robust) {
+    out.repeat = seenBefore(visited, std::vector<char>(all.size(), 1), p);
+    return out;
+  }
 
   const size_t n = set.tcp.size();
   const double small_n = n > 3 ? std::sqrt(static_cast<double>(n) / static_cast<double>(n - 3)) : 1.0;
@@ -360,6 +385,10 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
       p = q;
     }
     need_refit = true;
+    if (seenBefore(visited, in, p)) {
+      out.repeat = true;
+      return out;
+    }
     residuals(p);
     const int m = static_cast<int>(idx.size());
     const double df_ext = m - 4;
@@ -615,9 +644,10 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
 
   std::vector<PointFit> fits;
   std::vector<std::pair<std::vector<int>, Layout>> layouts;
+  VisitedStates visited;
   for (const auto& [start, tukey] : starts) {
-    Robust rf = robustFit(set, start, layout, o, tukey);
-    if (!rf.ok) continue;
+    Robust rf = robustFit(set, start, layout, o, tukey, visited);
+    if (!rf.ok || rf.repeat) continue;  // a repeat adds nothing: its fit is in `fits` already
     PointFit f = base;
     f.ok = true;
     f.used_global_search = rf.used_global;

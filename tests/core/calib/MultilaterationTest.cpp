@@ -8,8 +8,10 @@ using namespace wirecal::calib;
 using wirecal::geometry::Vec3;
 
 namespace {
-// Teach points on a spherical cap of radius 300-900 mm around p, toward the origin (the robot base).
-PointData makePoint(const Vec3& p, int n, double noise, unsigned seed, bool planar = false) {
+// Teach points on a spherical cap of radius 300-900 mm around p, toward the origin (the robot base);
+// planar: in a 700 mm square 600 mm from p, spread over `thickness` mm along the normal.
+PointData makePoint(const Vec3& p, int n, double noise, unsigned seed, bool planar = false,
+                    double thickness = 0) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g(0, 1);
   std::uniform_real_distribution<double> u(0, 1);
@@ -21,6 +23,7 @@ PointData makePoint(const Vec3& p, int n, double noise, unsigned seed, bool plan
     Vec3 t;
     if (planar) {
       t = p + 600 * axis + (u(rng) - 0.5) * 700 * e1 + (u(rng) - 0.5) * 700 * e2;
+      if (thickness > 0) t += (u(rng) - 0.5) * thickness * axis;
     } else {
       const Vec3 d = (axis + 0.8 * (u(rng) - 0.5) * e1 + 0.8 * (u(rng) - 0.5) * e2).normalized();
       t = p + (300 + 600 * u(rng)) * d;
@@ -143,6 +146,29 @@ TEST_CASE("Coplanar teach points are detected and the mirror solution is kept as
   CHECK(std::min(d0, d1) < 2.0);
   CHECK(std::max(d0, d1) > 1000.0);  // the mirror is about 2 x 600 mm away, through the teach plane
   CHECK_FALSE(fit.candidates[0].warnings.empty());
+}
+
+TEST_CASE("Coplanar teach points with gross faults: both mirror candidates, each without the faults",
+          "[multilateration]") {
+  // The starts (linear, least-median, and their mirrors) meet in shared states of the outlier
+  // confirmation; a start that reaches an earlier one's state is not followed further. Neither
+  // candidate may be lost that way, and both must reject exactly the faulty samples.
+  for (unsigned seed = 20; seed < 30; ++seed) {
+    const Vec3 p(1400, 150, -100);
+    PointData pd = makePoint(p, 14, 0.3, seed, true, 0.2);
+    pd.samples[2].wire_length_mm += 25;
+    pd.samples[9].wire_length_mm -= 18;
+    const auto fit = fitPoint(pd, MultilaterationOptions{});
+    INFO("seed " << seed);
+    REQUIRE(fit.candidates[0].ok);
+    REQUIRE(fit.ambiguous());
+    const double d0 = (fit.candidates[0].position_mm - p).norm();
+    const double d1 = (fit.candidates[1].position_mm - p).norm();
+    CHECK(std::min(d0, d1) < 2.0);
+    CHECK(std::max(d0, d1) > 1000.0);
+    for (const auto& c : fit.candidates)
+      CHECK(c.rejected() == std::vector<int>{3, 10});
+  }
 }
 
 TEST_CASE("Only four samples still solve exactly; three are refused", "[multilateration]") {
