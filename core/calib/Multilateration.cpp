@@ -547,8 +547,8 @@ bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_
     return c;
   };
   double lambda = 1e-3;
-  Mat3 JtJ;
-  Vec3 Jtr;
+  Mat3 JtJ, JtJ_q;
+  Vec3 Jtr, Jtr_q;
   double c = eval(p, &JtJ, &Jtr);
   for (int it = 0; it < max_iterations; ++it) {
     bool improved = false;
@@ -557,15 +557,22 @@ bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_
       A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-9).matrix();
       const Vec3 step = -ldltSolve3(A, Jtr);  // pivoted: robust when the layout is (nearly) planar
       if (!step.allFinite()) return false;
+      // At a minimum within numerical precision: the step is sub-nanometre, or the cost it promises to
+      // save is below the rounding of the cost itself (evaluating it would decide by rounding noise).
+      const double predicted = -(2.0 * Jtr.dot(step) + step.dot(JtJ * step));
+      if (step.norm() < 1e-9 || predicted < 1e-14 * c) return p.allFinite();
       const Vec3 q = p + step;
-      const double cq = eval(q, nullptr, nullptr);
+      // The trial evaluation computes the normal equations as well: most steps are accepted.
+      const double cq = eval(q, &JtJ_q, &Jtr_q);
       if (cq <= c) {
         const double rel = (c - cq) / std::max(c, 1e-30);
         p = q;
         lambda = std::max(lambda / 10, 1e-12);
-        c = eval(p, &JtJ, &Jtr);
+        c = cq;
+        JtJ = JtJ_q;
+        Jtr = Jtr_q;
         improved = true;
-        if (step.norm() < 1e-9 || rel < 1e-12) return p.allFinite();  // sub-nanometre, or no progress
+        if (rel < 1e-12) return p.allFinite();  // no progress
         break;
       }
       lambda *= 10;

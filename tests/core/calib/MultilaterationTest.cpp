@@ -71,6 +71,34 @@ TEST_CASE("Levenberg-Marquardt converges from a start 200 mm off", "[multilatera
   CHECK((q - p).norm() < 1e-6);
 }
 
+TEST_CASE("Levenberg-Marquardt stops at the minimum, not short of it, on noisy and nearly planar data",
+          "[multilateration]") {
+  // The refinement stops when the decrease a step promises is below the rounding of the cost: from a
+  // start far off and from one next to the minimum it must end at the same point, where the gradient
+  // vanishes.
+  const Vec3 p(1300, -200, 250);
+  for (const bool planar : {false, true}) {
+    const PointData pd = makePoint(p, 12, 0.3, 31, planar, planar ? 8.0 : 0.0);
+    std::vector<Vec3> t;
+    std::vector<double> L;
+    for (const auto& s : pd.samples) {
+      t.push_back(s.tcp_mm);
+      L.push_back(s.wire_length_mm);
+    }
+    Vec3 far = p + Vec3(90, 60, -80), near = p;
+    REQUIRE(refinePoint(t, L, far, 100));
+    REQUIRE(refinePoint(t, L, near, 100));
+    INFO("planar " << planar);
+    CHECK((far - near).norm() < 1e-6);
+    Vec3 g = Vec3::Zero();
+    for (size_t j = 0; j < t.size(); ++j) {
+      const Vec3 d = near - t[j];
+      g += (d.norm() - L[j]) * d.normalized();
+    }
+    CHECK(g.norm() < 1e-7);
+  }
+}
+
 TEST_CASE("Noisy fits fall within their reported covariance", "[multilateration]") {
   // 200 seeded trials: the Mahalanobis distance of the error follows chi2(3); its mean is 3.
   const Vec3 p(1595, -125, 270);
