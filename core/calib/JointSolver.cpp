@@ -165,36 +165,53 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
     return sol;
   }
   JointState s = start;
-  Eigen::MatrixXd JtJ;
-  Eigen::VectorXd Jtr;
+  Eigen::MatrixXd JtJ, JtJ_t, A;
+  Eigen::VectorXd Jtr, Jtr_t, dx;
   double chi2 = evaluate(pb, L, s, &JtJ, &Jtr, nullptr);
   double lambda = 1e-4;
+  double nu = 2;  // growth of lambda after consecutive rejections
   int it = 0;
   for (; it < pb.max_iterations; ++it) {
     bool improved = false;
     bool converged = false;
     for (int tries = 0; tries < 25; ++tries) {
-      Eigen::MatrixXd A = JtJ;
+      A = JtJ;
       A.diagonal().array() += lambda * (JtJ.diagonal().array() + 1e-12);
-      const Eigen::VectorXd dx = -A.ldlt().solve(Jtr);
+      // The damped matrix is positive definite whenever the problem is determined: Cholesky, with the
+      // pivoted LDL^T for the rest.
+      Eigen::LLT<Eigen::MatrixXd> llt(A);
+      if (llt.info() == Eigen::Success)
+        dx = -llt.solve(Jtr);
+      else
+        dx = -A.ldlt().solve(Jtr);
       if (!dx.allFinite()) break;
-      // Converged: the step moves no point by a nanometre and no pose by a nanoradian.
-      if (dx.lpNorm<Eigen::Infinity>() < 1e-9) {
+      // Converged: the step moves no point by a nanometre and no pose by a nanoradian, or the decrease
+      // of chi2 it promises is below the rounding of chi2 itself.
+      const double predicted = -(2.0 * Jtr.dot(dx) + dx.dot(JtJ * dx));
+      if (dx.lpNorm<Eigen::Infinity>() < 1e-9 || (predicted >= 0 && predicted < 1e-16 * chi2)) {
         converged = true;
         break;
       }
       const JointState t = apply(L, s, dx);
-      const double c2 = evaluate(pb, L, t, nullptr, nullptr, nullptr);
+      // The trial evaluation computes the normal equations as well: most steps are accepted.
+      const double c2 = evaluate(pb, L, t, &JtJ_t, &Jtr_t, nullptr);
       if (c2 <= chi2) {
         const double rel = (chi2 - c2) / std::max(chi2, 1e-300);
+        // Nielsen's update: lambda follows how well the quadratic model predicted the decrease, so
+        // that it settles where steps succeed instead of alternating between failure and success.
+        const double rho = predicted > 0 ? (chi2 - c2) / predicted : 1.0;
+        lambda = std::max(lambda * std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3)), 1e-12);
+        nu = 2;
         s = t;
-        chi2 = evaluate(pb, L, s, &JtJ, &Jtr, nullptr);
-        lambda = std::max(lambda / 10, 1e-12);
+        chi2 = c2;
+        JtJ.swap(JtJ_t);
+        Jtr.swap(Jtr_t);
         improved = true;
         converged = rel < 1e-14 || dx.norm() < 1e-11;
         break;
       }
-      lambda *= 10;
+      lambda *= nu;
+      nu *= 2;
     }
     if (converged || !improved) break;
   }

@@ -75,3 +75,27 @@ TEST_CASE("The joint solver converges from a perturbed start to the truth", "[jo
     CHECK(testing::rotationErrorDeg(sol.state.T_ref_robot[r], cell.T_ref_robot[r]) < 1e-7);
   }
 }
+
+TEST_CASE("The joint solver ends at the same minimum from different starts on ill-conditioned data",
+          "[joint]") {
+  // A nearly coplanar point leaves a flat valley in chi2, along which Levenberg-Marquardt converges
+  // slowly; the solver must still follow it to the end, not stop where chi2 stops changing visibly.
+  testing::CellSpec spec;
+  spec.coplanar.push_back({1, 2});
+  spec.seed = 77;
+  const auto cell = testing::makeCell(spec);
+  const auto jp = problemOf(cell, false);
+  JointState near = truthOf(cell), far = truthOf(cell);
+  for (auto& p : far.points_ref_mm)
+    p += Vec3(6, -4, 5);
+  far.T_ref_robot[1] = far.T_ref_robot[1] *
+                       geometry::makeTransform(geometry::expSO3(Vec3(0.01, -0.02, 0.015)), Vec3(30, -20, 15));
+  const auto a = solveJoint(jp, near), b = solveJoint(jp, far);
+  REQUIRE(a.ok);
+  REQUIRE(b.ok);
+  CHECK(testing::translationError(a.state.T_ref_robot[1], b.state.T_ref_robot[1]) < 1e-5);
+  CHECK(testing::rotationErrorDeg(a.state.T_ref_robot[1], b.state.T_ref_robot[1]) < 1e-7);
+  for (size_t k = 0; k < a.state.points_ref_mm.size(); ++k)
+    CHECK((a.state.points_ref_mm[k] - b.state.points_ref_mm[k]).norm() < 1e-5);
+  CHECK(a.chi2 == Approx(b.chi2).epsilon(1e-12));
+}
