@@ -1,6 +1,7 @@
 #include "calib/Multilateration.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -236,6 +237,30 @@ bool seenBefore(VisitedStates& visited, const std::vector<char>& in, const Vec3&
   return false;
 }
 
+// The fixed-seed random 4-subsets of n samples that the least-median search tries: draws with a
+// repeated sample are skipped, and so is a subset drawn before (in any order: it gives the same
+// solution). They depend on n alone and are drawn once per thread.
+const std::vector<std::array<size_t, 4>>& randomSubsets(size_t n) {
+  thread_local std::vector<std::pair<size_t, std::vector<std::array<size_t, 4>>>> cache;
+  for (const auto& [m, subsets] : cache)
+    if (m == n) return subsets;
+  std::vector<std::array<size_t, 4>> subsets;
+  std::vector<std::array<size_t, 4>> seen;  // sorted, for the repeat test
+  std::mt19937 rng(12345);
+  std::uniform_int_distribution<size_t> pick(0, n - 1);
+  for (int draw = 0; draw < (n <= 12 ? 100 : 400); ++draw) {
+    const size_t a = pick(rng), b = pick(rng), c = pick(rng), d = pick(rng);
+    if (a == b || a == c || a == d || b == c || b == d || c == d) continue;
+    std::array<size_t, 4> key{a, b, c, d};
+    std::sort(key.begin(), key.end());
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+    seen.push_back(key);
+    subsets.push_back({a, b, c, d});
+  }
+  cache.emplace_back(n, std::move(subsets));
+  return cache.back().second;
+}
+
 // Least median of squares over 4-sample subsets (all of them for small sets, a fixed-seed random
 // selection for large ones): a start that up to half the samples being faulty cannot pull.
 // `linear` is the linear start of the whole set (nullptr when it does not exist).
@@ -275,13 +300,8 @@ bool lmedsStart(const FitSet& set, const Vec3* linear, Vec3& best) {
           for (size_t d = c + 1; d < n; ++d)
             trySubset(a, b, c, d);
   } else {
-    std::mt19937 rng(12345);
-    std::uniform_int_distribution<size_t> pick(0, n - 1);
-    for (int draw = 0; draw < (n <= 12 ? 100 : 400); ++draw) {
-      size_t a = pick(rng), b = pick(rng), c = pick(rng), d = pick(rng);
-      if (a == b || a == c || a == d || b == c || b == d || c == d) continue;
-      trySubset(a, b, c, d);
-    }
+    for (const auto& q : randomSubsets(n))
+      trySubset(q[0], q[1], q[2], q[3]);
   }
   return std::isfinite(best_med);
 }

@@ -138,6 +138,23 @@ TEST_CASE("Gross outliers are rejected and reported; ordinary samples are kept",
   CHECK((ls.candidates[0].position_mm - p).norm() > 3 * (fit.candidates[0].position_mm - p).norm());
 }
 
+TEST_CASE("Many gross faults among many samples: the random least-median subsets find the clean fit",
+          "[multilateration]") {
+  // More than 9 samples: the least-median start comes from fixed-seed random 4-subsets, drawn once per
+  // sample count (repeated subsets tried once). Every seed reuses the subsets of the first.
+  for (unsigned seed = 40; seed < 46; ++seed) {
+    const Vec3 p(1250, 100, 150);
+    PointData pd = makePoint(p, 15, 0.1, seed);
+    for (const size_t j : {1, 3, 4, 6, 10, 13})
+      pd.samples[j].wire_length_mm += (j % 2 ? 1.0 : -1.0) * (15.0 + static_cast<double>(j));
+    const auto fit = fitPoint(pd, MultilaterationOptions{});
+    INFO("seed " << seed);
+    REQUIRE(fit.candidates[0].ok);
+    CHECK(fit.candidates[0].rejected() == std::vector<int>{2, 4, 5, 7, 11, 14});
+    CHECK((fit.candidates[0].position_mm - p).norm() < 1.0);
+  }
+}
+
 TEST_CASE("A robust fit of clean data rejects nothing", "[multilateration]") {
   int rejected = 0;
   for (unsigned seed = 0; seed < 50; ++seed) {
