@@ -1,6 +1,7 @@
 #include "calib/Multilateration.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -213,7 +214,52 @@ struct Robust {
   std::vector<int> inliers;  // indices into the fit set
   bool ok = false;
   bool used_global = false;
+  bool repeat = false;  // reached a state of an earlier start: its result is this one's
 };
+
+// A state of the outlier confirmation: the inlier set and its fit. From a given state the rest of the
+// confirmation is determined, so a start that reaches a state an earlier start passed through ends
+// where that start ended, and need not be followed further. Fits of one inlier set from different
+// starts agree to well below this distance when they reach the same minimum; different minima of
+// the same samples (the mirror through the teach plane) lie millimetres to metres apart.
+constexpr double kSameStateMm = 1e-5;
+struct ConfirmState {
+  std::vector<char> in;
+  Vec3 p;
+};
+using VisitedStates = std::vector<ConfirmState>;
+
+// True when (in, p) was visited before; else records it.
+bool seenBefore(VisitedStates& visited, const std::vector<char>& in, const Vec3& p) {
+  for (const auto& v : visited)
+    if ((v.p - p).norm() < kSameStateMm && v.in == in) return true;
+  visited.push_back({in, p});
+  return false;
+}
+
+// The fixed-seed random 4-subsets of n samples that the least-median search tries: draws with a
+// repeated sample are skipped, and so is a subset drawn before (in any order: it gives the same
+// solution). They depend on n alone and are drawn once per thread.
+const std::vector<std::array<size_t, 4>>& randomSubsets(size_t n) {
+  thread_local std::vector<std::pair<size_t, std::vector<std::array<size_t, 4>>>> cache;
+  for (const auto& [m, subsets] : cache)
+    if (m == n) return subsets;
+  std::vector<std::array<size_t, 4>> subsets;
+  std::vector<std::array<size_t, 4>> seen;  // sorted, for the repeat test
+  std::mt19937 rng(12345);
+  std::uniform_int_distribution<size_t> pick(0, n - 1);
+  for (int draw = 0; draw < (n <= 12 ? 100 : 400); ++draw) {
+    const size_t a = pick(rng), b = pick(rng), c = pick(rng), d = pick(rng);
+    if (a == b || a == c || a == d || b == c || b == d || c == d) continue;
+    std::array<size_t, 4> key{a, b, c, d};
+    std::sort(key.begin(), key.end());
+    if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+    seen.push_back(key);
+    subsets.push_back({a, b, c, d});
+  }
+  cache.emplace_back(n, std::move(subsets));
+  return cache.back().second;
+}
 
 // Least median of squares over 4-sample subsets (all of them for small sets, a fixed-seed random
 // selection for large ones): a start that up to half the samples being faulty cannot pull.
@@ -254,13 +300,8 @@ bool lmedsStart(const FitSet& set, const Vec3* linear, Vec3& best) {
           for (size_t d = c + 1; d < n; ++d)
             trySubset(a, b, c, d);
   } else {
-    std::mt19937 rng(12345);
-    std::uniform_int_distribution<size_t> pick(0, n - 1);
-    for (int draw = 0; draw < (n <= 12 ? 100 : 400); ++draw) {
-      size_t a = pick(rng), b = pick(rng), c = pick(rng), d = pick(rng);
-      if (a == b || a == c || a == d || b == c || b == d || c == d) continue;
-      trySubset(a, b, c, d);
-    }
+    for (const auto& q : randomSubsets(n))
+      trySubset(q[0], q[1], q[2], q[3]);
   }
   return std::isfinite(best_med);
 }
@@ -268,8 +309,9 @@ bool lmedsStart(const FitSet& set, const Vec3* linear, Vec3& best) {
 // tukey == false: plain least squares from the start, then the one-at-a-time confirmation starting
 // from every sample (rejects only what is significant). tukey == true: a Tukey biweight fit from the
 // start first, whose tentative outliers the confirmation then re-admits or keeps out.
+// `visited` holds the confirmation states of the earlier starts of the same point (see ConfirmState).
 Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, const MultilaterationOptions& o,
-                 bool tukey) {
+                 bool tukey, VisitedStates& visited) {
   Robust out;
   std::vector<int> all(set.tcp.size());
   for (size_t i = 0; i < all.size(); ++i)
@@ -296,7 +338,10 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
   out.p = p;
   out.inliers = all;
   out.ok = true;
-  if (!o.robust) return out;
+  if (!o.robust) {
+    out.repeat = seenBefore(visited, std::vector<char>(all.size(), 1), p);
+    return out;
+  }
 
   const size_t n = set.tcp.size();
   const double small_n = n > 3 ? std::sqrt(static_cast<double>(n) / static_cast<double>(n - 3)) : 1.0;
@@ -360,6 +405,10 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
       p = q;
     }
     need_refit = true;
+    if (seenBefore(visited, in, p)) {
+      out.repeat = true;
+      return out;
+    }
     residuals(p);
     const int m = static_cast<int>(idx.size());
     const double df_ext = m - 4;
@@ -518,8 +567,8 @@ bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_
     return c;
   };
   double lambda = 1e-3;
-  Mat3 JtJ;
-  Vec3 Jtr;
+  Mat3 JtJ, JtJ_q;
+  Vec3 Jtr, Jtr_q;
   double c = eval(p, &JtJ, &Jtr);
   for (int it = 0; it < max_iterations; ++it) {
     bool improved = false;
@@ -528,15 +577,22 @@ bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_
       A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-9).matrix();
       const Vec3 step = -ldltSolve3(A, Jtr);  // pivoted: robust when the layout is (nearly) planar
       if (!step.allFinite()) return false;
+      // At a minimum within numerical precision: the step is sub-nanometre, or the cost it promises to
+      // save is below the rounding of the cost itself (evaluating it would decide by rounding noise).
+      const double predicted = -(2.0 * Jtr.dot(step) + step.dot(JtJ * step));
+      if (step.norm() < 1e-9 || predicted < 1e-14 * c) return p.allFinite();
       const Vec3 q = p + step;
-      const double cq = eval(q, nullptr, nullptr);
+      // The trial evaluation computes the normal equations as well: most steps are accepted.
+      const double cq = eval(q, &JtJ_q, &Jtr_q);
       if (cq <= c) {
         const double rel = (c - cq) / std::max(c, 1e-30);
         p = q;
         lambda = std::max(lambda / 10, 1e-12);
-        c = eval(p, &JtJ, &Jtr);
+        c = cq;
+        JtJ = JtJ_q;
+        Jtr = Jtr_q;
         improved = true;
-        if (step.norm() < 1e-9 || rel < 1e-12) return p.allFinite();  // sub-nanometre, or no progress
+        if (rel < 1e-12) return p.allFinite();  // no progress
         break;
       }
       lambda *= 10;
@@ -615,9 +671,10 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
 
   std::vector<PointFit> fits;
   std::vector<std::pair<std::vector<int>, Layout>> layouts;
+  VisitedStates visited;
   for (const auto& [start, tukey] : starts) {
-    Robust rf = robustFit(set, start, layout, o, tukey);
-    if (!rf.ok) continue;
+    Robust rf = robustFit(set, start, layout, o, tukey, visited);
+    if (!rf.ok || rf.repeat) continue;  // a repeat adds nothing: its fit is in `fits` already
     PointFit f = base;
     f.ok = true;
     f.used_global_search = rf.used_global;

@@ -8,8 +8,10 @@ using namespace wirecal::calib;
 using wirecal::geometry::Vec3;
 
 namespace {
-// Teach points on a spherical cap of radius 300-900 mm around p, toward the origin (the robot base).
-PointData makePoint(const Vec3& p, int n, double noise, unsigned seed, bool planar = false) {
+// Teach points on a spherical cap of radius 300-900 mm around p, toward the origin (the robot base);
+// planar: in a 700 mm square 600 mm from p, spread over `thickness` mm along the normal.
+PointData makePoint(const Vec3& p, int n, double noise, unsigned seed, bool planar = false,
+                    double thickness = 0) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g(0, 1);
   std::uniform_real_distribution<double> u(0, 1);
@@ -21,6 +23,7 @@ PointData makePoint(const Vec3& p, int n, double noise, unsigned seed, bool plan
     Vec3 t;
     if (planar) {
       t = p + 600 * axis + (u(rng) - 0.5) * 700 * e1 + (u(rng) - 0.5) * 700 * e2;
+      if (thickness > 0) t += (u(rng) - 0.5) * thickness * axis;
     } else {
       const Vec3 d = (axis + 0.8 * (u(rng) - 0.5) * e1 + 0.8 * (u(rng) - 0.5) * e2).normalized();
       t = p + (300 + 600 * u(rng)) * d;
@@ -68,6 +71,34 @@ TEST_CASE("Levenberg-Marquardt converges from a start 200 mm off", "[multilatera
   CHECK((q - p).norm() < 1e-6);
 }
 
+TEST_CASE("Levenberg-Marquardt stops at the minimum, not short of it, on noisy and nearly planar data",
+          "[multilateration]") {
+  // The refinement stops when the decrease a step promises is below the rounding of the cost: from a
+  // start far off and from one next to the minimum it must end at the same point, where the gradient
+  // vanishes.
+  const Vec3 p(1300, -200, 250);
+  for (const bool planar : {false, true}) {
+    const PointData pd = makePoint(p, 12, 0.3, 31, planar, planar ? 8.0 : 0.0);
+    std::vector<Vec3> t;
+    std::vector<double> L;
+    for (const auto& s : pd.samples) {
+      t.push_back(s.tcp_mm);
+      L.push_back(s.wire_length_mm);
+    }
+    Vec3 far = p + Vec3(90, 60, -80), near = p;
+    REQUIRE(refinePoint(t, L, far, 100));
+    REQUIRE(refinePoint(t, L, near, 100));
+    INFO("planar " << planar);
+    CHECK((far - near).norm() < 1e-6);
+    Vec3 g = Vec3::Zero();
+    for (size_t j = 0; j < t.size(); ++j) {
+      const Vec3 d = near - t[j];
+      g += (d.norm() - L[j]) * d.normalized();
+    }
+    CHECK(g.norm() < 1e-7);
+  }
+}
+
 TEST_CASE("Noisy fits fall within their reported covariance", "[multilateration]") {
   // 200 seeded trials: the Mahalanobis distance of the error follows chi2(3); its mean is 3.
   const Vec3 p(1595, -125, 270);
@@ -107,6 +138,23 @@ TEST_CASE("Gross outliers are rejected and reported, ordinary samples are kept",
   CHECK((ls.candidates[0].position_mm - p).norm() > 3 * (fit.candidates[0].position_mm - p).norm());
 }
 
+TEST_CASE("Many gross faults among many samples: the random least-median subsets find the clean fit",
+          "[multilateration]") {
+  // More than 9 samples: the least-median start comes from fixed-seed random 4-subsets, drawn once per
+  // sample count (repeated subsets tried once). Every seed reuses the subsets of the first.
+  for (unsigned seed = 40; seed < 46; ++seed) {
+    const Vec3 p(1250, 100, 150);
+    PointData pd = makePoint(p, 15, 0.1, seed);
+    for (const size_t j : {1, 3, 4, 6, 10, 13})
+      pd.samples[j].wire_length_mm += (j % 2 ? 1.0 : -1.0) * (15.0 + static_cast<double>(j));
+    const auto fit = fitPoint(pd, MultilaterationOptions{});
+    INFO("seed " << seed);
+    REQUIRE(fit.candidates[0].ok);
+    CHECK(fit.candidates[0].rejected() == std::vector<int>{2, 4, 5, 7, 11, 14});
+    CHECK((fit.candidates[0].position_mm - p).norm() < 1.0);
+  }
+}
+
 TEST_CASE("A robust fit of clean data rejects nothing", "[multilateration]") {
   int rejected = 0;
   for (unsigned seed = 0; seed < 50; ++seed) {
@@ -143,6 +191,29 @@ TEST_CASE("Coplanar teach points are detected and the mirror solution is kept as
   CHECK(std::min(d0, d1) < 2.0);
   CHECK(std::max(d0, d1) > 1000.0);  // the mirror is about 2 x 600 mm away, through the teach plane
   CHECK_FALSE(fit.candidates[0].warnings.empty());
+}
+
+TEST_CASE("Coplanar teach points with gross faults: both mirror candidates, each without the faults",
+          "[multilateration]") {
+  // The starts (linear, least-median, and their mirrors) meet in shared states of the outlier
+  // confirmation; a start that reaches an earlier one's state is not followed further. Neither
+  // candidate may be lost that way, and both must reject exactly the faulty samples.
+  for (unsigned seed = 20; seed < 30; ++seed) {
+    const Vec3 p(1400, 150, -100);
+    PointData pd = makePoint(p, 14, 0.3, seed, true, 0.2);
+    pd.samples[2].wire_length_mm += 25;
+    pd.samples[9].wire_length_mm -= 18;
+    const auto fit = fitPoint(pd, MultilaterationOptions{});
+    INFO("seed " << seed);
+    REQUIRE(fit.candidates[0].ok);
+    REQUIRE(fit.ambiguous());
+    const double d0 = (fit.candidates[0].position_mm - p).norm();
+    const double d1 = (fit.candidates[1].position_mm - p).norm();
+    CHECK(std::min(d0, d1) < 2.0);
+    CHECK(std::max(d0, d1) > 1000.0);
+    for (const auto& c : fit.candidates)
+      CHECK(c.rejected() == std::vector<int>{3, 10});
+  }
 }
 
 TEST_CASE("Only four samples still solve exactly, three are refused", "[multilateration]") {
