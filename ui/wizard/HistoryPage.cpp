@@ -417,7 +417,8 @@ void HistoryPage::showDrift(const QString& cell) {
   }
   for (auto* m : chart->legend()->markers())
     if (m->series()->type() == QAbstractSeries::SeriesTypeScatter) m->setVisible(false);
-  if (t0 == t1) t1 = t0 + 86400000;  // one calibration: a day wide
+  if (t0 == t1) t1 = t0 + 86400000;                                         // one calibration: a day wide
+  if (t1 - t0 < 2 * 86400000) x->setFormat(QStringLiteral("MM-dd hh:mm"));  // calibrations on one day
   x->setRange(QDateTime::fromMSecsSinceEpoch(t0 - (t1 - t0) / 20),
               QDateTime::fromMSecsSinceEpoch(t1 + (t1 - t0) / 20));
   y->setRange(0, 1.15 * ymax);
