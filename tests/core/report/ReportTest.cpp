@@ -18,6 +18,7 @@
 #include "store/Store.h"
 #include "support/Process.h"
 #include "support/SyntheticScene.h"
+#include "support/TempDir.h"
 
 using namespace wirecal;
 namespace fs = std::filesystem;
@@ -25,12 +26,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path freshDir() {
-  static int n = 0;
-  const auto d = fs::temp_directory_path() /
-                 ("wirecal-report-test-" + std::to_string(getpid()) + "-" + std::to_string(n++));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return testing::freshTempDir("wirecal-report-test");
 }
 
 // The PDF's text, whitespace runs collapsed to one space (table cells and wrapped lines alike).

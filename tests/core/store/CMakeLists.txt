@@ -1,3 +1,3 @@
 wirecal_add_test(test_store core.store
   SOURCES StoreTest.cpp
-  LIBS WireCal::store Qt6::Sql)
+  LIBS WireCal::store WireCal::test_support Qt6::Sql)

@@ -12,6 +12,7 @@
 
 #include "session/SessionFile.h"
 #include "store/Store.h"
+#include "support/TempDir.h"
 
 using namespace wirecal;
 namespace fs = std::filesystem;
@@ -19,12 +20,7 @@ namespace fs = std::filesystem;
 namespace {
 
 fs::path freshDir() {
-  static int n = 0;
-  const auto d = fs::temp_directory_path() /
-                 ("wirecal-store-test-" + std::to_string(getpid()) + "-" + std::to_string(n++));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return testing::freshTempDir("wirecal-store-test");
 }
 
 session::Session demo() {
@@ -146,7 +142,8 @@ TEST_CASE("Store: single samples are saved, replaced and deleted in their own tr
   CHECK_THAT(error, Catch::Contains("FOREIGN KEY"));
 }
 
-TEST_CASE("Store: results and exports are recorded, and an exported session is revised, not edited", "[store]") {
+TEST_CASE("Store: results and exports are recorded, and an exported session is revised, not edited",
+          "[store]") {
   const auto dir = freshDir();
   std::string error;
   auto store = store::Store::open((dir / "w.sqlite").string(), &error);
