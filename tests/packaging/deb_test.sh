@@ -50,10 +50,12 @@ assert [6, 7, 10] == sorted([p for p in abb["points"] if p["point"] == 3][0]["re
 print("packaged solve: ABB point 3 rejects", [p for p in abb["points"] if p["point"] == 3][0]["rejected"])
 PY
 
-# The wizard finds its translations where the package put them.
+# The wizard finds its translations where the package put them. (Under the sanitizer preset leak
+# detection is off for the GUI, as for the GUI tests: Mesa and D-Bus keep allocations until exit.)
 if command -v xvfb-run > /dev/null; then
-  out=$(xvfb-run -a -s "-screen 0 1280x800x24" "$root/usr/bin/wirecal" --lang de --data-dir "$work/data" \
-        --print-startup-time 2>/dev/null)
+  out=$(ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" xvfb-run -a -s "-screen 0 1280x800x24" \
+        "$root/usr/bin/wirecal" --lang de --data-dir "$work/data" --print-startup-time 2> "$work/gui.err") ||
+    { cat "$work/gui.err"; fail "the packaged wizard did not start"; }
   echo "wirecal: $out"
   [[ $out == *"language de from $root/usr/share/wirecal/translations/wirecal_de.qm"* ]] ||
     fail "the packaged wizard did not load its German translation from the package"
