@@ -77,8 +77,8 @@ int main(int argc, char** argv) {
   if (cli.isSet(timing))
     QTimer::singleShot(0, &window, [&] {
       std::cout << "interactive after " << started.elapsed() << " ms (language " << language.toStdString()
-                << (translation_file.isEmpty() ? std::string() : " from " + translation_file.toStdString()) << ")"
-                << std::endl;
+                << (translation_file.isEmpty() ? std::string() : " from " + translation_file.toStdString())
+                << ")" << std::endl;
       QApplication::quit();
     });
   return QApplication::exec();
