@@ -262,8 +262,7 @@ std::optional<ReportInput> inputFromStore(const store::Store& store, const std::
     in.result_created = r->created;
     in.result_input_hash = r->input_hash;
   }
-  for (const auto& row : store.listSessions())
-    if (row.id == id) in.revision_of = row.revision_of;
+  in.revision_of = store.revisionOf(id);
   for (const auto& e : store.exports(id))
     in.exports.push_back({e.created, e.format, e.operator_name, e.hash});
   return in;

@@ -453,6 +453,13 @@ std::vector<ExportRecord> Store::exports(const std::string& id) const {
   return out;
 }
 
+std::string Store::revisionOf(const std::string& id) const {
+  QSqlQuery query(d_->db());
+  query.prepare(QStringLiteral("SELECT COALESCE(revision_of, '') FROM sessions WHERE id = ?"));
+  query.addBindValue(q(id));
+  return query.exec() && query.next() ? query.value(0).toString().toStdString() : std::string();
+}
+
 bool Store::hasExports(const std::string& id) const {
   QSqlQuery query(d_->db());
   query.prepare(QStringLiteral("SELECT COUNT(*) FROM exports WHERE session_id = ?"));

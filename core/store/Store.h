@@ -64,6 +64,8 @@ class Store {
   std::optional<session::Session> loadSession(const std::string& id, std::string* error) const;
   std::vector<SessionRow> listSessions(const SessionFilter& filter = {}) const;
   bool hasExports(const std::string& session_id) const;
+  // The session this one revises (empty when it is an original or unknown).
+  std::string revisionOf(const std::string& session_id) const;
   // A copy of the session under a new id that links to it (for edits after an export).
   std::optional<session::Session> startRevision(const std::string& session_id, std::string* error);
   bool recordResult(const std::string& session_id, const ResultRecord& r, std::string* error);

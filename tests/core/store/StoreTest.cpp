@@ -166,6 +166,8 @@ TEST_CASE("Store: results and exports are recorded, and an exported session is r
   for (const auto& r : rows)
     linked = linked || (r.id == rev->id && r.revision_of == s.id);
   CHECK(linked);
+  CHECK(store->revisionOf(rev->id) == s.id);
+  CHECK(store->revisionOf(s.id).empty());
   CHECK(rows.back().result_json.has_value() != rows.front().result_json.has_value());
 }
 
