@@ -521,22 +521,29 @@ bool linearStart(const std::vector<Vec3>& tcp, const std::vector<double>& range_
   for (const auto& t : tcp)
     c += t;
   c /= static_cast<double>(n);
-  Eigen::MatrixXd A(static_cast<Eigen::Index>(n), 4);
+  Eigen::Matrix<double, Eigen::Dynamic, 4> A(static_cast<Eigen::Index>(n), 4);
   Eigen::VectorXd b(static_cast<Eigen::Index>(n));
   for (size_t i = 0; i < n; ++i) {
     const Vec3 t = tcp[i] - c;
     A.row(static_cast<Eigen::Index>(i)) << -2 * t.x(), -2 * t.y(), -2 * t.z(), 1.0;
     b(static_cast<Eigen::Index>(i)) = range_mm[i] * range_mm[i] - t.squaredNorm();
   }
-  // Column scaling so that the constant column does not dominate the conditioning test.
-  Eigen::Vector4d scale = A.colwise().norm().transpose();
-  for (int k = 0; k < 4; ++k)
-    if (scale(k) <= 0) return false;
-  Eigen::MatrixXd As = A * scale.cwiseInverse().asDiagonal();
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(As, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  // Scaling so that the constant column does not dominate the conditioning test. The three position
+  // columns share one scale: scaled apart, a layout flat in a plane normal to an axis would have its
+  // (noise-only) column blown up to look as well determined as the others.
+  const double pos_scale = A.leftCols<3>().norm() / std::sqrt(3.0);
+  const Eigen::Vector4d scale(pos_scale, pos_scale, pos_scale, std::sqrt(static_cast<double>(n)));
+  if (!(pos_scale > 0)) return false;
+  A = A * scale.cwiseInverse().asDiagonal();
+  // A = Q R: the singular values of the 4 x 4 factor R are those of A, and the least-squares
+  // solution of A x = b is that of R x = Q^T b. Far cheaper than the SVD of the n x 4 matrix.
+  Eigen::HouseholderQR<Eigen::Matrix<double, Eigen::Dynamic, 4>> qr(A);
+  const Eigen::Matrix4d R = qr.matrixQR().topRows<4>().triangularView<Eigen::Upper>();
+  b.applyOnTheLeft(qr.householderQ().transpose());
+  Eigen::JacobiSVD<Eigen::Matrix4d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const auto& sv = svd.singularValues();
   if (!(sv(3) > 1e-9 * sv(0))) return false;
-  const Eigen::Vector4d xs = svd.solve(b);
+  const Eigen::Vector4d xs = svd.solve(b.head<4>());
   const Eigen::Vector4d x = xs.cwiseQuotient(scale);
   p = c + x.head<3>();
   return p.allFinite();
@@ -655,12 +662,13 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
   };
   Vec3 lin;
   const bool have_lin = linearStart(set.tcp, set.range, lin);
-  if (have_lin) {
-    addWithMirror(lin, false);
-  } else {
+  if (have_lin) addWithMirror(lin, false);
+  // Teach points close to one plane determine the linear start's distance from that plane by their
+  // small spread about it, which noise swamps: the planar starts take that distance from the wire
+  // lengths instead. Both compete when the layout is nearly flat.
+  if (!have_lin || (layout.extent > 0 && layout.thickness < o.coplanar_ratio * layout.extent))
     for (const Vec3& q : planarStarts(set, layout))
       starts.emplace_back(q, false);
-  }
   Vec3 rob;
   if (o.robust && lmedsStart(set, have_lin ? &lin : nullptr, rob)) {
     // When the robust start is the linear one (clean data), plain least squares from it would only

@@ -216,6 +216,39 @@ TEST_CASE("Coplanar teach points with gross faults: both mirror candidates, each
   }
 }
 
+TEST_CASE("Teach points flat in a plane normal to a coordinate axis: both mirror candidates, near the truth",
+          "[multilateration]") {
+  // A flat layout in z = const: the linear start's z comes only from the teach points' tiny spread
+  // in z, which noise swamps; scaled column by column it would pass as well conditioned and start
+  // far away. Both the point and its mirror through the plane must be found.
+  // (Before the fix, 5 of these 160 layouts ended tens of metres away with one candidate.)
+  for (int n = 5; n <= 8; ++n)
+    for (unsigned seed = 0; seed < 40; ++seed) {
+      std::mt19937 rng(seed);
+      std::uniform_real_distribution<double> u(-0.5, 0.5);
+      std::normal_distribution<double> g(0, 1);
+      const Vec3 p(1200, -150, 300);
+      PointData pd;
+      pd.point = 1;
+      for (int j = 0; j < n; ++j) {
+        Observation o;
+        o.sample = j + 1;
+        o.tcp_mm = Vec3(1200 + 700 * u(rng), -150 + 700 * u(rng), 900 + 0.004 * u(rng));
+        o.wire_length_mm = (o.tcp_mm - p).norm() + 0.05 * g(rng);
+        pd.samples.push_back(o);
+      }
+      const auto fit = fitPoint(pd, MultilaterationOptions{});
+      INFO("n " << n << ", seed " << seed);
+      REQUIRE(fit.candidates[0].ok);
+      CHECK(fit.candidates[0].nearly_coplanar);
+      REQUIRE(fit.ambiguous());
+      const double d0 = (fit.candidates[0].position_mm - p).norm();
+      const double d1 = (fit.candidates[1].position_mm - p).norm();
+      CHECK(std::min(d0, d1) < 2.0);
+      CHECK(std::max(d0, d1) > 1000.0);  // the mirror: 2 x 600 mm away, through z = 900
+    }
+}
+
 TEST_CASE("Only four samples still solve exactly, three are refused", "[multilateration]") {
   const Vec3 p(900, 900, 0);
   PointData pd = makePoint(p, 4, 0.0, 13);
