@@ -261,10 +261,41 @@ const std::vector<std::array<size_t, 4>>& randomSubsets(size_t n) {
   return cache.back().second;
 }
 
+// The two mirror solutions through 3 samples of a flat layout (in-plane coordinates from the two
+// differenced range equations, the distance from the plane from the first range); false when the three
+// are (nearly) collinear in the plane.
+bool planarStart3(const Vec3* t, const double* range, const Layout& l, Vec3 (&p)[2]) {
+  double a[3], b[3];
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 d = t[k] - l.centroid;
+    a[k] = d.dot(l.e1);
+    b[k] = d.dot(l.e2);
+  }
+  // 2 (a_k - a_0) x + 2 (b_k - b_0) y = (L_0^2 - L_k^2) + (a_k^2 + b_k^2) - (a_0^2 + b_0^2)
+  double m[2][2], rhs[2];
+  for (int k = 1; k < 3; ++k) {
+    m[k - 1][0] = 2 * (a[k] - a[0]);
+    m[k - 1][1] = 2 * (b[k] - b[0]);
+    rhs[k - 1] = (range[0] * range[0] - range[k] * range[k]) + (a[k] * a[k] + b[k] * b[k]) -
+                 (a[0] * a[0] + b[0] * b[0]);
+  }
+  const double det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+  const double size = std::abs(m[0][0] * m[1][1]) + std::abs(m[0][1] * m[1][0]);
+  if (!(std::abs(det) > 1e-6 * size)) return false;
+  const double x = (rhs[0] * m[1][1] - rhs[1] * m[0][1]) / det;
+  const double y = (m[0][0] * rhs[1] - m[1][0] * rhs[0]) / det;
+  const double h2 = range[0] * range[0] - (x - a[0]) * (x - a[0]) - (y - b[0]) * (y - b[0]);
+  const double h = h2 > 0 ? std::sqrt(h2) : 0.0;
+  const Vec3 base = l.centroid + x * l.e1 + y * l.e2;
+  p[0] = base + h * l.normal;
+  p[1] = base - h * l.normal;
+  return p[0].allFinite();
+}
+
 // Least median of squares over 4-sample subsets (all of them for small sets, a fixed-seed random
 // selection for large ones): a start that up to half the samples being faulty cannot pull.
 // `linear` is the linear start of the whole set (nullptr when it does not exist).
-bool lmedsStart(const FitSet& set, const Vec3* linear, Vec3& best) {
+bool lmedsStart(const FitSet& set, const Vec3* linear, const Layout* flat, Vec3& best) {
   const size_t n = set.tcp.size();
   double best_med = std::numeric_limits<double>::infinity();
   std::vector<double> r(n);
@@ -302,6 +333,31 @@ bool lmedsStart(const FitSet& set, const Vec3* linear, Vec3& best) {
   } else {
     for (const auto& q : randomSubsets(n))
       trySubset(q[0], q[1], q[2], q[3]);
+  }
+  // A flat layout: its 4-subsets determine the distance from the plane by their tiny spread about
+  // it; 3-subsets with the planar solution (both sides of the plane) do not depend on that spread.
+  if (flat) {
+    auto tryPlanar = [&](size_t a, size_t b, size_t c) {
+      const size_t idx[3] = {a, b, c};
+      for (int k = 0; k < 3; ++k) {
+        t[k] = set.tcp[idx[k]];
+        l[k] = set.range[idx[k]];
+      }
+      Vec3 q[2];
+      if (planarStart3(t, l, *flat, q)) {
+        score(q[0]);
+        score(q[1]);
+      }
+    };
+    if (n <= 10) {
+      for (size_t a = 0; a < n; ++a)
+        for (size_t b = a + 1; b < n; ++b)
+          for (size_t c = b + 1; c < n; ++c)
+            tryPlanar(a, b, c);
+    } else {
+      for (const auto& q : randomSubsets(n))
+        if (q[0] != q[1] && q[0] != q[2] && q[1] != q[2]) tryPlanar(q[0], q[1], q[2]);
+    }
   }
   return std::isfinite(best_med);
 }
@@ -670,7 +726,8 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     for (const Vec3& q : planarStarts(set, layout))
       starts.emplace_back(q, false);
   Vec3 rob;
-  if (o.robust && lmedsStart(set, have_lin ? &lin : nullptr, rob)) {
+  const bool flat = layout.extent > 0 && layout.thickness < o.coplanar_ratio * layout.extent;
+  if (o.robust && lmedsStart(set, have_lin ? &lin : nullptr, flat ? &layout : nullptr, rob)) {
     // When the robust start is the linear one (clean data), plain least squares from it would only
     // repeat the fits above.
     if (starts.empty() || (rob - starts.front().first).norm() > 0.5) addWithMirror(rob, false);

@@ -249,6 +249,29 @@ TEST_CASE("Teach points flat in a plane normal to a coordinate axis: both mirror
     }
 }
 
+TEST_CASE("Exactly flat teach points with gross faults: the faults are found on both sides of the plane",
+          "[multilateration]") {
+  // Operators often jog in one plane. The 4-sample subsets of the least-median search are then
+  // degenerate; its 3-sample planar solutions must find the clean fit (before them, most of these
+  // seeds kept at least one fault).
+  for (unsigned seed = 60; seed < 80; ++seed) {
+    const Vec3 p(1300, -200, 250);
+    PointData pd = makePoint(p, 14, 0.3, seed, true);
+    pd.samples[2].wire_length_mm += 15;
+    pd.samples[7].wire_length_mm -= 20;
+    pd.samples[11].wire_length_mm += 9;
+    const auto fit = fitPoint(pd, MultilaterationOptions{});
+    INFO("seed " << seed);
+    REQUIRE(fit.candidates[0].ok);
+    REQUIRE(fit.ambiguous());
+    const double d0 = (fit.candidates[0].position_mm - p).norm();
+    const double d1 = (fit.candidates[1].position_mm - p).norm();
+    CHECK(std::min(d0, d1) < 2.0);
+    for (const auto& c : fit.candidates)
+      CHECK(c.rejected() == std::vector<int>{3, 8, 12});
+  }
+}
+
 TEST_CASE("Only four samples still solve exactly, three are refused", "[multilateration]") {
   const Vec3 p(900, 900, 0);
   PointData pd = makePoint(p, 4, 0.0, 13);
