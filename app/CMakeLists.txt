@@ -7,7 +7,7 @@ target_link_libraries(wirecal-cli PRIVATE WireCal::session WireCal::calib WireCa
   WireCal::report Qt6::Gui WireCal::flags)
 install(TARGETS wirecal-cli RUNTIME DESTINATION bin)
 
-add_executable(wirecal-bench bench/main.cpp bench/SensorBench.cpp)
+add_executable(wirecal-bench bench/main.cpp bench/RobustBench.cpp bench/SensorBench.cpp)
 target_link_libraries(wirecal-bench PRIVATE WireCal::session WireCal::calib WireCal::sensor WireCal::test_support WireCal::flags)
 target_compile_definitions(wirecal-bench PRIVATE WIRECAL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 

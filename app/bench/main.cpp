@@ -3,7 +3,7 @@
 // Entries: solve/paper_dual (the complete default solve of the paper's dual-robot data, reference
 // KUKA), solve/samples_N (a synthetic two-robot cell with N samples per point), accuracy/METHOD (RMS
 // error at the tool of each frame method over seeded synthetic cells, as a ratio to the Cramer-Rao
-// bound), tcp/6_poses.
+// bound), robust/layout_* (fault detection of the point fit, see RobustBench.h), tcp/6_poses.
 
 #include <algorithm>
 #include <chrono>
@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "RobustBench.h"
 #include "SensorBench.h"
 #include "calib/Calibration.h"
 #include "calib/Guidance.h"
@@ -271,6 +272,11 @@ int main(int argc, char** argv) {
                {"saving_percent", 100.0 * (1.0 - guided / random)}};
     entries.push_back(e);
   }
+
+  // Fault detection of the robust point fit against the synthetic truth, per teach layout.
+  if (wanted("robust/"))
+    for (const auto& r : bench::robustBenchmarks(quick ? 2000 : 20000))
+      entries.push_back({r.name, 0, r.fits, r.extra});
 
   // TCP calibration from 6 poses.
   if (wanted("tcp/")) {
