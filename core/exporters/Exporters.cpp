@@ -357,6 +357,13 @@ std::optional<Mat4> parseFrame(const std::string& raw, Format f, std::string* er
     if (error) *error = m;
     return std::nullopt;
   };
+  // A controller frame is a few hundred characters. Far longer text is not one (and the regular
+  // expressions below recurse per character: a megabyte would exhaust the stack).
+  constexpr size_t kMaxFrameText = 64 * 1024;
+  if (raw.size() > kMaxFrameText)
+    return fail("the text is " + std::to_string(raw.size()) +
+                " characters long; a controller frame is at most " + std::to_string(kMaxFrameText) +
+                " (is this the right file?)");
   const std::string text = stripComments(raw, info(f).comment);
   try {
     switch (f) {

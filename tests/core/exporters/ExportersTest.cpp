@@ -377,3 +377,17 @@ TEST_CASE("Files are written atomically: a failed write leaves the old file unto
     files += e.is_regular_file();
   CHECK(files == 1);
 }
+
+TEST_CASE("A text far longer than any controller frame is refused with its length, in every format",
+          "[exporters]") {
+  // 300 000 characters once exhausted the stack in the regular expressions.
+  std::string huge = "x := ";
+  while (huge.size() < 300000)
+    huge += "1.0, ";
+  for (Format f : allFormats()) {
+    std::string error;
+    CHECK_FALSE(parseFrame(huge, f, &error).has_value());
+    CHECK(error.find("300") != std::string::npos);
+    CHECK(error.find("at most 65536") != std::string::npos);
+  }
+}
