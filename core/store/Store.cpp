@@ -21,9 +21,17 @@ namespace {
 
 constexpr int kSchemaVersion = 1;
 
-// Never a null QString: Qt SQL binds a null string as NULL, and every text column is NOT NULL.
+// Text as bound to the database. Never a null QString: Qt SQL binds a null string as NULL, and every
+// text column is NOT NULL. A leading U+FEFF is content here, but Qt's UTF-8 decoder and SQLite's UTF-16
+// binding each take one for a byte-order mark and drop it: the leading ones are decoded apart, and
+// one more is put in front for SQLite to drop.
 QString q(const std::string& s) {
-  QString r = QString::fromStdString(s);
+  static const std::string kBom = "\xEF\xBB\xBF";
+  size_t boms = 0;
+  while (s.compare(boms * 3, 3, kBom) == 0)
+    ++boms;
+  QString r = QString::fromStdString(s.substr(boms * 3));
+  if (boms > 0) r.prepend(QString(static_cast<qsizetype>(boms + 1), QChar(0xFEFF)));
   if (r.isNull()) r = QStringLiteral("");
   return r;
 }

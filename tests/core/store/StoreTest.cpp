@@ -117,6 +117,33 @@ TEST_CASE("Store: a session survives the database without loss, across reopening
   CHECK_FALSE(rows[0].result_json);
 }
 
+TEST_CASE("Store: text that starts with U+FEFF survives the database", "[store]") {
+  // SQLite takes a leading U+FEFF of UTF-16 text as a byte-order mark and drops it: a robot
+  // "\ufeffABB" came back as "ABB" (and clashed with a robot of that name).
+  const std::string bom = "\xEF\xBB\xBF";
+  session::Session s = demo();
+  s.name = bom + bom + "Cell 4";
+  s.operator_name = bom;
+  s.robots[0].name = bom + "ABB";
+  for (auto& x : s.samples)
+    if (x.robot == "ABB") {
+      x.robot = bom + "ABB";
+      x.reason = bom + "r";
+    }
+  const auto dir = freshDir();
+  std::string error;
+  auto store = store::Store::open((dir / "w.sqlite").string(), &error);
+  REQUIRE(store);
+  REQUIRE(store->saveSession(s, &error));
+  const auto back = store->loadSession(s.id, &error);
+  REQUIRE(back);
+  CHECK(back->name == s.name);
+  CHECK(back->robots[0].name == bom + "ABB");
+  CHECK(session::sessionToJson(*back) == session::sessionToJson(s));
+  // And the search finds it by the same text.
+  CHECK(store->listSessions(filter(bom + "Cell")).size() == 1);
+}
+
 TEST_CASE("Store: single samples are saved, replaced and deleted in their own transactions", "[store]") {
   const auto dir = freshDir();
   std::string error;
