@@ -35,6 +35,7 @@ std::string SensorConfig::validate() const {
   if (poll_interval_ms < 0) return "poll interval must be >= 0 ms";
   if (response_timeout_ms < 10 || response_timeout_ms > 60000) return "response timeout must be 10-60000 ms";
   if (retries < 0 || retries > 10) return "retries must be 0-10";
+  if (!(min_mm >= 0)) return "the plausible range starts at 0 mm or above: a wire length is never negative";
   if (!(min_mm < max_mm)) return "the plausible range needs min < max";
   if (!(max_jump_mm >= 0)) return "maximum jump must be >= 0 mm";
   if (steady_window < 2) return "the steady window needs at least 2 readings";

@@ -8,6 +8,8 @@
 #include <QRandomGenerator>
 #include <QStringDecoder>
 #include <cmath>
+#include <set>
+#include <tuple>
 
 #include "session/AtomicFile.h"
 
@@ -144,6 +146,9 @@ std::optional<Session> sessionFromJson(const std::string& json, std::string* err
     CalibrationPoint p;
     p.number = o[k("number")].toInt();
     if (p.number < 1) return fail("a calibration point has no valid number");
+    for (const auto& other : ss.points)
+      if (other.number == p.number)
+        return fail("calibration point " + std::to_string(p.number) + " appears twice");
     p.instruction = s(o[k("instruction")]);
     if (o.contains(k("nominal_G_mm"))) {
       Vec3 n;
@@ -154,6 +159,7 @@ std::optional<Session> sessionFromJson(const std::string& json, std::string* err
     ss.points.push_back(p);
   }
   int index = 0;
+  std::set<std::tuple<std::string, int, int>> numbers;  // (robot, point, sample) seen
   for (const auto& v : root[k("samples")].toArray()) {
     ++index;
     const QJsonObject o = v.toObject();
@@ -168,6 +174,9 @@ std::optional<Session> sessionFromJson(const std::string& json, std::string* err
     if (!o[k("wire_length_mm")].isDouble() || !std::isfinite(o[k("wire_length_mm")].toDouble()))
       return fail(where + ": wire_length_mm must be a number");
     x.wire_length_mm = o[k("wire_length_mm")].toDouble();
+    if (!(x.wire_length_mm > 0))
+      return fail(where + ": wire_length_mm must be > 0 (the wire's length in mm), not " +
+                  o[k("wire_length_mm")].toVariant().toString().toStdString());
     if (!readVec(o[k("tcp_mm")], x.tcp_mm)) return fail(where + ": tcp_mm must be [x, y, z] in mm");
     x.enabled = o[k("enabled")].toBool(true);
     x.validation = o[k("validation")].toBool(false);
@@ -177,9 +186,8 @@ std::optional<Session> sessionFromJson(const std::string& json, std::string* err
     const QJsonObject notes = o[k("notes")].toObject();
     for (auto it = notes.begin(); it != notes.end(); ++it)
       x.notes.emplace_back(it.key().toStdString(), it.value().toString().toStdString());
-    for (const auto& other : ss.samples)
-      if (other.robot == x.robot && other.point == x.point && other.sample == x.sample)
-        return fail(where + ": the sample number is used twice");
+    if (!numbers.insert({x.robot, x.point, x.sample}).second)
+      return fail(where + ": the sample number is used twice");
     ss.samples.push_back(x);
   }
   return ss;

@@ -10,6 +10,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLocale>
 #include <QStandardPaths>
 #include <QtConcurrent/QtConcurrentRun>
 #include <algorithm>
@@ -538,6 +539,13 @@ CaptureOutcome SessionController::capture(const std::string& robot, int point, c
     const sensor::Capture c = poller_->capture(true);
     if (!c.ok) {
       o.message = qs(c.error);
+      return o;
+    }
+    if (!(c.length_mm > 0)) {
+      // A wire length is positive: the sensor's offset or scale is wrong, or the wire is not drawn.
+      o.message = tr("The sensor reads %1 mm, but a wire length is greater than 0 mm: check the sensor's "
+                     "scale and offset in Setup, or draw the wire out.")
+                      .arg(QLocale().toString(c.length_mm, 'f', 2));
       return o;
     }
     s.wire_length_mm = c.length_mm;

@@ -46,6 +46,9 @@ TEST_CASE("Invalid settings say what is wrong", "[sensor]") {
   c.max_mm = 5;
   CHECK_THAT(c.validate(), Catch::Contains("min < max"));
   c = {};
+  c.min_mm = -50;
+  CHECK_THAT(c.validate(), Catch::Contains("never negative"));
+  c = {};
   c.address = 65535;
   c.type = DataType::U32;
   CHECK_THAT(c.validate(), Catch::Contains("register address"));

@@ -96,6 +96,25 @@ TEST_CASE("Bad session files say what is wrong", "[session]") {
       R"({"schema":"wirecal.session/1","robots":[{"name":"A"}],"samples":[{"robot":"A","point":1,"sample":1,"wire_length_mm":1,"tcp_mm":[0,0]}]})",
       &error));
   CHECK_THAT(error, Catch::Contains("tcp_mm"));
+  // What the CSV import refuses, the session file refuses too.
+  CHECK_FALSE(sessionFromJson(
+      R"({"schema":"wirecal.session/1","robots":[{"name":"A"}],"samples":[{"robot":"A","point":2,"sample":3,"wire_length_mm":-4.5,"tcp_mm":[0,0,0]}]})",
+      &error));
+  CHECK_THAT(error, Catch::Contains("point 2, sample 3") && Catch::Contains("must be > 0") &&
+                        Catch::Contains("-4.5"));
+  CHECK_FALSE(sessionFromJson(
+      R"({"schema":"wirecal.session/1","robots":[{"name":"A"}],"samples":[{"robot":"A","point":1,"sample":1,"wire_length_mm":0,"tcp_mm":[0,0,0]}]})",
+      &error));
+  CHECK_THAT(error, Catch::Contains("must be > 0"));
+  CHECK_FALSE(sessionFromJson(
+      R"({"schema":"wirecal.session/1","robots":[{"name":"A"}],"points":[{"number":1},{"number":2},{"number":1}]})",
+      &error));
+  CHECK_THAT(error, Catch::Contains("calibration point 1 appears twice"));
+  CHECK_FALSE(sessionFromJson(
+      R"({"schema":"wirecal.session/1","robots":[{"name":"A"}],"samples":[{"robot":"A","point":1,"sample":1,"wire_length_mm":5,"tcp_mm":[0,0,0]},{"robot":"A","point":1,"sample":1,"wire_length_mm":6,"tcp_mm":[0,0,0]}]})",
+      &error));
+  CHECK_THAT(error,
+             Catch::Contains("sample 2 (robot 'A', point 1, sample 1)") && Catch::Contains("used twice"));
   const auto dir = std::filesystem::temp_directory_path() / "wirecal-session-file-test";
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "s.wirecal.json").string();
