@@ -24,17 +24,22 @@ double percentile(std::vector<double> v, double p) {
   return v[i];
 }
 
+// The in-process simulator on a free loopback port, started (a benchmark without it is void).
+void startSim(sensor::SimServer& sim) {
+  std::string error;
+  if (!sim.start(&error)) {
+    std::cerr << "wirecal-bench: " << error << "\n";
+    std::abort();
+  }
+}
+
 SensorEntry latency(int poll_interval_ms, int changes) {
   using namespace sensor;
   SimOptions o;
   o.port = 0;
   o.length_mm = 1000;
   SimServer sim(o);
-  std::string error;
-  if (!sim.start(&error)) {
-    std::cerr << "wirecal-bench: " << error << "\n";
-    std::abort();
-  }
+  startSim(sim);
   SensorConfig c;
   c.port = sim.port();
   c.poll_interval_ms = poll_interval_ms;
@@ -87,11 +92,7 @@ std::vector<SensorEntry> sensorBenchmarks(bool quick) {
     SimOptions o;
     o.port = 0;
     SimServer sim(o);
-    std::string error;
-    if (!sim.start(&error)) {
-      std::cerr << "wirecal-bench: " << error << "\n";
-      std::abort();
-    }
+    startSim(sim);
     SensorConfig c;
     c.port = sim.port();
     auto s = makeModbusSensor(c);
