@@ -1,4 +1,5 @@
 add_library(wirecal_calib STATIC
+  Message.cpp
   Statistics.cpp
   Multilateration.cpp
   ToolFrame.cpp

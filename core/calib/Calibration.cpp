@@ -12,7 +12,6 @@
 #include "calib/Checks.h"
 #include "calib/JointSolver.h"
 #include "calib/Registration.h"
-#include "calib/Text.h"
 #include "calib/ToolFrame.h"
 
 namespace wirecal::calib {
@@ -21,8 +20,6 @@ using geometry::Iso3;
 using geometry::Mat3;
 
 namespace {
-
-using text::joinInts;
 
 Mat4 toMat(const Iso3& T) {
   return T.matrix();
@@ -35,7 +32,8 @@ struct Candidate {
 
 // Picks, for every ambiguous (robot, point), the candidate that the other evidence supports.
 void resolveMirrors(const Problem& pb, std::vector<std::vector<PointFitCandidates>>& fits,
-                    std::vector<RobotResult>& robots, std::vector<std::string>& warnings) {
+                    std::vector<RobotResult>& robots, std::vector<std::string>& warnings,
+                    std::vector<Message>& warning_messages) {
   std::vector<Candidate> amb;
   for (size_t r = 0; r < fits.size(); ++r)
     for (size_t k = 0; k < fits[r].size(); ++k)
@@ -123,10 +121,13 @@ void resolveMirrors(const Problem& pb, std::vector<std::vector<PointFitCandidate
       how = "resolved by the agreement of inter-point distances" +
             std::string(nominal.empty() ? " between robots" : " with the nominal tool geometry") +
             (decisive ? "" : " (weak evidence: confirm with off-plane teach poses)");
-      if (!decisive)
-        warnings.push_back(name + " point " + std::to_string(point) +
-                           ": the mirror solution could not be ruled out with confidence; teach poses at "
-                           "different distances from the teach plane");
+      if (!decisive) {
+        Message w;
+        w.code = MessageCode::MirrorWeakEvidence;
+        w.robot = name;
+        w.point = point;
+        append(warnings, warning_messages, std::move(w));
+      }
     } else {
       // Layout prior: teach poses are taken between the robot and the tool, so the cable exit lies on
       // the far side of the teach plane from the robot's base origin.
@@ -137,9 +138,11 @@ void resolveMirrors(const Problem& pb, std::vector<std::vector<PointFitCandidate
           "resolved by the layout prior (the cable exit lies beyond the teach poses, seen from the robot "
           "base); "
           "no other robot or nominal tool geometry to confirm it";
-      warnings.push_back(name + " point " + std::to_string(point) + ": mirror solution " +
-                         "resolved only by the layout prior; teach poses at different distances from the "
-                         "teach plane, or give the nominal tool geometry");
+      Message w;
+      w.code = MessageCode::MirrorLayoutPrior;
+      w.robot = name;
+      w.point = point;
+      append(warnings, warning_messages, std::move(w));
     }
     PointResult& pr = robots[static_cast<size_t>(amb[a].robot)].points[static_cast<size_t>(amb[a].point)];
     pr.fit = c.candidates[static_cast<size_t>(pick)];
@@ -191,16 +194,16 @@ void propagate(std::vector<RobotResult>& robots, int target,
   setUncertainty(robots[static_cast<size_t>(target)], cov);
 }
 
-std::optional<Mat4> toolFrameOf(const RobotResult& r, bool paper, std::string* why = nullptr) {
+std::optional<Mat4> toolFrameOf(const RobotResult& r, bool paper, Message* why = nullptr) {
   const PointResult* p[3] = {r.findPoint(1), r.findPoint(2), r.findPoint(3)};
   if (!p[0] || !p[1] || !p[2]) {
     if (why) {
-      std::vector<int> have;
+      Message m;
+      m.code = MessageCode::NoToolFrameNeedsPoints;
+      m.robot = r.name;
       for (const auto& q : r.points)
-        have.push_back(q.fit.point);
-      *why =
-          "no tool frame: it needs calibration points 1, 2 (on the tool's Z axis) and 3 (on its X axis); " +
-          r.name + " measured point" + (have.size() == 1 ? " " : "s ") + joinInts(have);
+        m.ints.push_back(q.fit.point);
+      *why = composed(std::move(m));
     }
     return std::nullopt;
   }
@@ -208,7 +211,7 @@ std::optional<Mat4> toolFrameOf(const RobotResult& r, bool paper, std::string* w
       paper ? paperToolFrame(p[0]->fit.position_mm, p[1]->fit.position_mm, p[2]->fit.position_mm)
             : toolFrameFromPoints(p[0]->fit.position_mm, p[1]->fit.position_mm, p[2]->fit.position_mm);
   if (!f.ok) {
-    if (why) *why = "no tool frame: " + f.error;
+    if (why) *why = wrapping(MessageCode::NoToolFrame, f.error_message);
     return std::nullopt;
   }
   return f.T_robot_G;
@@ -225,32 +228,36 @@ double toolSpanMm(const RobotResult& r) {
 
 // Says what dominates the uncertainty at the far end and what would shrink it, by how much. The
 // rotation part scales with 1 / (spread of the calibration points), the whole with 1 / sqrt(samples).
-std::vector<std::string> uncertaintyAdvice(const RobotResult& rr, const Vec3& tool, double span_mm,
-                                           const std::optional<Vec3>& point_of_use) {
-  std::vector<std::string> out;
+std::vector<Message> uncertaintyAdvice(const RobotResult& rr, const Vec3& tool, double span_mm,
+                                       const std::optional<Vec3>& point_of_use) {
+  std::vector<Message> out;
   const Vec3 far = point_of_use ? *point_of_use : Vec3(rr.T_reference_robot.block<3, 1>(0, 3));
   const PointUncertainty& u = point_of_use ? *rr.at_point_of_use : rr.at_origin;
-  const std::string where = point_of_use ? "the point of use" : rr.name + "'s base origin";
   const double lever = (far - tool).norm();
   const auto spreadBy = [&](double k) {
     return sdIfSpread(rr.covariance, rr.T_reference_robot, tool, far, k);
   };
-  out.push_back("At the calibration tool the pose of " + rr.name + " is known to " +
-                text::fixed(rr.at_tool.sd_mm) + " mm (1 sigma, r95 " + text::fixed(rr.at_tool.r95_mm) +
-                " mm); at " + where + ", " + text::fixed(lever, 0) + " mm from the tool, to " +
-                text::fixed(u.sd_mm) + " mm (r95 " + text::fixed(u.r95_mm) + " mm).");
+  auto add = [&](MessageCode code, std::vector<double> values) {
+    Message m;
+    m.code = code;
+    m.robot = rr.name;
+    m.values = std::move(values);
+    out.push_back(composed(std::move(m)));
+  };
+  add(point_of_use ? MessageCode::AdviceAtPointOfUse : MessageCode::AdviceAtBase,
+      {rr.at_tool.sd_mm, rr.at_tool.r95_mm, lever, u.sd_mm, u.r95_mm});
   if (u.sd_mm > 1.5 * rr.at_tool.sd_mm)
-    out.push_back(
-        "The rotation uncertainty (" +
-        text::fixed(geometry::rad2deg(std::sqrt(std::max(0.0, rr.covariance.block<3, 3>(3, 3).trace()))), 3) +
-        " deg) times the lever arm of " + text::fixed(lever, 0) + " mm from the tool to " + where +
-        " dominates: the calibration points span only " + text::fixed(span_mm, 0) + " mm.");
-  if (span_mm > 0)
-    out.push_back("Spreading the calibration points twice as far apart (" + text::fixed(2 * span_mm, 0) +
-                  " mm) would bring it to about " + text::fixed(spreadBy(2.0)) +
-                  " mm; teaching twice as many poses to about " + text::fixed(u.sd_mm / std::sqrt(2.0)) +
-                  " mm.");
+    add(point_of_use ? MessageCode::RotationDominatesPointOfUse : MessageCode::RotationDominatesBase,
+        {geometry::rad2deg(std::sqrt(std::max(0.0, rr.covariance.block<3, 3>(3, 3).trace()))), lever,
+         span_mm});
+  if (span_mm > 0) add(MessageCode::AdviceSpread, {2 * span_mm, spreadBy(2.0), u.sd_mm / std::sqrt(2.0)});
   return out;
+}
+
+// The result's message and its text.
+void setMessage(CalibrationResult& res, Message m) {
+  res.status_message = std::move(m);
+  res.message = res.status_message.text;
 }
 
 }  // namespace
@@ -304,28 +311,40 @@ Vec3 paperEulerDeg(const Mat4& H) {
               geometry::rad2deg(std::atan2(H(2, 1), H(2, 2))));
 }
 
-std::string validateProblem(const Problem& pb) {
-  if (pb.robots.empty()) return "no samples: the input holds no robot";
+Message problemMessage(const Problem& pb) {
+  if (pb.robots.empty()) return message(MessageCode::ProblemNoRobots);
   if (pb.reference < 0 || pb.reference >= static_cast<int>(pb.robots.size()))
-    return "the reference robot is not in the input";
+    return message(MessageCode::ProblemNoReference);
+  Message m;
   std::set<std::string> names;
   for (const auto& r : pb.robots) {
-    if (!names.insert(r.name).second) return "robot '" + r.name + "' appears twice";
-    if (r.points.empty()) return "robot '" + r.name + "' has no samples";
+    m.robot = r.name;
+    if (!names.insert(r.name).second) m.code = MessageCode::ProblemDuplicateRobot;
+    if (m.code == MessageCode::None && r.points.empty()) m.code = MessageCode::ProblemRobotNoSamples;
+    if (m.code != MessageCode::None) return composed(std::move(m));
     for (const auto& p : r.points) {
+      m.point = p.point;
       int usable = 0;
       for (const auto& s : p.samples) {
-        if (!s.tcp_mm.allFinite() || !std::isfinite(s.wire_length_mm))
-          return "robot '" + r.name + "' point " + std::to_string(p.point) + " sample " +
-                 std::to_string(s.sample) + ": non-finite value";
+        if (!s.tcp_mm.allFinite() || !std::isfinite(s.wire_length_mm)) {
+          m.code = MessageCode::ProblemNonFinite;
+          m.ints = {s.sample};
+          return composed(std::move(m));
+        }
         if (s.enabled && !s.validation) ++usable;
       }
-      if (usable < 4)
-        return "robot '" + r.name + "' point " + std::to_string(p.point) + " has " + std::to_string(usable) +
-               " enabled samples; at least 4 are needed (10 or more recommended): teach more poses";
+      if (usable < 4) {
+        m.code = MessageCode::ProblemTooFewSamples;
+        m.ints = {usable};
+        return composed(std::move(m));
+      }
     }
   }
   return {};
+}
+
+std::string validateProblem(const Problem& pb) {
+  return problemMessage(pb).text;
 }
 
 CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& options) {
@@ -334,11 +353,11 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
   res.reference = pb.reference;
   std::string err;
   if (!options.isValid(&err)) {
-    res.message = "invalid options: " + err;
+    setMessage(res, wrapping(MessageCode::InvalidOptions, plainMessage(err)));
     return res;
   }
-  if (err = validateProblem(pb); !err.empty()) {
-    res.message = err;
+  if (Message m = problemMessage(pb); !m.empty()) {
+    setMessage(res, std::move(m));
     return res;
   }
   const bool paper = options.frame_method == FrameMethod::Paper;
@@ -361,7 +380,7 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
       fits[r].push_back(fitPoint(pd, po));
       const PointFit& f = fits[r].back().candidates[0];
       if (!f.ok) {
-        res.message = rr.name + " " + f.error;
+        setMessage(res, forRobot(f.error_message, rr.name));
         return res;
       }
       PointResult pr;
@@ -370,16 +389,17 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
     }
   }
   // 2. Mirror solutions.
-  resolveMirrors(pb, fits, res.robots, res.warnings);
+  resolveMirrors(pb, fits, res.robots, res.warnings, res.warning_messages);
 
   // 3. Tool frames.
   for (auto& rr : res.robots) {
-    std::string why;
+    Message why;
     if (auto T = toolFrameOf(rr, paper, &why)) {
       rr.has_tool_frame = true;
       rr.T_robot_G = *T;
     } else {
-      rr.tool_frame_note = why;
+      rr.tool_frame_note = why.text;
+      rr.tool_frame_message = std::move(why);
     }
   }
   res.robots[ref].has_pose = true;
@@ -421,8 +441,12 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
     if (options.frame_method == FrameMethod::Points || paper) {
       T = pointsMethod(res.robots, r);
       if (!T) {
-        res.message = "cannot relate " + rr.name + " to " + res.robots[ref].name + ": " +
-                      (res.robots[ref].has_tool_frame ? rr.tool_frame_note : res.robots[ref].tool_frame_note);
+        Message m = wrapping(MessageCode::CannotRelate, res.robots[ref].has_tool_frame
+                                                            ? rr.tool_frame_message
+                                                            : res.robots[ref].tool_frame_message);
+        m.robot = rr.name;
+        m.other = res.robots[ref].name;
+        setMessage(res, composed(std::move(m)));
         return res;
       }
       if (!paper)
@@ -431,7 +455,10 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
     } else {
       const auto reg = registerRobot(res.robots, r);
       if (!reg.ok) {
-        res.message = "cannot relate " + rr.name + " to " + res.robots[ref].name + ": " + reg.error;
+        Message m = wrapping(MessageCode::CannotRelate, reg.error_message);
+        m.robot = rr.name;
+        m.other = res.robots[ref].name;
+        setMessage(res, composed(std::move(m)));
         return res;
       }
       T = toMat(reg.T_target_source);
@@ -497,7 +524,7 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
     if (!js.ok) {
       for (size_t r : deferred)
         propagateRegistration(r);
-      res.message = js.error;
+      setMessage(res, js.error_message);
       return res;
     }
     joint_points_ref = js.state.points_ref_mm;
@@ -540,10 +567,7 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
     }
   }
   if (paper) {
-    res.warnings.push_back(
-        "frame method 'paper': eqs. (6), (8), (9) as printed; tool_frame and T_reference_robot "
-        "are NOT rigid transforms (columns of length about 0.85); use only to compare with the "
-        "paper's published numbers");
+    append(res.warnings, res.warning_messages, message(MessageCode::PaperNotRigid));
     // Eq. (4) with the general 4x4 inverse was applied above (pointsMethod); no covariance is claimed.
     for (auto& rr : res.robots)
       rr.has_uncertainty = false;
@@ -575,8 +599,10 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
           uncertaintyAt(rr.covariance, rr.T_reference_robot, rr.T_reference_robot.block<3, 1>(0, 3));
       if (options.point_of_use_mm)
         rr.at_point_of_use = uncertaintyAt(rr.covariance, rr.T_reference_robot, *options.point_of_use_mm);
-      rr.uncertainty_advice =
+      rr.advice_messages =
           uncertaintyAdvice(rr, res.tool_centre_ref_mm, toolSpanMm(res.robots[ref]), options.point_of_use_mm);
+      for (const auto& a : rr.advice_messages)
+        rr.uncertainty_advice.push_back(a.text);
     }
   }
 
@@ -613,40 +639,51 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
     }
   }
   for (const auto& v : res.checks.validation.samples)
-    if (!v.pass)
-      res.warnings.push_back("acceptance check failed: " + v.robot + " point " + std::to_string(v.point) +
-                             " validation sample " + std::to_string(v.sample) + " measured " +
-                             text::fixed(v.measured_mm) + " mm, predicted " + text::fixed(v.predicted_mm) +
-                             " mm (allowed " + text::fixed(v.threshold_mm) +
-                             " mm): do not export; re-check the tool and re-teach that point");
+    if (!v.pass) {
+      Message w;
+      w.code = MessageCode::AcceptanceFailed;
+      w.robot = v.robot;
+      w.point = v.point;
+      w.ints = {v.sample};
+      w.values = {v.measured_mm, v.predicted_mm, v.threshold_mm};
+      append(res.warnings, res.warning_messages, std::move(w));
+    }
 
   for (size_t r = 0; r < N; ++r) {
     const auto& rr = res.robots[r];
     for (const auto& p : rr.points) {
-      for (const auto& w : p.fit.warnings)
-        res.warnings.push_back(rr.name + " " + w);
-      const auto rej = p.fit.rejected();
-      const auto st = p.fit.stale();
-      if (!rej.empty()) {
-        std::string w = rr.name + " point " + std::to_string(p.fit.point) + ": rejected sample" +
-                        (rej.size() > 1 ? "s " : " ") + joinInts(rej);
-        if (!st.empty()) w += " (stale reading, repeats the previous value: " + joinInts(st) + ")";
-        w += "; check them, re-teach or re-enable them if they are right";
-        res.warnings.push_back(w);
+      for (const auto& w : p.fit.warning_messages)
+        append(res.warnings, res.warning_messages, forRobot(w, rr.name));
+      if (const auto rej = p.fit.rejected(); !rej.empty()) {
+        Message w;
+        w.code = MessageCode::RejectedSamples;
+        w.robot = rr.name;
+        w.point = p.fit.point;
+        w.samples = rej;
+        w.stale = p.fit.stale();
+        append(res.warnings, res.warning_messages, std::move(w));
       }
     }
-    if (!rr.has_tool_frame && !rr.tool_frame_note.empty())
-      res.warnings.push_back(rr.name + ": " + rr.tool_frame_note);
+    if (!rr.has_tool_frame && !rr.tool_frame_note.empty()) {
+      Message w = wrapping(MessageCode::RobotNoToolFrame, rr.tool_frame_message);
+      w.robot = rr.name;
+      append(res.warnings, res.warning_messages, std::move(w));
+    }
   }
   for (const auto& d : res.checks.inter_point_distances)
-    if (d.per_robot_mm.size() > 1 && d.spread_mm > 1.0)
-      res.warnings.push_back(
-          "distance between points " + std::to_string(d.point_a) + " and " + std::to_string(d.point_b) +
-          " differs by " + text::fixed(d.spread_mm) +
-          " mm between robots: a point is measured badly; check its residuals and re-teach it");
+    if (d.per_robot_mm.size() > 1 && d.spread_mm > 1.0) {
+      Message w;
+      w.code = MessageCode::DistanceSpread;
+      w.ints = {d.point_a, d.point_b};
+      w.values = {d.spread_mm};
+      append(res.warnings, res.warning_messages, std::move(w));
+    }
   res.status = Status::Success;
-  res.message = "solved " + std::to_string(N) + " robot" + (N == 1 ? "" : "s") + " with frame method " +
-                frameMethodName(options.frame_method);
+  Message solved;
+  solved.code = MessageCode::Solved;
+  solved.ints = {static_cast<int>(N)};
+  solved.other = frameMethodName(options.frame_method);
+  setMessage(res, composed(std::move(solved)));
   return res;
 }
 
@@ -654,7 +691,7 @@ CalibrationResult fitAvailablePoints(const Problem& pb, const CalibrationOptions
   CalibrationResult res;
   res.frame_method = options.frame_method;
   res.reference = pb.reference;
-  res.message = validateProblem(pb);
+  setMessage(res, problemMessage(pb));
   for (size_t r = 0; r < pb.robots.size(); ++r) {
     RobotResult rr;
     rr.name = pb.robots[r].name;

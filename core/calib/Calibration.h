@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "calib/Message.h"
 #include "calib/Multilateration.h"
 #include "calib/Problem.h"
 #include "calib/Uncertainty.h"
@@ -64,9 +65,11 @@ struct RobotResult {
   PointUncertainty at_tool, at_origin;
   std::optional<PointUncertainty> at_point_of_use;
   std::vector<std::string> uncertainty_advice;  // what dominates and what would shrink it, in words
+  std::vector<Message> advice_messages;         // the same, structured
   bool has_tool_frame = false;
   Mat4 T_robot_G = Mat4::Identity();
   std::string tool_frame_note;  // why there is no tool frame
+  Message tool_frame_message;   // the same, structured
   std::vector<PointResult> points;
   const PointResult* findPoint(int point) const;
 };
@@ -88,11 +91,14 @@ struct SplitHalf {
   std::string robot;
   bool ok = false;
   std::string note;               // why it could not be computed
+  Message note_message;           // the same, structured
   std::string halves;             // e.g. "samples 1-7 vs 8-14"
+  Message halves_message;         // the same, structured
   double delta_position_mm = 0;   // paper eq. (12): distance between the two tool-frame origins
   double delta_angle_deg = 0;     // paper eq. (13) with eqs. (14)-(16), angle wrap handled
   double rotation_angle_deg = 0;  // geodesic angle between the two tool-frame rotations
   std::vector<std::string> warnings;
+  std::vector<Message> warning_messages;  // the same, structured
 };
 
 // A held-out sample (validation = 1): its wire length predicted from the fit versus measured.
@@ -121,7 +127,8 @@ struct Checks {
 
 struct CalibrationResult {
   Status status = Status::Failure;
-  std::string message;  // failure reason, or a one-line summary
+  std::string message;     // failure reason, or a one-line summary
+  Message status_message;  // the same, structured
   FrameMethod frame_method = FrameMethod::Joint;
   int reference = 0;
   double wire_offset_mm = 0;
@@ -129,6 +136,7 @@ struct CalibrationResult {
   std::vector<RobotResult> robots;
   Checks checks;
   std::vector<std::string> warnings;
+  std::vector<Message> warning_messages;   // the same, structured (warnings[i] == warning_messages[i].text)
   Vec3 tool_centre_ref_mm = Vec3::Zero();  // mean of the calibration points in the reference frame
   std::optional<Vec3> point_of_use_mm;
   // Joint solve statistics (joint method only).
@@ -145,6 +153,8 @@ struct CalibrationResult {
 // names, at least 4 samples usable by the fit for every (robot, point), finite numbers. Returns an
 // empty string when the problem is fine, else a message naming the robot and point.
 std::string validateProblem(const Problem& problem);
+// The same as a structured message (MessageCode::None and no text when the problem is fine).
+Message problemMessage(const Problem& problem);
 
 CalibrationResult solveCalibration(const Problem& problem, const CalibrationOptions& options);
 

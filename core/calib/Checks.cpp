@@ -59,6 +59,22 @@ std::vector<MappedResidual> mappedResiduals(const std::vector<RobotResult>& robo
   return out;
 }
 
+namespace {
+
+void setNote(SplitHalf& out, Message m) {
+  out.note_message = std::move(m);
+  out.note = out.note_message.text;
+}
+
+// A message about half h (0-based) of the samples, wrapping the half's own.
+Message halfMessage(MessageCode code, int h, const Message& cause) {
+  Message m = wrapping(code, cause);
+  m.ints = {h + 1};
+  return composed(std::move(m));
+}
+
+}  // namespace
+
 SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const MultilaterationOptions& options,
                     bool paper_frame) {
   SplitHalf out;
@@ -72,7 +88,7 @@ SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const Multi
     const PointData* pd = robot.findPoint(k);
     const PointResult* pr = full.findPoint(k);
     if (!pd || !pr) {
-      out.note = "needs calibration points 1, 2 and 3";
+      setNote(out, message(MessageCode::SplitHalfNeedsPoints));
       return out;
     }
     // The samples the full fit used: faults found there stay out of both halves.
@@ -81,8 +97,9 @@ SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const Multi
       if (pr->fit.samples[j].status == SampleStatus::Used) usable.push_back(pd->samples[j]);
     const size_t half = (usable.size() + 1) / 2;
     if (usable.size() - half < 4) {
-      out.note = "point " + std::to_string(k) + " has " + std::to_string(usable.size()) +
-                 " usable samples; each half needs at least 4";
+      Message m = pointMessage(MessageCode::SplitHalfTooFewSamples, k);
+      m.ints = {static_cast<int>(usable.size())};
+      setNote(out, composed(std::move(m)));
       return out;
     }
     for (int h = 0; h < 2; ++h) {
@@ -97,7 +114,7 @@ SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const Multi
       // The halves hold only samples the full fit accepted: plain least squares is the right fit.
       PointFitCandidates c = fitPoint(part, half_options);
       if (!c.candidates[0].ok) {
-        out.note = "half " + std::to_string(h + 1) + ": " + c.candidates[0].error;
+        setNote(out, halfMessage(MessageCode::SplitHalfFailed, h, c.candidates[0].error_message));
         return out;
       }
       size_t pick = 0;
@@ -107,19 +124,21 @@ SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const Multi
         pick = d1 < d0 ? 1 : 0;
       }
       const PointFit& f = c.candidates[pick];
-      for (const auto& w : f.warnings)
-        out.warnings.push_back("split-half " + std::to_string(h + 1) + ", " + w);
+      for (const auto& w : f.warning_messages)
+        append(out.warnings, out.warning_messages, halfMessage(MessageCode::SplitHalfWarning, h, w));
       pts[h][k - 1] = f.position_mm;
     }
   }
-  out.halves = "samples " + std::to_string(lo_first) + "-" + std::to_string(hi_first) + " vs " +
-               std::to_string(lo_second) + "-" + std::to_string(hi_second);
+  out.halves_message.code = MessageCode::SplitHalfSamples;
+  out.halves_message.ints = {lo_first, hi_first, lo_second, hi_second};
+  out.halves_message = composed(out.halves_message);
+  out.halves = out.halves_message.text;
   ToolFrameResult f[2];
   for (int h = 0; h < 2; ++h) {
     f[h] = paper_frame ? paperToolFrame(pts[h][0], pts[h][1], pts[h][2])
                        : toolFrameFromPoints(pts[h][0], pts[h][1], pts[h][2]);
     if (!f[h].ok) {
-      out.note = "half " + std::to_string(h + 1) + ": " + f[h].error;
+      setNote(out, halfMessage(MessageCode::SplitHalfFailed, h, f[h].error_message));
       return out;
     }
   }

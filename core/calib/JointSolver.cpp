@@ -157,11 +157,16 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
   if (static_cast<int>(start.points_ref_mm.size()) != pb.points ||
       static_cast<int>(start.T_ref_robot.size()) != pb.robots ||
       static_cast<int>(pb.robot_sigma_mm.size()) != pb.robots) {
-    sol.error = "joint solve: inconsistent problem sizes";
+    sol.error_message = message(MessageCode::JointInconsistent);
+    sol.error = sol.error_message.text;
     return sol;
   }
   if (m <= n) {
-    sol.error = "joint solve: " + std::to_string(m) + " wire lengths for " + std::to_string(n) + " unknowns";
+    Message e;
+    e.code = MessageCode::JointTooFewLengths;
+    e.ints = {m, n};
+    sol.error_message = composed(std::move(e));
+    sol.error = sol.error_message.text;
     return sol;
   }
   JointState s = start;
@@ -219,8 +224,8 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
   chi2 = evaluate(pb, L, s, &JtJ, &Jtr, &sol.residuals_mm);
   Eigen::FullPivLU<Eigen::MatrixXd> lu(JtJ);
   if (lu.rank() < n) {
-    sol.error =
-        "joint solve: the data do not determine every unknown (the calibration points may be collinear)";
+    sol.error_message = message(MessageCode::JointUndetermined);
+    sol.error = sol.error_message.text;
     return sol;
   }
   sol.chi2 = chi2;
@@ -229,7 +234,10 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
   sol.covariance = lu.inverse() * sol.variance_factor;
   sol.state = s;
   sol.ok = std::isfinite(chi2);
-  if (!sol.ok) sol.error = "joint solve diverged";
+  if (!sol.ok) {
+    sol.error_message = message(MessageCode::JointDiverged);
+    sol.error = sol.error_message.text;
+  }
   return sol;
 }
 

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "calib/Message.h"
 #include "geometry/Transform.h"
 
 namespace wirecal::calib {
@@ -57,6 +58,7 @@ struct JointLayout {
 struct JointSolution {
   bool ok = false;
   std::string error;
+  Message error_message;  // the same, structured
   JointState state;
   Eigen::MatrixXd covariance;  // of the parameter vector, scaled by max(1, chi2/dof)
   double chi2 = 0;             // weighted sum of squares at the solution

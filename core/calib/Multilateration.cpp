@@ -20,7 +20,6 @@
 
 #include "calib/SmallLinalg.h"
 #include "calib/Statistics.h"
-#include "calib/Text.h"
 
 namespace wirecal::calib {
 
@@ -33,8 +32,6 @@ bool sameReading(const Observation& a, const Observation& b) {
   if (!a.raw.empty() && !b.raw.empty()) return a.raw == b.raw;
   return std::memcmp(&a.wire_length_mm, &b.wire_length_mm, sizeof(double)) == 0;
 }
-
-using text::fixed;
 
 struct FitSet {
   std::vector<Vec3> tcp;
@@ -640,8 +637,12 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
   PointFitCandidates out;
   const auto n = set.tcp.size();
   if (n < 4) {
-    base.error = "point " + std::to_string(data.point) + ": " + std::to_string(n) +
-                 " usable samples, at least 4 are needed (teach more poses)";
+    Message e;
+    e.code = MessageCode::PointTooFewSamples;
+    e.point = data.point;
+    e.ints = {static_cast<int>(n)};
+    base.error_message = composed(std::move(e));
+    base.error = base.error_message.text;
     out.candidates.push_back(base);
     return out;
   }
@@ -709,7 +710,8 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     Eigen::FullPivLU<Mat3> lu(N);
     if (lu.rank() < 3) {
       f.ok = false;
-      f.error = "point " + std::to_string(data.point) + ": the teach points do not determine the position";
+      f.error_message = pointMessage(MessageCode::PointUndetermined, data.point);
+      f.error = f.error_message.text;
       fits.push_back(std::move(f));
       continue;
     }
@@ -733,7 +735,8 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     fits.push_back(std::move(f));
   }
   if (fits.empty()) {
-    base.error = "point " + std::to_string(data.point) + ": the fit did not converge";
+    base.error_message = pointMessage(MessageCode::PointNotConverged, data.point);
+    base.error = base.error_message.text;
     out.candidates.push_back(base);
     return out;
   }
@@ -780,17 +783,14 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
   for (auto& f : out.candidates) {
     if (!f.ok) continue;
     if (f.nearly_coplanar || out.ambiguous()) {
-      std::string w = "point " + std::to_string(data.point) + ": the teach points lie close to one plane (" +
-                      fixed(f.thickness_mm) + " mm thick over " + fixed(f.extent_mm) +
-                      " mm): the point's distance along the plane normal is poorly determined (sd " +
-                      fixed(f.normal_sd_mm) + " mm)";
-      if (out.ambiguous()) w += " and a mirror solution fits the wire lengths as well";
-      w += "; teach poses at different distances from that plane";
-      f.warnings.push_back(w);
+      Message w;
+      w.code = out.ambiguous() ? MessageCode::PointCoplanarMirror : MessageCode::PointCoplanar;
+      w.point = data.point;
+      w.values = {f.thickness_mm, f.extent_mm, f.normal_sd_mm};
+      append(f.warnings, f.warning_messages, std::move(w));
     }
     if (f.used_global_search)
-      f.warnings.push_back("point " + std::to_string(data.point) +
-                           ": the local fit failed; the position comes from the bounded global search");
+      append(f.warnings, f.warning_messages, pointMessage(MessageCode::PointGlobalSearch, data.point));
   }
   return out;
 }

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "calib/Message.h"
 #include "calib/Problem.h"
 #include "geometry/Transform.h"
 
@@ -48,7 +49,8 @@ struct SampleFit {
 
 struct PointFit {
   bool ok = false;
-  std::string error;  // why it failed (ok == false)
+  std::string error;      // why it failed (ok == false)
+  Message error_message;  // the same, structured
   int point = 0;
   Vec3 position_mm = Vec3::Zero();  // p in the robot's base frame
   Mat3 covariance_mm2 = Mat3::Zero();
@@ -65,6 +67,7 @@ struct PointFit {
   bool nearly_coplanar = false;
   bool used_global_search = false;
   std::vector<std::string> warnings;
+  std::vector<Message> warning_messages;  // the same, structured (warnings[i] == warning_messages[i].text)
 
   std::vector<int> rejected() const;  // outliers and stale, by sample number
   std::vector<int> stale() const;

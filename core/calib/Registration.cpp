@@ -11,11 +11,13 @@ RegistrationResult registerPoints(const std::vector<Vec3>& source, const std::ve
   RegistrationResult r;
   const size_t n = source.size();
   if (n != target.size() || (!weights.empty() && weights.size() != n)) {
-    r.error = "registration: point lists differ in length";
+    r.error_message = message(MessageCode::RegistrationSizeMismatch);
+    r.error = r.error_message.text;
     return r;
   }
   if (n < 3) {
-    r.error = "registration needs at least 3 calibration points measured by both robots";
+    r.error_message = message(MessageCode::RegistrationTooFewPoints);
+    r.error = r.error_message.text;
     return r;
   }
   double wsum = 0;
@@ -27,7 +29,8 @@ RegistrationResult registerPoints(const std::vector<Vec3>& source, const std::ve
     ct += w * target[k];
   }
   if (!(wsum > 0)) {
-    r.error = "registration: weights must be positive";
+    r.error_message = message(MessageCode::RegistrationBadWeights);
+    r.error = r.error_message.text;
     return r;
   }
   cs /= wsum;
@@ -41,9 +44,8 @@ RegistrationResult registerPoints(const std::vector<Vec3>& source, const std::ve
   }
   Eigen::JacobiSVD<Eigen::Matrix3d> spread(S / wsum);
   if (std::sqrt(std::max(0.0, spread.singularValues()(1))) < min_spread_mm) {
-    r.error =
-        "the calibration points are collinear: the rotation about their common line is undetermined; "
-        "point 3 must lie off the line through points 1 and 2";
+    r.error_message = message(MessageCode::RegistrationCollinear);
+    r.error = r.error_message.text;
     return r;
   }
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);

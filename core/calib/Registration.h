@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "calib/Message.h"
 #include "geometry/Transform.h"
 
 namespace wirecal::calib {
@@ -15,7 +16,8 @@ using geometry::Vec3;
 
 struct RegistrationResult {
   bool ok = false;
-  std::string error;  // fewer than 3 points, or the points are collinear
+  std::string error;      // fewer than 3 points, or the points are collinear
+  Message error_message;  // the same, structured
   Iso3 T_target_source = Iso3::Identity();
   double rms_mm = 0;  // weighted RMS of the mapped residuals
 };

@@ -8,16 +8,16 @@ ToolFrameResult toolFrameFromPoints(const Vec3& p1, const Vec3& p2, const Vec3& 
   ToolFrameResult r;
   const Vec3 d12 = p1 - p2;
   if (d12.norm() < min_offset_mm) {
-    r.error = "calibration points 1 and 2 coincide: the tool's Z axis is undefined";
+    r.error_message = message(MessageCode::ToolZAxisUndefined);
+    r.error = r.error_message.text;
     return r;
   }
   const Vec3 z = d12.normalized();
   const Vec3 v = p3 - p2;
   const Vec3 zv = z.cross(v);
   if (zv.norm() < min_offset_mm) {
-    r.error =
-        "calibration point 3 lies on the line through points 1 and 2 (collinear points): the tool's X axis "
-        "is undefined; point 3 must be off the Z axis";
+    r.error_message = message(MessageCode::ToolXAxisUndefined);
+    r.error = r.error_message.text;
     return r;
   }
   const Vec3 y = zv.normalized();
@@ -38,7 +38,8 @@ ToolFrameResult paperToolFrame(const Vec3& p1, const Vec3& p2, const Vec3& p3) {
   const Vec3 d12 = p1 - p2;
   const Vec3 v = p3 - p2;
   if (d12.norm() <= 0 || v.norm() <= 0) {
-    r.error = "calibration points coincide";
+    r.error_message = message(MessageCode::ToolPointsCoincide);
+    r.error = r.error_message.text;
     return r;
   }
   // Eq. (6) as printed: the cross product is divided by |p3 - p2|, not by its own length.
@@ -55,7 +56,8 @@ ToolFrameResult paperToolFrame(const Vec3& p1, const Vec3& p2, const Vec3& p3) {
   const double W = r13 * r21 - r11 * r23;
   const double Q = (p1.y() - p3.y()) * r11 * r13 - p1.x() * r11 * r23 + p3.x() * r13 * r21;
   if (std::abs(W) < 1e-12 || std::abs(r11) < 1e-12) {
-    r.error = "the paper's eq. (9) divides by zero for this layout";
+    r.error_message = message(MessageCode::PaperDivisionByZero);
+    r.error = r.error_message.text;
     return r;
   }
   const double px = Q / W;

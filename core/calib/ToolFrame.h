@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "calib/Message.h"
 #include "geometry/Transform.h"
 
 namespace wirecal::calib {
@@ -13,7 +14,8 @@ using geometry::Vec3;
 
 struct ToolFrameResult {
   bool ok = false;
-  std::string error;  // why there is no frame (coincident or collinear points)
+  std::string error;      // why there is no frame (coincident or collinear points)
+  Message error_message;  // the same, structured
   Mat4 T_robot_G = Mat4::Identity();
   bool rigid = true;  // false for the paper's printed formulas
 };

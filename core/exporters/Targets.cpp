@@ -48,6 +48,20 @@ std::string usage(Format f, What w) {
   return {};
 }
 
+using calib::MessageCode;
+
+// Why there is nothing to export, naming the robot (and the other robot or the reason, when given).
+void setError(SelectedTransform& s, MessageCode code, const std::string& robot, const std::string& other = {},
+              const calib::Message* cause = nullptr) {
+  calib::Message m;
+  m.code = code;
+  m.robot = robot;
+  m.other = other;
+  if (cause) m.cause.push_back(*cause);
+  s.error_message = calib::composed(std::move(m));
+  s.error = s.error_message.text;
+}
+
 }  // namespace
 
 std::optional<ExportTarget> targetFromString(const std::string& s) {
@@ -62,7 +76,7 @@ SelectedTransform selectTransform(const calib::CalibrationResult& result, const 
   SelectedTransform s;
   const auto* r = find(result, robot);
   if (!r) {
-    s.error = "no robot named '" + robot + "' in the result";
+    setError(s, MessageCode::ExportNoRobot, robot);
     return s;
   }
   const std::string ref = result.robots.empty() ? "" : [&] {
@@ -74,8 +88,7 @@ SelectedTransform selectTransform(const calib::CalibrationResult& result, const 
   switch (target.what) {
     case What::Pose:
       if (!r->has_pose) {
-        s.error = "robot '" + robot +
-                  "' has no pose in the result (it needs at least the three calibration points)";
+        setError(s, MessageCode::ExportNoPose, robot);
         return s;
       }
       s.T = r->T_reference_robot;
@@ -85,8 +98,8 @@ SelectedTransform selectTransform(const calib::CalibrationResult& result, const 
       break;
     case What::ToolFrame:
       if (!r->has_tool_frame) {
-        s.error = "robot '" + robot + "' has no calibration tool frame" +
-                  (r->tool_frame_note.empty() ? std::string() : ": " + r->tool_frame_note);
+        setError(s, MessageCode::ExportNoToolFrame, robot, {},
+                 r->tool_frame_note.empty() ? nullptr : &r->tool_frame_message);
         return s;
       }
       s.T = r->T_robot_G;
@@ -97,11 +110,11 @@ SelectedTransform selectTransform(const calib::CalibrationResult& result, const 
     case What::OtherRobot: {
       const auto* o = find(result, target.other);
       if (!o) {
-        s.error = "no robot named '" + target.other + "' in the result";
+        setError(s, MessageCode::ExportNoRobot, target.other);
         return s;
       }
       if (!r->has_pose || !o->has_pose) {
-        s.error = "robots '" + robot + "' and '" + target.other + "' both need a pose in the result";
+        setError(s, MessageCode::ExportNeedPoses, robot, target.other);
         return s;
       }
       s.T = r->T_reference_robot.inverse() * o->T_reference_robot;

@@ -26,8 +26,9 @@ std::optional<ExportTarget> targetFromString(const std::string& s);
 struct SelectedTransform {
   bool ok = false;
   geometry::Mat4 T = geometry::Mat4::Identity();
-  ExportMeta meta;    // title, direction and usage filled in
-  std::string error;  // why there is nothing to export (names the robot)
+  ExportMeta meta;               // title, direction and usage filled in
+  std::string error;             // why there is nothing to export (names the robot)
+  calib::Message error_message;  // the same, structured
 };
 
 SelectedTransform selectTransform(const calib::CalibrationResult& result, const std::string& robot,

@@ -298,6 +298,8 @@ Capture SensorPoller::capture(bool require_steady) const {
   if (status_.state != PollState::Ok || (status_.fault && status_.fault.kind != FaultKind::Implausible)) {
     c.error = "cannot capture: " +
               (status_.fault ? status_.fault.message : std::string("the sensor is not reading"));
+    c.refusal = status_.fault ? CaptureRefusal::Fault : CaptureRefusal::NotReading;
+    c.fault = status_.fault;
     return c;
   }
   const auto n = static_cast<size_t>(config_.capture_window);
@@ -310,6 +312,9 @@ Capture SensorPoller::capture(bool require_steady) const {
                   "cannot capture yet: %zu of %zu readings since the robot moved or the last fault; wait",
                   std::min(window_.size(), fresh), n);
     c.error = buf;
+    c.refusal = CaptureRefusal::TooFewReadings;
+    c.readings = static_cast<int>(std::min(window_.size(), fresh));
+    c.readings_needed = static_cast<int>(n);
     return c;
   }
   if (require_steady && !status_.steady) {
@@ -317,6 +322,9 @@ Capture SensorPoller::capture(bool require_steady) const {
                   "the reading is not steady (sd %.2f mm, limit %.2f mm): wait until the robot stands still",
                   status_.spread_mm, config_.steady_threshold_mm);
     c.error = buf;
+    c.refusal = CaptureRefusal::NotSteady;
+    c.spread_mm = status_.spread_mm;
+    c.limit_mm = config_.steady_threshold_mm;
     return c;
   }
   std::vector<double> v;

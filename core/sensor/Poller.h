@@ -42,13 +42,26 @@ struct SensorUpdate {
   SensorStatus status;
 };
 
+// Why nothing was captured, by class (Capture::error says it in English).
+enum class CaptureRefusal {
+  None,
+  NotReading,      // the sensor is not reading (stopped or connecting)
+  Fault,           // the sensor is faulty: Capture::fault
+  TooFewReadings,  // readings of readings_needed since the robot moved or the last fault
+  NotSteady,       // spread_mm above limit_mm
+};
+
 struct Capture {
   bool ok = false;
   double length_mm = 0;  // median of the window
-  double spread_mm = 0;  // sample standard deviation of the window
+  double spread_mm = 0;  // sample standard deviation of the window (NotSteady: of the steady window)
   int count = 0;
   Reading reading;    // the window's reading closest to the median (its raw words are stored)
   std::string error;  // why nothing was captured, and what to do
+  CaptureRefusal refusal = CaptureRefusal::None;
+  Fault fault;                            // Fault: the sensor's fault
+  int readings = 0, readings_needed = 0;  // TooFewReadings
+  double limit_mm = 0;                    // NotSteady: the steady threshold
 };
 
 class SensorPoller {

@@ -80,15 +80,27 @@ std::optional<StoredResult> parseStoredResult(const std::string& json, std::stri
   return r;
 }
 
+namespace {
+
+void setNote(ResultComparison& out, calib::Message m) {
+  out.note_message = std::move(m);
+  out.note = out.note_message.text;
+}
+
+}  // namespace
+
 ResultComparison compareResults(const StoredResult& a, const StoredResult& b) {
   ResultComparison out;
   if (!a.ok || !b.ok) {
-    out.note = "only successful calibrations can be compared";
+    setNote(out, calib::message(calib::MessageCode::CompareNotSuccessful));
     return out;
   }
   if (a.reference != b.reference) {
-    out.note = "the two calibrations use different reference robots (" + a.reference + " and " + b.reference +
-               "): their poses are in different frames";
+    calib::Message m;
+    m.code = calib::MessageCode::CompareDifferentReference;
+    m.robot = a.reference;
+    m.other = b.reference;
+    setNote(out, calib::composed(std::move(m)));
     return out;
   }
   std::vector<std::string> missing;
@@ -116,12 +128,13 @@ ResultComparison compareResults(const StoredResult& a, const StoredResult& b) {
   for (const auto& rb : b.robots)
     if (!rb.is_reference && rb.has_pose && !a.findRobot(rb.name)) missing.push_back(rb.name);
   if (!missing.empty()) {
-    out.note = "not in both calibrations:";
-    for (const auto& m : missing)
-      out.note += " " + m;
+    calib::Message m;
+    m.code = calib::MessageCode::CompareMissingRobots;
+    m.names = missing;
+    setNote(out, calib::composed(std::move(m)));
   }
   out.ok = !out.robots.empty();
-  if (!out.ok && out.note.empty()) out.note = "no robot located in both calibrations";
+  if (!out.ok && out.note.empty()) setNote(out, calib::message(calib::MessageCode::CompareNoCommonRobot));
   return out;
 }
 

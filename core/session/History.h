@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "calib/Message.h"
 #include "geometry/Transform.h"
 
 namespace wirecal::session {
@@ -51,6 +52,7 @@ struct RobotDifference {
 struct ResultComparison {
   bool ok = false;
   std::string note;  // why the two cannot be compared, or which robots are missing from one of them
+  calib::Message note_message;          // the same, structured
   std::vector<RobotDifference> robots;  // every located non-reference robot present in both
 };
 
