@@ -240,7 +240,9 @@ std::vector<Message> uncertaintyAdvice(const RobotResult& rr, const Vec3& tool, 
   auto add = [&](MessageCode code, std::vector<double> values) {
     Message m;
     m.code = code;
-    m.robot = rr.name;
+    // The robot, where the text names it.
+    if (code != MessageCode::AdviceSpread && code != MessageCode::RotationDominatesPointOfUse)
+      m.robot = rr.name;
     m.values = std::move(values);
     out.push_back(composed(std::move(m)));
   };

@@ -68,11 +68,11 @@ enum class MessageCode {
   DistanceSpread,      // ints {point a, point b}; values {spread mm}
 
   // The uncertainty advice (RobotResult::advice_messages), at this robot's base origin or at the point
-  // of use: robot.
-  AdviceAtBase,                 // values {tool sd, tool r95, lever arm, sd there, r95 there} (mm)
+  // of use.
+  AdviceAtBase,                 // robot; values {tool sd, tool r95, lever arm, sd there, r95 there} (mm)
   AdviceAtPointOfUse,           // as AdviceAtBase
-  RotationDominatesBase,        // values {rotation sd deg, lever arm mm, span of the points mm}
-  RotationDominatesPointOfUse,  // as RotationDominatesBase
+  RotationDominatesBase,        // robot; values {rotation sd deg, lever arm mm, span of the points mm}
+  RotationDominatesPointOfUse,  // values as RotationDominatesBase
   AdviceSpread,                 // values {twice the span mm, sd then mm, sd with twice the poses mm}
 
   // The split-half check (SplitHalf::note, ::halves and ::warnings).
