@@ -36,6 +36,8 @@ SceneData buildScene(const Session& session, const std::string& reference_in,
     SceneFrame f;
     f.label = r.name + (r.name == reference ? " (reference)" : "");
     f.brand = r.brand;
+    f.robot = r.name;
+    f.is_reference = r.name == reference;
     f.T_ref_frame = poseOf(r.name, f.located);
     s.robots.push_back(f);
   }
@@ -48,7 +50,10 @@ SceneData buildScene(const Session& session, const std::string& reference_in,
     const Mat4 T = poseOf(r.name, located);
     if (!located) continue;
     if (s.tool && r.name != reference) continue;
-    s.tool = SceneFrame{"G", T * it->second->T_robot_G, true, ""};
+    SceneFrame g;
+    g.label = "G";
+    g.T_ref_frame = T * it->second->T_robot_G;
+    s.tool = g;
     if (r.name == reference) break;
   }
 

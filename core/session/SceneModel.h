@@ -15,10 +15,12 @@ namespace wirecal::session {
 using geometry::Mat4;
 
 struct SceneFrame {
-  std::string label;                    // "ABB (reference)", "KUKA", "G"
+  std::string label;                    // "ABB (reference)", "KUKA", "G" (English, for the report)
   Mat4 T_ref_frame = Mat4::Identity();  // pose of the frame in the reference frame
   bool located = true;                  // false: pose not known yet (drawn at identity, dimmed)
   std::string brand;                    // for the robot body's colour; empty for G
+  std::string robot;                    // the robot's name; empty for G
+  bool is_reference = false;            // the reference robot (the label says so)
 };
 
 struct ScenePoint {

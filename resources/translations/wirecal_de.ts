@@ -2,6 +2,278 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>CaptureRefusal</name>
+    <message>
+        <source>Cannot capture: the sensor is not reading.</source>
+        <translation>Erfassen nicht möglich: Der Sensor liefert keine Messwerte.</translation>
+    </message>
+    <message>
+        <source>Cannot capture: %1</source>
+        <translation>Erfassen nicht möglich: %1</translation>
+    </message>
+    <message>
+        <source>Cannot capture yet: %1 of %2 readings since the robot moved or the last fault; wait.</source>
+        <translation>Noch kein Erfassen möglich: %1 von %2 Messungen seit der letzten Roboterbewegung oder Störung; bitte warten.</translation>
+    </message>
+    <message>
+        <source>The reading is not steady (sd %1 mm, limit %2 mm): wait until the robot stands still.</source>
+        <translation>Der Messwert ist nicht stabil (sd %1 mm, Grenze %2 mm): Warten Sie, bis der Roboter stillsteht.</translation>
+    </message>
+</context>
+<context>
+    <name>CoreMessage</name>
+    <message>
+        <source>point %1: %2 usable samples, at least 4 are needed (teach more poses)</source>
+        <translation>Punkt %1: %2 verwendbare Messwerte, mindestens 4 sind nötig (teachen Sie weitere Posen)</translation>
+    </message>
+    <message>
+        <source>point %1: the teach points do not determine the position</source>
+        <translation>Punkt %1: Die Teach-Punkte bestimmen die Position nicht</translation>
+    </message>
+    <message>
+        <source>point %1: the fit did not converge</source>
+        <translation>Punkt %1: Die Anpassung ist nicht konvergiert</translation>
+    </message>
+    <message>
+        <source>point %1: the teach points lie close to one plane (%2 mm thick over %3 mm): the point&apos;s distance along the plane normal is poorly determined (sd %4 mm); teach poses at different distances from that plane</source>
+        <translation>Punkt %1: Die Teach-Punkte liegen nahezu in einer Ebene (%2 mm dick bei %3 mm Ausdehnung): Der Abstand des Punkts entlang der Ebenennormalen ist schlecht bestimmt (sd %4 mm); teachen Sie Posen in unterschiedlichen Abständen von dieser Ebene</translation>
+    </message>
+    <message>
+        <source>point %1: the teach points lie close to one plane (%2 mm thick over %3 mm): the point&apos;s distance along the plane normal is poorly determined (sd %4 mm) and a mirror solution fits the wire lengths as well; teach poses at different distances from that plane</source>
+        <translation>Punkt %1: Die Teach-Punkte liegen nahezu in einer Ebene (%2 mm dick bei %3 mm Ausdehnung): Der Abstand des Punkts entlang der Ebenennormalen ist schlecht bestimmt (sd %4 mm), und eine Spiegellösung passt ebenso gut zu den Seillängen; teachen Sie Posen in unterschiedlichen Abständen von dieser Ebene</translation>
+    </message>
+    <message>
+        <source>point %1: the local fit failed; the position comes from the bounded global search</source>
+        <translation>Punkt %1: Die lokale Anpassung ist fehlgeschlagen; die Position stammt aus der begrenzten globalen Suche</translation>
+    </message>
+    <message>
+        <source>calibration points 1 and 2 coincide: the tool&apos;s Z axis is undefined</source>
+        <translation>Die Kalibrierpunkte 1 und 2 fallen zusammen: Die Z-Achse des Werkzeugs ist nicht bestimmt</translation>
+    </message>
+    <message>
+        <source>calibration point 3 lies on the line through points 1 and 2 (collinear points): the tool&apos;s X axis is undefined; point 3 must be off the Z axis</source>
+        <translation>Kalibrierpunkt 3 liegt auf der Geraden durch die Punkte 1 und 2 (kollineare Punkte): Die X-Achse des Werkzeugs ist nicht bestimmt; Punkt 3 muss abseits der Z-Achse liegen</translation>
+    </message>
+    <message>
+        <source>calibration points coincide</source>
+        <translation>Kalibrierpunkte fallen zusammen</translation>
+    </message>
+    <message>
+        <source>the paper&apos;s eq. (9) divides by zero for this layout</source>
+        <translation>Gl. (9) der Veröffentlichung teilt bei dieser Anordnung durch null</translation>
+    </message>
+    <message>
+        <source>no tool frame: %1</source>
+        <translation>Kein Werkzeugkoordinatensystem: %1</translation>
+    </message>
+    <message>
+        <source>no tool frame: it needs calibration points 1, 2 (on the tool&apos;s Z axis) and 3 (on its X axis); %1 measured point %2</source>
+        <translation>Kein Werkzeugkoordinatensystem: Es erfordert die Kalibrierpunkte 1, 2 (auf der Z-Achse des Werkzeugs) und 3 (auf seiner X-Achse); %1 hat Punkt %2 gemessen</translation>
+    </message>
+    <message>
+        <source>no tool frame: it needs calibration points 1, 2 (on the tool&apos;s Z axis) and 3 (on its X axis); %1 measured points %2</source>
+        <translation>Kein Werkzeugkoordinatensystem: Es erfordert die Kalibrierpunkte 1, 2 (auf der Z-Achse des Werkzeugs) und 3 (auf seiner X-Achse); %1 hat die Punkte %2 gemessen</translation>
+    </message>
+    <message>
+        <source>registration: point lists differ in length</source>
+        <translation>Registrierung: Die Punktlisten sind unterschiedlich lang</translation>
+    </message>
+    <message>
+        <source>registration needs at least 3 calibration points measured by both robots</source>
+        <translation>Die Registrierung benötigt mindestens 3 Kalibrierpunkte, die beide Roboter gemessen haben</translation>
+    </message>
+    <message>
+        <source>registration: weights must be positive</source>
+        <translation>Registrierung: Die Gewichte müssen positiv sein</translation>
+    </message>
+    <message>
+        <source>the calibration points are collinear: the rotation about their common line is undetermined; point 3 must lie off the line through points 1 and 2</source>
+        <translation>Die Kalibrierpunkte sind kollinear: Die Drehung um ihre gemeinsame Gerade ist nicht bestimmt; Punkt 3 muss abseits der Geraden durch die Punkte 1 und 2 liegen</translation>
+    </message>
+    <message>
+        <source>joint solve: inconsistent problem sizes</source>
+        <translation>Gemeinsame Lösung: Inkonsistente Problemgrößen</translation>
+    </message>
+    <message>
+        <source>joint solve: %1 wire lengths for %2 unknowns</source>
+        <translation>Gemeinsame Lösung: %1 Seillängen für %2 Unbekannte</translation>
+    </message>
+    <message>
+        <source>joint solve: the data do not determine every unknown (the calibration points may be collinear)</source>
+        <translation>Gemeinsame Lösung: Die Daten bestimmen nicht alle Unbekannten (die Kalibrierpunkte sind möglicherweise kollinear)</translation>
+    </message>
+    <message>
+        <source>joint solve diverged</source>
+        <translation>Die gemeinsame Lösung ist divergiert</translation>
+    </message>
+    <message>
+        <source>invalid options: %1</source>
+        <translation>Ungültige Optionen: %1</translation>
+    </message>
+    <message>
+        <source>no samples: the input holds no robot</source>
+        <translation>Keine Messwerte: Die Eingabe enthält keinen Roboter</translation>
+    </message>
+    <message>
+        <source>the reference robot is not in the input</source>
+        <translation>Der Bezugsroboter ist nicht in der Eingabe enthalten</translation>
+    </message>
+    <message>
+        <source>robot &apos;%1&apos; appears twice</source>
+        <translation>Roboter „%1“ kommt zweimal vor</translation>
+    </message>
+    <message>
+        <source>robot &apos;%1&apos; has no samples</source>
+        <translation>Roboter „%1“ hat keine Messwerte</translation>
+    </message>
+    <message>
+        <source>robot &apos;%1&apos; point %2 sample %3: non-finite value</source>
+        <translation>Roboter „%1“, Punkt %2, Messwert %3: Wert ist nicht endlich</translation>
+    </message>
+    <message>
+        <source>robot &apos;%1&apos; point %2 has %3 enabled samples; at least 4 are needed (10 or more recommended): teach more poses</source>
+        <translation>Roboter „%1“ hat an Punkt %2 %3 aktive Messwerte; mindestens 4 sind nötig (10 oder mehr empfohlen): Teachen Sie weitere Posen</translation>
+    </message>
+    <message>
+        <source>solved %1 robot with frame method %2</source>
+        <translation>%1 Roboter mit der Methode %2 berechnet</translation>
+    </message>
+    <message>
+        <source>solved %1 robots with frame method %2</source>
+        <translation>%1 Roboter mit der Methode %2 berechnet</translation>
+    </message>
+    <message>
+        <source>cannot relate %1 to %2: %3</source>
+        <translation>%1 kann nicht auf %2 bezogen werden: %3</translation>
+    </message>
+    <message>
+        <source>%1 point %2: the mirror solution could not be ruled out with confidence; teach poses at different distances from the teach plane</source>
+        <translation>%1, Punkt %2: Die Spiegellösung ließ sich nicht sicher ausschließen; teachen Sie Posen in unterschiedlichen Abständen von der Teach-Ebene</translation>
+    </message>
+    <message>
+        <source>%1 point %2: mirror solution resolved only by the layout prior; teach poses at different distances from the teach plane, or give the nominal tool geometry</source>
+        <translation>%1, Punkt %2: Die Spiegellösung wurde nur anhand der erwarteten Anordnung entschieden; teachen Sie Posen in unterschiedlichen Abständen von der Teach-Ebene oder geben Sie die Nenngeometrie des Werkzeugs an</translation>
+    </message>
+    <message>
+        <source>frame method &apos;paper&apos;: eqs. (6), (8), (9) as printed; tool_frame and T_reference_robot are NOT rigid transforms (columns of length about 0.85); use only to compare with the paper&apos;s published numbers</source>
+        <translation>Methode „paper“: Gl. (6), (8), (9) wie veröffentlicht; tool_frame und T_reference_robot sind KEINE starren Transformationen (Spalten der Länge etwa 0,85); nur zum Vergleich mit den veröffentlichten Zahlen verwenden</translation>
+    </message>
+    <message>
+        <source>acceptance check failed: %1 point %2 validation sample %3 measured %4 mm, predicted %5 mm (allowed %6 mm): do not export; re-check the tool and re-teach that point</source>
+        <translation>Abnahmeprüfung fehlgeschlagen: %1, Punkt %2, Validierungsmesswert %3: gemessen %4 mm, berechnet %5 mm (zulässig %6 mm). Nicht exportieren; prüfen Sie das Werkzeug und teachen Sie diesen Punkt neu</translation>
+    </message>
+    <message>
+        <source>%1 point %2: rejected sample %3; check them, re-teach or re-enable them if they are right</source>
+        <translation>%1, Punkt %2: Messwert %3 verworfen; prüfen Sie ihn, teachen Sie neu oder aktivieren Sie ihn wieder, falls er stimmt</translation>
+    </message>
+    <message>
+        <source>%1 point %2: rejected samples %3; check them, re-teach or re-enable them if they are right</source>
+        <translation>%1, Punkt %2: Messwerte %3 verworfen; prüfen Sie sie, teachen Sie neu oder aktivieren Sie sie wieder, falls sie stimmen</translation>
+    </message>
+    <message>
+        <source>%1 point %2: rejected sample %3 (stale reading, repeats the previous value: %4); check them, re-teach or re-enable them if they are right</source>
+        <translation>%1, Punkt %2: Messwert %3 verworfen (veralteter Messwert, wiederholt den vorigen Wert: %4); prüfen Sie ihn, teachen Sie neu oder aktivieren Sie ihn wieder, falls er stimmt</translation>
+    </message>
+    <message>
+        <source>%1 point %2: rejected samples %3 (stale reading, repeats the previous value: %4); check them, re-teach or re-enable them if they are right</source>
+        <translation>%1, Punkt %2: Messwerte %3 verworfen (veralteter Messwert, wiederholt den vorigen Wert: %4); prüfen Sie sie, teachen Sie neu oder aktivieren Sie sie wieder, falls sie stimmen</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <comment>a robot&apos;s name, then what is said of it</comment>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>distance between points %1 and %2 differs by %3 mm between robots: a point is measured badly; check its residuals and re-teach it</source>
+        <translation>Der Abstand zwischen den Punkten %1 und %2 weicht zwischen den Robotern um %3 mm ab: Ein Punkt ist schlecht gemessen; prüfen Sie seine Residuen und teachen Sie ihn neu</translation>
+    </message>
+    <message>
+        <source>At the calibration tool the pose of %1 is known to %2 mm (1 sigma, r95 %3 mm); at %1&apos;s base origin, %4 mm from the tool, to %5 mm (r95 %6 mm).</source>
+        <translation>Am Kalibrierwerkzeug ist die Pose von %1 auf %2 mm genau bekannt (1 Sigma, r95 %3 mm); am Basisursprung von %1, %4 mm vom Werkzeug entfernt, auf %5 mm (r95 %6 mm).</translation>
+    </message>
+    <message>
+        <source>At the calibration tool the pose of %1 is known to %2 mm (1 sigma, r95 %3 mm); at the point of use, %4 mm from the tool, to %5 mm (r95 %6 mm).</source>
+        <translation>Am Kalibrierwerkzeug ist die Pose von %1 auf %2 mm genau bekannt (1 Sigma, r95 %3 mm); am Einsatzpunkt, %4 mm vom Werkzeug entfernt, auf %5 mm (r95 %6 mm).</translation>
+    </message>
+    <message>
+        <source>The rotation uncertainty (%1 deg) times the lever arm of %2 mm from the tool to %3&apos;s base origin dominates: the calibration points span only %4 mm.</source>
+        <translation>Es überwiegt die Rotationsunsicherheit (%1°) mal dem Hebelarm von %2 mm vom Werkzeug zum Basisursprung von %3: Die Kalibrierpunkte spannen nur %4 mm auf.</translation>
+    </message>
+    <message>
+        <source>The rotation uncertainty (%1 deg) times the lever arm of %2 mm from the tool to the point of use dominates: the calibration points span only %3 mm.</source>
+        <translation>Es überwiegt die Rotationsunsicherheit (%1°) mal dem Hebelarm von %2 mm vom Werkzeug zum Einsatzpunkt: Die Kalibrierpunkte spannen nur %3 mm auf.</translation>
+    </message>
+    <message>
+        <source>Spreading the calibration points twice as far apart (%1 mm) would bring it to about %2 mm; teaching twice as many poses to about %3 mm.</source>
+        <translation>Doppelt so weit auseinanderliegende Kalibrierpunkte (%1 mm) würden sie auf etwa %2 mm senken, doppelt so viele geteachte Posen auf etwa %3 mm.</translation>
+    </message>
+    <message>
+        <source>needs calibration points 1, 2 and 3</source>
+        <translation>erfordert die Kalibrierpunkte 1, 2 und 3</translation>
+    </message>
+    <message>
+        <source>point %1 has %2 usable samples; each half needs at least 4</source>
+        <translation>Punkt %1 hat %2 verwendbare Messwerte; jede Hälfte benötigt mindestens 4</translation>
+    </message>
+    <message>
+        <source>half %1: %2</source>
+        <translation>Hälfte %1: %2</translation>
+    </message>
+    <message>
+        <source>split-half %1, %2</source>
+        <translation>Datenhälfte %1, %2</translation>
+    </message>
+    <message>
+        <source>samples %1-%2 vs %3-%4</source>
+        <translation>Messwerte %1–%2 gegen %3–%4</translation>
+    </message>
+    <message>
+        <source>no robot named &apos;%1&apos; in the result</source>
+        <translation>Kein Roboter namens „%1“ im Ergebnis</translation>
+    </message>
+    <message>
+        <source>robot &apos;%1&apos; has no pose in the result (it needs at least the three calibration points)</source>
+        <translation>Roboter „%1“ hat keine Pose im Ergebnis (er benötigt mindestens die drei Kalibrierpunkte)</translation>
+    </message>
+    <message>
+        <source>robot &apos;%1&apos; has no calibration tool frame</source>
+        <translation>Roboter „%1“ hat kein Kalibrierwerkzeug-Koordinatensystem</translation>
+    </message>
+    <message>
+        <source>robot &apos;%1&apos; has no calibration tool frame: %2</source>
+        <translation>Roboter „%1“ hat kein Kalibrierwerkzeug-Koordinatensystem: %2</translation>
+    </message>
+    <message>
+        <source>robots &apos;%1&apos; and &apos;%2&apos; both need a pose in the result</source>
+        <translation>Die Roboter „%1“ und „%2“ benötigen beide eine Pose im Ergebnis</translation>
+    </message>
+    <message>
+        <source>only successful calibrations can be compared</source>
+        <translation>Nur erfolgreiche Kalibrierungen können verglichen werden</translation>
+    </message>
+    <message>
+        <source>the two calibrations use different reference robots (%1 and %2): their poses are in different frames</source>
+        <translation>Die beiden Kalibrierungen verwenden unterschiedliche Bezugsroboter (%1 und %2): Ihre Posen liegen in verschiedenen Koordinatensystemen</translation>
+    </message>
+    <message>
+        <source>not in both calibrations: %1</source>
+        <translation>Nicht in beiden Kalibrierungen: %1</translation>
+    </message>
+    <message>
+        <source>no robot located in both calibrations</source>
+        <translation>Kein Roboter wurde in beiden Kalibrierungen lokalisiert</translation>
+    </message>
+    <message>
+        <source>session %1 has not been solved</source>
+        <translation>Sitzung %1 wurde noch nicht berechnet</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <comment>a robot&apos;s name, then what is said of one of its points (point 3: ...)</comment>
+        <translation>%1, %2</translation>
+    </message>
+</context>
+<context>
     <name>ExportFormat</name>
     <message>
         <source>ABB RAPID wobjdata (mm; quaternion q1 = w first, q1 &gt;= 0)</source>
@@ -42,6 +314,29 @@
     <message>
         <source>4x4 matrix as text, rows (mm)</source>
         <translation>4x4-Matrix als Text, zeilenweise (mm)</translation>
+    </message>
+</context>
+<context>
+    <name>SampleStatus</name>
+    <message>
+        <source>used</source>
+        <translation>verwendet</translation>
+    </message>
+    <message>
+        <source>disabled</source>
+        <translation>deaktiviert</translation>
+    </message>
+    <message>
+        <source>validation</source>
+        <translation>Validierung</translation>
+    </message>
+    <message>
+        <source>outlier</source>
+        <translation>Ausreißer</translation>
+    </message>
+    <message>
+        <source>stale</source>
+        <translation>veraltet</translation>
     </message>
 </context>
 <context>
@@ -771,6 +1066,14 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
         <source>Cannot write %1: %2</source>
         <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
+    <message>
+        <source>%1 (reference)</source>
+        <translation>%1 (Bezug)</translation>
+    </message>
+    <message>
+        <source>%1 (not located yet)</source>
+        <translation>%1 (noch nicht lokalisiert)</translation>
+    </message>
 </context>
 <context>
     <name>wirecal::ui::SessionController</name>
@@ -857,6 +1160,10 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
     <message>
         <source>Robot %1</source>
         <translation>Roboter %1</translation>
+    </message>
+    <message>
+        <source>Calibration %1</source>
+        <translation>Kalibrierung %1</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,278 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>CaptureRefusal</name>
+    <message>
+        <source>Cannot capture: the sensor is not reading.</source>
+        <translation>无法采集：传感器未在读数。</translation>
+    </message>
+    <message>
+        <source>Cannot capture: %1</source>
+        <translation>无法采集：%1</translation>
+    </message>
+    <message>
+        <source>Cannot capture yet: %1 of %2 readings since the robot moved or the last fault; wait.</source>
+        <translation>暂时无法采集：自机器人移动或上次故障以来仅有 %1/%2 个读数；请稍候。</translation>
+    </message>
+    <message>
+        <source>The reading is not steady (sd %1 mm, limit %2 mm): wait until the robot stands still.</source>
+        <translation>读数不稳定（sd %1 mm，限值 %2 mm）：请等待机器人静止。</translation>
+    </message>
+</context>
+<context>
+    <name>CoreMessage</name>
+    <message>
+        <source>point %1: %2 usable samples, at least 4 are needed (teach more poses)</source>
+        <translation>标定点 %1：仅有 %2 个可用样本，至少需要 4 个（请示教更多位姿）</translation>
+    </message>
+    <message>
+        <source>point %1: the teach points do not determine the position</source>
+        <translation>标定点 %1：示教点无法确定其位置</translation>
+    </message>
+    <message>
+        <source>point %1: the fit did not converge</source>
+        <translation>标定点 %1：拟合未收敛</translation>
+    </message>
+    <message>
+        <source>point %1: the teach points lie close to one plane (%2 mm thick over %3 mm): the point&apos;s distance along the plane normal is poorly determined (sd %4 mm); teach poses at different distances from that plane</source>
+        <translation>标定点 %1：示教点几乎位于同一平面内（厚度 %2 mm，范围 %3 mm）：该点沿平面法线方向的距离难以确定（sd %4 mm）；请在距该平面不同距离处示教位姿</translation>
+    </message>
+    <message>
+        <source>point %1: the teach points lie close to one plane (%2 mm thick over %3 mm): the point&apos;s distance along the plane normal is poorly determined (sd %4 mm) and a mirror solution fits the wire lengths as well; teach poses at different distances from that plane</source>
+        <translation>标定点 %1：示教点几乎位于同一平面内（厚度 %2 mm，范围 %3 mm）：该点沿平面法线方向的距离难以确定（sd %4 mm），且镜像解同样符合拉线长度；请在距该平面不同距离处示教位姿</translation>
+    </message>
+    <message>
+        <source>point %1: the local fit failed; the position comes from the bounded global search</source>
+        <translation>标定点 %1：局部拟合失败；位置来自有界全局搜索</translation>
+    </message>
+    <message>
+        <source>calibration points 1 and 2 coincide: the tool&apos;s Z axis is undefined</source>
+        <translation>标定点 1 与 2 重合：工具的 Z 轴无法确定</translation>
+    </message>
+    <message>
+        <source>calibration point 3 lies on the line through points 1 and 2 (collinear points): the tool&apos;s X axis is undefined; point 3 must be off the Z axis</source>
+        <translation>标定点 3 位于过标定点 1 和 2 的直线上（三点共线）：工具的 X 轴无法确定；标定点 3 必须偏离 Z 轴</translation>
+    </message>
+    <message>
+        <source>calibration points coincide</source>
+        <translation>标定点重合</translation>
+    </message>
+    <message>
+        <source>the paper&apos;s eq. (9) divides by zero for this layout</source>
+        <translation>对于此布局，论文中的式 (9) 出现除以零</translation>
+    </message>
+    <message>
+        <source>no tool frame: %1</source>
+        <translation>无工具坐标系：%1</translation>
+    </message>
+    <message>
+        <source>no tool frame: it needs calibration points 1, 2 (on the tool&apos;s Z axis) and 3 (on its X axis); %1 measured point %2</source>
+        <translation>无工具坐标系：需要标定点 1、2（位于工具 Z 轴上）和 3（位于其 X 轴上）；%1 仅测量了标定点 %2</translation>
+    </message>
+    <message>
+        <source>no tool frame: it needs calibration points 1, 2 (on the tool&apos;s Z axis) and 3 (on its X axis); %1 measured points %2</source>
+        <translation>无工具坐标系：需要标定点 1、2（位于工具 Z 轴上）和 3（位于其 X 轴上）；%1 仅测量了标定点 %2</translation>
+    </message>
+    <message>
+        <source>registration: point lists differ in length</source>
+        <translation>配准：点列表长度不一致</translation>
+    </message>
+    <message>
+        <source>registration needs at least 3 calibration points measured by both robots</source>
+        <translation>配准需要至少 3 个由两台机器人共同测量的标定点</translation>
+    </message>
+    <message>
+        <source>registration: weights must be positive</source>
+        <translation>配准：权重必须为正</translation>
+    </message>
+    <message>
+        <source>the calibration points are collinear: the rotation about their common line is undetermined; point 3 must lie off the line through points 1 and 2</source>
+        <translation>标定点共线：绕其公共直线的旋转无法确定；标定点 3 必须偏离过标定点 1 和 2 的直线</translation>
+    </message>
+    <message>
+        <source>joint solve: inconsistent problem sizes</source>
+        <translation>联合求解：问题规模不一致</translation>
+    </message>
+    <message>
+        <source>joint solve: %1 wire lengths for %2 unknowns</source>
+        <translation>联合求解：%1 个拉线长度对应 %2 个未知量</translation>
+    </message>
+    <message>
+        <source>joint solve: the data do not determine every unknown (the calibration points may be collinear)</source>
+        <translation>联合求解：数据无法确定全部未知量（标定点可能共线）</translation>
+    </message>
+    <message>
+        <source>joint solve diverged</source>
+        <translation>联合求解发散</translation>
+    </message>
+    <message>
+        <source>invalid options: %1</source>
+        <translation>选项无效：%1</translation>
+    </message>
+    <message>
+        <source>no samples: the input holds no robot</source>
+        <translation>无样本：输入中没有机器人</translation>
+    </message>
+    <message>
+        <source>the reference robot is not in the input</source>
+        <translation>输入中没有参考机器人</translation>
+    </message>
+    <message>
+        <source>robot &apos;%1&apos; appears twice</source>
+        <translation>机器人“%1”出现了两次</translation>
+    </message>
+    <message>
+        <source>robot &apos;%1&apos; has no samples</source>
+        <translation>机器人“%1”没有样本</translation>
+    </message>
+    <message>
+        <source>robot &apos;%1&apos; point %2 sample %3: non-finite value</source>
+        <translation>机器人“%1”标定点 %2 样本 %3：数值无效（非有限值）</translation>
+    </message>
+    <message>
+        <source>robot &apos;%1&apos; point %2 has %3 enabled samples; at least 4 are needed (10 or more recommended): teach more poses</source>
+        <translation>机器人“%1”在标定点 %2 处有 %3 个启用的样本；至少需要 4 个（建议 10 个以上）：请示教更多位姿</translation>
+    </message>
+    <message>
+        <source>solved %1 robot with frame method %2</source>
+        <translation>已用坐标系方法 %2 求解 %1 台机器人</translation>
+    </message>
+    <message>
+        <source>solved %1 robots with frame method %2</source>
+        <translation>已用坐标系方法 %2 求解 %1 台机器人</translation>
+    </message>
+    <message>
+        <source>cannot relate %1 to %2: %3</source>
+        <translation>无法建立 %1 与 %2 之间的关系：%3</translation>
+    </message>
+    <message>
+        <source>%1 point %2: the mirror solution could not be ruled out with confidence; teach poses at different distances from the teach plane</source>
+        <translation>%1 标定点 %2：无法可靠地排除镜像解；请在距示教平面不同距离处示教位姿</translation>
+    </message>
+    <message>
+        <source>%1 point %2: mirror solution resolved only by the layout prior; teach poses at different distances from the teach plane, or give the nominal tool geometry</source>
+        <translation>%1 标定点 %2：镜像解仅依据布局先验判定；请在距示教平面不同距离处示教位姿，或提供工具的名义几何尺寸</translation>
+    </message>
+    <message>
+        <source>frame method &apos;paper&apos;: eqs. (6), (8), (9) as printed; tool_frame and T_reference_robot are NOT rigid transforms (columns of length about 0.85); use only to compare with the paper&apos;s published numbers</source>
+        <translation>坐标系方法“paper”：按论文原式 (6)、(8)、(9) 计算；tool_frame 和 T_reference_robot 不是刚体变换（列向量长度约为 0.85）；仅用于与论文公布的数值比较</translation>
+    </message>
+    <message>
+        <source>acceptance check failed: %1 point %2 validation sample %3 measured %4 mm, predicted %5 mm (allowed %6 mm): do not export; re-check the tool and re-teach that point</source>
+        <translation>验收检查未通过：%1 标定点 %2 验证样本 %3 测量值 %4 mm，预测值 %5 mm（允许 %6 mm）：请勿导出；请重新检查工具并重新示教该标定点</translation>
+    </message>
+    <message>
+        <source>%1 point %2: rejected sample %3; check them, re-teach or re-enable them if they are right</source>
+        <translation>%1 标定点 %2：已剔除样本 %3；请检查，重新示教，或在其正确时重新启用</translation>
+    </message>
+    <message>
+        <source>%1 point %2: rejected samples %3; check them, re-teach or re-enable them if they are right</source>
+        <translation>%1 标定点 %2：已剔除样本 %3；请检查，重新示教，或在其正确时重新启用</translation>
+    </message>
+    <message>
+        <source>%1 point %2: rejected sample %3 (stale reading, repeats the previous value: %4); check them, re-teach or re-enable them if they are right</source>
+        <translation>%1 标定点 %2：已剔除样本 %3（过期读数，与前一个值相同：%4）；请检查，重新示教，或在其正确时重新启用</translation>
+    </message>
+    <message>
+        <source>%1 point %2: rejected samples %3 (stale reading, repeats the previous value: %4); check them, re-teach or re-enable them if they are right</source>
+        <translation>%1 标定点 %2：已剔除样本 %3（过期读数，与前一个值相同：%4）；请检查，重新示教，或在其正确时重新启用</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <comment>a robot&apos;s name, then what is said of it</comment>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>distance between points %1 and %2 differs by %3 mm between robots: a point is measured badly; check its residuals and re-teach it</source>
+        <translation>标定点 %1 与 %2 之间的距离在各机器人之间相差 %3 mm：有标定点测量不佳；请检查其残差并重新示教</translation>
+    </message>
+    <message>
+        <source>At the calibration tool the pose of %1 is known to %2 mm (1 sigma, r95 %3 mm); at %1&apos;s base origin, %4 mm from the tool, to %5 mm (r95 %6 mm).</source>
+        <translation>在标定工具处，%1 的位姿精度为 %2 mm（1 sigma，r95 %3 mm）；在距工具 %4 mm 的 %1 基座原点处，精度为 %5 mm（r95 %6 mm）。</translation>
+    </message>
+    <message>
+        <source>At the calibration tool the pose of %1 is known to %2 mm (1 sigma, r95 %3 mm); at the point of use, %4 mm from the tool, to %5 mm (r95 %6 mm).</source>
+        <translation>在标定工具处，%1 的位姿精度为 %2 mm（1 sigma，r95 %3 mm）；在距工具 %4 mm 的作业点处，精度为 %5 mm（r95 %6 mm）。</translation>
+    </message>
+    <message>
+        <source>The rotation uncertainty (%1 deg) times the lever arm of %2 mm from the tool to %3&apos;s base origin dominates: the calibration points span only %4 mm.</source>
+        <translation>主要误差来自旋转不确定度（%1 度）乘以从工具到 %3 基座原点 %2 mm 的力臂：标定点的分布范围仅为 %4 mm。</translation>
+    </message>
+    <message>
+        <source>The rotation uncertainty (%1 deg) times the lever arm of %2 mm from the tool to the point of use dominates: the calibration points span only %3 mm.</source>
+        <translation>主要误差来自旋转不确定度（%1 度）乘以从工具到作业点 %2 mm 的力臂：标定点的分布范围仅为 %3 mm。</translation>
+    </message>
+    <message>
+        <source>Spreading the calibration points twice as far apart (%1 mm) would bring it to about %2 mm; teaching twice as many poses to about %3 mm.</source>
+        <translation>若将标定点间距扩大一倍（%1 mm），可降至约 %2 mm；若示教位姿数量加倍，可降至约 %3 mm。</translation>
+    </message>
+    <message>
+        <source>needs calibration points 1, 2 and 3</source>
+        <translation>需要标定点 1、2 和 3</translation>
+    </message>
+    <message>
+        <source>point %1 has %2 usable samples; each half needs at least 4</source>
+        <translation>标定点 %1 有 %2 个可用样本；每一半至少需要 4 个</translation>
+    </message>
+    <message>
+        <source>half %1: %2</source>
+        <translation>第 %1 半：%2</translation>
+    </message>
+    <message>
+        <source>split-half %1, %2</source>
+        <translation>分半检验第 %1 半，%2</translation>
+    </message>
+    <message>
+        <source>samples %1-%2 vs %3-%4</source>
+        <translation>样本 %1-%2 对比 %3-%4</translation>
+    </message>
+    <message>
+        <source>no robot named &apos;%1&apos; in the result</source>
+        <translation>结果中没有名为“%1”的机器人</translation>
+    </message>
+    <message>
+        <source>robot &apos;%1&apos; has no pose in the result (it needs at least the three calibration points)</source>
+        <translation>结果中机器人“%1”没有位姿（至少需要三个标定点）</translation>
+    </message>
+    <message>
+        <source>robot &apos;%1&apos; has no calibration tool frame</source>
+        <translation>机器人“%1”没有标定工具坐标系</translation>
+    </message>
+    <message>
+        <source>robot &apos;%1&apos; has no calibration tool frame: %2</source>
+        <translation>机器人“%1”没有标定工具坐标系：%2</translation>
+    </message>
+    <message>
+        <source>robots &apos;%1&apos; and &apos;%2&apos; both need a pose in the result</source>
+        <translation>机器人“%1”和“%2”在结果中都需要有位姿</translation>
+    </message>
+    <message>
+        <source>only successful calibrations can be compared</source>
+        <translation>只能比较成功的标定</translation>
+    </message>
+    <message>
+        <source>the two calibrations use different reference robots (%1 and %2): their poses are in different frames</source>
+        <translation>两次标定使用了不同的参考机器人（%1 和 %2）：其位姿位于不同的坐标系中</translation>
+    </message>
+    <message>
+        <source>not in both calibrations: %1</source>
+        <translation>未同时出现在两次标定中：%1</translation>
+    </message>
+    <message>
+        <source>no robot located in both calibrations</source>
+        <translation>没有在两次标定中都已定位的机器人</translation>
+    </message>
+    <message>
+        <source>session %1 has not been solved</source>
+        <translation>会话 %1 尚未求解</translation>
+    </message>
+    <message>
+        <source>%1 %2</source>
+        <comment>a robot&apos;s name, then what is said of one of its points (point 3: ...)</comment>
+        <translation>%1 %2</translation>
+    </message>
+</context>
+<context>
     <name>ExportFormat</name>
     <message>
         <source>ABB RAPID wobjdata (mm; quaternion q1 = w first, q1 &gt;= 0)</source>
@@ -42,6 +314,29 @@
     <message>
         <source>4x4 matrix as text, rows (mm)</source>
         <translation>4x4 矩阵，文本格式，按行（mm）</translation>
+    </message>
+</context>
+<context>
+    <name>SampleStatus</name>
+    <message>
+        <source>used</source>
+        <translation>已使用</translation>
+    </message>
+    <message>
+        <source>disabled</source>
+        <translation>已禁用</translation>
+    </message>
+    <message>
+        <source>validation</source>
+        <translation>验证</translation>
+    </message>
+    <message>
+        <source>outlier</source>
+        <translation>异常值</translation>
+    </message>
+    <message>
+        <source>stale</source>
+        <translation>过期读数</translation>
     </message>
 </context>
 <context>
@@ -770,6 +1065,14 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
         <source>Cannot write %1: %2</source>
         <translation>无法写入 %1：%2</translation>
     </message>
+    <message>
+        <source>%1 (reference)</source>
+        <translation>%1（参考）</translation>
+    </message>
+    <message>
+        <source>%1 (not located yet)</source>
+        <translation>%1（尚未定位）</translation>
+    </message>
 </context>
 <context>
     <name>wirecal::ui::SessionController</name>
@@ -856,6 +1159,10 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
     <message>
         <source>Robot %1</source>
         <translation>机器人 %1</translation>
+    </message>
+    <message>
+        <source>Calibration %1</source>
+        <translation>标定 %1</translation>
     </message>
 </context>
 <context>

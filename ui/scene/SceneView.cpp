@@ -10,6 +10,7 @@
 #include <QAction>
 #include <QElapsedTimer>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QImageWriter>
 #include <QKeyEvent>
@@ -50,6 +51,28 @@
 namespace wirecal::ui {
 
 namespace {
+
+// VTK's own fonts have Latin glyphs only: labels in Chinese (robot names, "(reference)") are drawn with
+// a CJK font when one of the usual ones is installed (Debian's fonts-wqy-microhei, which the package
+// recommends; Noto CJK; Windows' Microsoft YaHei).
+const std::string& cjkFontFile() {
+  static const std::string path = [] {
+    for (const char* f :
+         {"/usr/share/fonts/truetype/wqy/wqy-microhei.ttc", "/usr/share/fonts/truetype/wqy/wqy-zenhei.ttc",
+          "/usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc",
+          "/usr/share/fonts/truetype/droid/DroidSansFallbackFull.ttf", "C:/Windows/Fonts/msyh.ttc",
+          "C:/Windows/Fonts/simhei.ttf"})
+      if (QFileInfo::exists(QString::fromLatin1(f))) return std::string(f);
+    return std::string();
+  }();
+  return path;
+}
+
+// True when the UTF-8 text has characters beyond the Latin, Greek and Cyrillic ones VTK's fonts draw.
+bool needsCjkFont(const std::string& utf8) {
+  const QString t = QString::fromStdString(utf8);
+  return std::any_of(t.begin(), t.end(), [](QChar c) { return c.unicode() >= 0x0500; });
+}
 
 using session::Mat4;
 using session::SceneData;
@@ -364,6 +387,12 @@ struct SceneView::Impl {
       l.actor->SetInput(s.text.c_str());
       l.anchor->SetValue(s.at.x(), s.at.y(), s.at.z());
       auto* tp = l.actor->GetTextProperty();
+      if (needsCjkFont(s.text) && !cjkFontFile().empty()) {
+        tp->SetFontFamily(VTK_FONT_FILE);
+        tp->SetFontFile(cjkFontFile().c_str());
+      } else {
+        tp->SetFontFamilyToArial();
+      }
       switch (s.style) {
         case LabelSpec::Robot:  // centred above the body
           tp->SetFontSize(16);
@@ -458,8 +487,11 @@ void SceneView::Impl::build(const SceneData& s) {
     int below = 0;
     for (const auto& other : specs)
       if (other.style == LabelSpec::Robot && (other.at - top).norm() < 1) ++below;
-    specs.push_back(
-        {r.located ? r.label : r.label + " (not located yet)", top, Layer::Robots, LabelSpec::Robot, below});
+    // The label in the operator's language (core's label is the report's English one).
+    QString label = QString::fromStdString(r.robot.empty() ? r.label : r.robot);
+    if (r.is_reference) label = tr("%1 (reference)").arg(label);
+    if (!r.located) label = tr("%1 (not located yet)").arg(label);
+    specs.push_back({label.toStdString(), top, Layer::Robots, LabelSpec::Robot, below});
   }
   setGeometry(bodies, body_mesh.take());
   setGeometry(ghost_bodies, ghost_mesh.take());
@@ -487,7 +519,7 @@ void SceneView::Impl::build(const SceneData& s) {
   for (const auto& t : s.teach_points) {
     Rgb c = {90, 100, 110};
     for (const auto& r : s.robots)
-      if (r.label == t.robot || r.label.rfind(t.robot + " (", 0) == 0) c = darker(brandColor(r.brand), 0.45);
+      if (r.robot == t.robot) c = darker(brandColor(r.brand), 0.45);
     teach_mesh.add(teach_sphere->GetOutput(), translation(t.p_ref_mm), c);
     bounds.add(t.p_ref_mm, kTeachRadius_mm);
   }

@@ -1,10 +1,14 @@
 #pragma once
 // Texts that core produces in English, in the operator's language: sensor faults (by class, with
-// core's technical detail kept for the tool tip) and the controller formats' descriptions.
+// core's technical detail kept for the tool tip), the controller formats' descriptions, the solver's
+// messages (by code, with their numbers in the operator's locale), capture refusals and sample states.
 
 #include <QString>
 
+#include "calib/Message.h"
+#include "calib/Multilateration.h"
 #include "exporters/Exporters.h"
+#include "sensor/Poller.h"
 #include "sensor/WireSensor.h"
 
 namespace wirecal::ui {
@@ -15,5 +19,14 @@ QString faultText(const sensor::Fault& fault);
 QString faultDetail(const sensor::Fault& fault);
 // "abb-rapid - ABB RAPID wobjdata (mm; quaternion q1 = w first, q1 >= 0)" in the operator's language.
 QString formatLabel(exporters::Format format);
+
+// A message of core (warning, advice, why something failed) worded by its code; numbers in the
+// operator's locale. A message without a code, or with a code this wizard does not know, is shown in
+// core's English words (Message::text). Plain text (escape it for rich text).
+QString messageText(const calib::Message& message);
+// Why a capture was refused ("the reading is not steady ..."), or core's text for an unknown reason.
+QString captureText(const sensor::Capture& capture);
+// "used", "outlier", "stale", ... as the samples table shows a sample's state.
+QString sampleStatusText(calib::SampleStatus status);
 
 }  // namespace wirecal::ui

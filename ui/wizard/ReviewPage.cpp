@@ -20,6 +20,7 @@
 #include "geometry/Conventions.h"
 #include "session/TcpText.h"
 #include "ui/scene/SceneView.h"
+#include "ui/wizard/CoreText.h"
 #include "ui/wizard/Pages.h"
 #include "ui/wizard/SceneWidget.h"
 
@@ -39,6 +40,10 @@ void ReviewPage::writeReport(const QString& path) {
 namespace {
 QString qs(const std::string& s) {
   return QString::fromStdString(s).toHtmlEscaped();
+}
+// Core's message in the operator's language, for rich text.
+QString html(const calib::Message& m) {
+  return messageText(m).toHtmlEscaped();
 }
 QString num(double v, int d = 2) {
   return QLocale().toString(v, 'f', d);
@@ -137,9 +142,9 @@ void ReviewPage::refresh() {
   QString h;
   if (c_->resultIsPartial()) {
     h += tr("<h3>Teaching is not complete</h3><p>%1</p><p>The points fitted so far are listed below.</p>")
-             .arg(qs(res->message));
+             .arg(html(res->status_message));
   } else if (!res->ok()) {
-    h += tr("<h3 style='color:#b91c1c'>The calibration failed</h3><p>%1</p>").arg(qs(res->message));
+    h += tr("<h3 style='color:#b91c1c'>The calibration failed</h3><p>%1</p>").arg(html(res->status_message));
   } else {
     h += tr("<h3>Robot bases in the frame of %1</h3>").arg(c_->reference().toHtmlEscaped());
     for (const auto& r : res->robots) {
@@ -164,8 +169,8 @@ void ReviewPage::refresh() {
         h += tr("; at the point of use sd %1 mm (95 %: %2 mm)")
                  .arg(num(r.at_point_of_use->sd_mm, 3), num(r.at_point_of_use->r95_mm, 3));
       h += QStringLiteral("</p>");
-      for (const auto& a : r.uncertainty_advice)
-        h += QStringLiteral("<p style='color:#374151'>%1</p>").arg(qs(a));
+      for (const auto& a : r.advice_messages)
+        h += QStringLiteral("<p style='color:#374151'>%1</p>").arg(html(a));
     }
     h += tr("<h3>Checks</h3><ul>");
     for (const auto& d : res->checks.inter_point_distances) {
@@ -180,9 +185,10 @@ void ReviewPage::refresh() {
     for (const auto& s : res->checks.split_half) {
       if (s.ok)
         h += tr("<li>Split-half repeatability %1 (%2): %3 mm, %4 deg</li>")
-                 .arg(qs(s.robot), qs(s.halves), num(s.delta_position_mm, 3), num(s.rotation_angle_deg, 4));
+                 .arg(qs(s.robot), html(s.halves_message), num(s.delta_position_mm, 3),
+                      num(s.rotation_angle_deg, 4));
       else
-        h += tr("<li>Split-half %1: %2</li>").arg(qs(s.robot), qs(s.note));
+        h += tr("<li>Split-half %1: %2</li>").arg(qs(s.robot), html(s.note_message));
     }
     const auto& v = res->checks.validation;
     if (v.samples.empty()) {
@@ -200,13 +206,15 @@ void ReviewPage::refresh() {
     }
     h += QStringLiteral("</ul>");
   }
+  // A solve lists every warning, the point fits' among them; while teaching, the fits so far have theirs.
   QStringList warnings;
-  for (const auto& w : res->warnings)
-    warnings << qs(w);
-  for (const auto& r : res->robots)
-    for (const auto& p : r.points)
-      for (const auto& w : p.fit.warnings)
-        warnings << qs(w);
+  for (const auto& w : res->warning_messages)
+    warnings << html(w);
+  if (c_->resultIsPartial())
+    for (const auto& r : res->robots)
+      for (const auto& p : r.points)
+        for (const auto& w : p.fit.warning_messages)
+          warnings << html(calib::forRobot(w, r.name));
   if (!warnings.isEmpty())
     h += tr("<h3>Warnings</h3><ul><li>%1</li></ul>").arg(warnings.join(QStringLiteral("</li><li>")));
   summary_->setHtml(h);
@@ -232,7 +240,7 @@ void ReviewPage::refresh() {
                        new QTableWidgetItem(f.ok ? QStringLiteral("%1, %2, %3")
                                                        .arg(num(f.position_mm.x()), num(f.position_mm.y()),
                                                             num(f.position_mm.z()))
-                                                 : QString::fromStdString(f.error)));
+                                                 : messageText(f.error_message)));
       points_->setItem(i, 3, new QTableWidgetItem(num(f.rms_mm, 3)));
       points_->setItem(i, 4, new QTableWidgetItem(num(f.sd_mm(), 3)));
       points_->setItem(i, 5, new QTableWidgetItem(QString::number(f.used)));

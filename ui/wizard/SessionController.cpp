@@ -1,4 +1,5 @@
 #include "ui/wizard/SessionController.h"
+#include "ui/wizard/CoreText.h"
 #include "ui/wizard/Text.h"
 
 #include <QCoreApplication>
@@ -77,7 +78,8 @@ void SessionController::newSession() {
   session_ = {};
   session_.id = session::newSessionId();
   session_.created = session::nowIso8601();
-  session_.name = "Calibration " + session_.created.substr(0, 10);
+  // The default name in the operator's language, stored as shown (like the robots' names below).
+  session_.name = tr("Calibration %1").arg(qs(session_.created.substr(0, 10))).toStdString();
   session_.status = "teaching";
   // Default names in the operator's language; the operator renames them on the Setup page.
   session_.robots = {{tr("Robot %1").arg(1).toStdString(), "abb"},
@@ -164,12 +166,17 @@ session::ResultComparison SessionController::compareSessions(const QString& a, c
   for (int i = 0; i < 2; ++i) {
     const auto rec = store_ ? store_->latestResult(ids[i].toStdString()) : std::nullopt;
     if (!rec) {
-      none.note = "session " + ids[i].toStdString() + " has not been solved";
+      calib::Message m;
+      m.code = calib::MessageCode::CompareNotSolved;
+      m.other = ids[i].toStdString();
+      none.note_message = calib::composed(std::move(m));
+      none.note = none.note_message.text;
       return none;
     }
     std::string error;
     r[i] = session::parseStoredResult(rec->json, &error);
     if (!r[i]) {
+      none.note_message = calib::plainMessage(error);
       none.note = error;
       return none;
     }
@@ -537,7 +544,7 @@ CaptureOutcome SessionController::capture(const std::string& robot, int point, c
     }
     const sensor::Capture c = poller_->capture(true);
     if (!c.ok) {
-      o.message = qs(c.error);
+      o.message = captureText(c);
       return o;
     }
     s.wire_length_mm = c.length_mm;
@@ -680,7 +687,7 @@ exporters::ExportResult SessionController::exportText(const std::string& robot,
   }
   const auto sel = exporters::selectTransform(*result_, robot, target, format);
   if (!sel.ok) {
-    if (error) *error = qs(sel.error);
+    if (error) *error = messageText(sel.error_message);
     return r;
   }
   exporters::ExportMeta meta = sel.meta;

@@ -18,6 +18,7 @@
 #include <cmath>
 
 #include "session/TcpText.h"
+#include "ui/wizard/CoreText.h"
 #include "ui/wizard/Pages.h"
 #include "ui/wizard/SceneWidget.h"
 #include "ui/wizard/Text.h"
@@ -300,15 +301,19 @@ void TeachPage::refreshSamples() {
     QString residual, status = !s->enabled     ? tr("rejected: %1").arg(qs(s->reason))
                                : s->validation ? tr("validation")
                                                : tr("used");
+    bool used = s->enabled && !s->validation;
     if (pr && list.size() >= 4)
       for (const auto& sf : pr->fit.samples)
         if (sf.sample == s->sample) {
           residual = mm(sf.residual_mm, 3);
-          if (s->enabled) status = QString::fromLatin1(calib::sampleStatusName(sf.status));
+          if (s->enabled) {
+            status = sampleStatusText(sf.status);
+            used = sf.status == calib::SampleStatus::Used;
+          }
         }
     table_->setItem(i, 5, new QTableWidgetItem(residual));
     auto* st = new QTableWidgetItem(status);
-    if (status != QLatin1String("used")) st->setForeground(QColor(0xb9, 0x1c, 0x1c));
+    if (!used) st->setForeground(QColor(0xb9, 0x1c, 0x1c));
     table_->setItem(i, 6, st);
     if (s->sample == keep) table_->selectRow(i);
   }
