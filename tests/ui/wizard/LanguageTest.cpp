@@ -1,7 +1,11 @@
 // The wizard in German and Chinese: every page is visited once in English and once in the language,
-// and every visible text (labels, buttons, tabs, headers, list and combo items, placeholders, tool
-// tips) is compared: a text that is still the English one, and is more than names, numbers and units,
-// is an untranslated string. Numbers on screen follow the language's locale.
+// and every visible text (labels, buttons, tabs, headers, table cells, list and combo items,
+// placeholders, tool tips, each line of a text view) is compared: a text that is still the English one,
+// and is more than names, numbers and units, is an untranslated string. The pages are those of a new
+// session, then Teach and Review of a solved session whose solve warns and advises (outliers, a stale
+// reading, a nearly coplanar teach layout, a failed acceptance check) and of a session still being
+// taught, where core's texts (warnings, advice, checks, sample states) are on screen. Numbers on screen
+// follow the language's locale.
 
 #include <catch2/catch.hpp>
 
@@ -15,14 +19,20 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QRegularExpression>
+#include <QScrollBar>
 #include <QTabBar>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextDocument>
+#include <QTextEdit>
 #include <map>
 #include <set>
 
+#include "calib/Calibration.h"
+#include "session/SessionFile.h"
+#include "store/Store.h"
+#include "support/SyntheticScene.h"
 #include "ui/wizard/Language.h"
 #include "ui/wizard/WizardWindow.h"
 
@@ -74,10 +84,82 @@ void collect(QWidget* page, const QString& page_name, Texts& out) {
     if (auto* lw = qobject_cast<QListWidget*>(w))
       for (int i = 0; i < lw->count(); ++i)
         add(QStringLiteral("item%1").arg(i), lw->item(i)->text());
-    if (auto* tw = qobject_cast<QTableWidget*>(w))
+    if (auto* tw = qobject_cast<QTableWidget*>(w)) {
       for (int i = 0; i < tw->columnCount(); ++i)
         if (auto* h = tw->horizontalHeaderItem(i)) add(QStringLiteral("header%1").arg(i), h->text());
+      for (int r = 0; r < tw->rowCount(); ++r)
+        for (int i = 0; i < tw->columnCount(); ++i)
+          if (auto* item = tw->item(r, i)) add(QStringLiteral("cell%1,%2").arg(r).arg(i), item->text());
+    }
+    // A text view line by line, so that one untranslated warning among translated ones is found.
+    if (auto* e = qobject_cast<QTextEdit*>(w)) {
+      const QStringList lines = e->toPlainText().split(QLatin1Char('\n'));
+      for (int i = 0; i < lines.size(); ++i)
+        add(QStringLiteral("line%1").arg(i), lines[i]);
+    }
   }
+}
+
+// The paper-like cell with faults that make the solve warn: outliers, a stale reading, a nearly coplanar
+// teach layout, a held-out sample 5 mm off (the acceptance check fails). `partial`: one point of the
+// second robot has only 3 samples (still teaching).
+session::Session faultySession(bool partial) {
+  testing::CellSpec spec;
+  spec.seed = 41;
+  spec.names = {"ABB", "KUKA"};
+  spec.outliers = {{1, 0, 3}, {0, 2, 8}};
+  spec.stale = {{1, 1, 5}};
+  spec.coplanar = {{1, 2}};
+  const testing::Cell cell = testing::makeCell(spec);
+  session::Session s = testing::sessionFromCell(cell, spec, {"abb", "kuka"});
+  s.id = session::newSessionId();
+  s.name = partial ? "KUKA 2" : "KUKA 1";
+  s.created = "2026-12-01T08:00:00Z";
+  s.reference = "ABB";
+  s.status = "teaching";
+  session::Sample held = s.samples.front();  // ABB point 1
+  for (const auto& x : s.samples)
+    if (x.robot == held.robot && x.point == held.point) held.sample = std::max(held.sample, x.sample + 1);
+  held.validation = true;
+  held.wire_length_mm += 5.0;
+  s.samples.push_back(held);
+  if (partial)
+    std::erase_if(s.samples,
+                  [](const session::Sample& x) { return x.robot == "KUKA" && x.point == 3 && x.sample > 3; });
+  return s;
+}
+
+// Teach and Review of a stored session, opened and solved as the operator would.
+void visitSolved(const QString& data_dir, const session::Session& s, const QString& name,
+                 const QString& language, Texts& texts) {
+  {
+    std::string error;
+    auto db =
+        store::Store::open(QDir(data_dir).filePath(QStringLiteral("wirecal.sqlite")).toStdString(), &error);
+    REQUIRE(db);
+    REQUIRE(db->saveSession(s, &error));
+  }
+  SessionController c(data_dir);
+  WizardWindow w(&c);
+  w.resize(1366, 768);
+  w.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  QString error;
+  REQUIRE(c.openSession(QString::fromStdString(s.id), &error));
+  REQUIRE(QTest::qWaitFor([&] { return !c.solving() && c.result() && c.plan(); }, 30000));
+  w.goTo(WizardWindow::Teach);
+  QApplication::processEvents();
+  collect(&w, name + QStringLiteral("-teach"), texts);
+  w.goTo(WizardWindow::Review);
+  QApplication::processEvents();
+  collect(&w, name + QStringLiteral("-review"), texts);
+  CHECK(w.width() <= 1366);
+  // For a look by eye: the summary scrolled to the checks and warnings.
+  if (auto* summary = w.findChild<QTextEdit*>(QStringLiteral("reviewSummary")))
+    summary->verticalScrollBar()->setValue(summary->verticalScrollBar()->maximum());
+  QDir().mkpath(QStringLiteral(WIRECAL_ARTIFACT_DIR));
+  w.grab().save(QDir(QStringLiteral(WIRECAL_ARTIFACT_DIR))
+                    .filePath(QStringLiteral("lang-%1-%2-review.png").arg(language, name)));
 }
 
 // Every page of a fresh wizard: Start, then a new session through Setup, Teach, Review, Export, History.
@@ -110,6 +192,18 @@ Texts visitPages(const QString& data_dir, const QString& language) {
   page(WizardWindow::Review, "review");
   page(WizardWindow::Export, "export");
   page(WizardWindow::History, "history");
+
+  // Core's texts on screen: a solved session that warns and advises, and one still being taught.
+  QTemporaryDir solved, partial;
+  const session::Session faulty = faultySession(false);
+  visitSolved(solved.path(), faulty, QStringLiteral("solved"), language, texts);
+  const auto problem = faulty.toProblem("ABB");
+  REQUIRE(problem);
+  const auto result = calib::solveCalibration(*problem, calib::CalibrationOptions{});
+  REQUIRE(result.ok());
+  CHECK(result.warning_messages.size() >= 4);  // outliers, the stale reading, the coplanar layout, the gate
+  CHECK_FALSE(result.checks.validation.passed);
+  visitSolved(partial.path(), faultySession(true), QStringLiteral("partial"), language, texts);
   return texts;
 }
 
