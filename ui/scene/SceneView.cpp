@@ -15,6 +15,7 @@
 #include <QImageWriter>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QLocale>
 #include <QMessageBox>
 #include <QPainter>
 #include <QSaveFile>
@@ -589,7 +590,7 @@ void SceneView::Impl::updateLegend(double scale_mm) {
   legend_scale->setToolTip(
       tr("Wire colour: |measured - predicted length| from 0 (green) to %1 mm or more (red). Grey: not "
          "solved yet. Dark grey dashes: rejected (outlier, stale or disabled).")
-          .arg(scale_mm, 0, 'f', 2));
+          .arg(QLocale().toString(scale_mm, 'f', 2)));
 }
 
 SceneView::SceneView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>()) {
@@ -724,7 +725,7 @@ SceneView::~SceneView() {
 
 void SceneView::setScene(const SceneData& scene) {
   d_->build(scene);
-  d_->legend_max->setText(tr("%1 mm").arg(scene.residual_scale_mm, 0, 'f', 2));
+  d_->legend_max->setText(tr("%1 mm").arg(QLocale().toString(scene.residual_scale_mm, 'f', 2)));
   d_->applyVisibility();
   if (!d_->camera_fitted && !d_->bounds.empty()) {
     resetView();
