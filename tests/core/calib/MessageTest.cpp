@@ -230,7 +230,9 @@ TEST_CASE("The paper's data with a point of use, in paper mode, single robot and
   const auto& w = single.checks.split_half.at(0).warning_messages.at(0);
   CHECK(w.ints == std::vector<int>{2});
   REQUIRE(w.cause.size() == 1);
-  CHECK(w.cause[0].code == MessageCode::PointCoplanar);
+  // The half's teach points lie flat (whether a mirror of the half's fit is found depends on the starts).
+  CHECK(
+      (w.cause[0].code == MessageCode::PointCoplanar || w.cause[0].code == MessageCode::PointCoplanarMirror));
   CHECK(w.cause[0].point == 1);
 
   const auto one = solveCalibration(load("robotcali/irb120_single_point.csv"), CalibrationOptions{});
