@@ -10,10 +10,12 @@
 #include <QAction>
 #include <QElapsedTimer>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QImageWriter>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QLocale>
 #include <QMessageBox>
 #include <QPainter>
 #include <QSaveFile>
@@ -50,6 +52,28 @@
 namespace wirecal::ui {
 
 namespace {
+
+// VTK's own fonts have Latin glyphs only: labels in Chinese (robot names, "(reference)") are drawn with
+// a CJK font when one of the usual ones is installed (Debian's fonts-wqy-microhei, which the package
+// recommends; Noto CJK; Windows' Microsoft YaHei).
+const std::string& cjkFontFile() {
+  static const std::string path = [] {
+    for (const char* f :
+         {"/usr/share/fonts/truetype/wqy/wqy-microhei.ttc", "/usr/share/fonts/truetype/wqy/wqy-zenhei.ttc",
+          "/usr/share/fonts/opentype/noto/NotoSansCJK-Regular.ttc",
+          "/usr/share/fonts/truetype/droid/DroidSansFallbackFull.ttf", "C:/Windows/Fonts/msyh.ttc",
+          "C:/Windows/Fonts/simhei.ttf"})
+      if (QFileInfo::exists(QString::fromLatin1(f))) return std::string(f);
+    return std::string();
+  }();
+  return path;
+}
+
+// True when the UTF-8 text has characters beyond the Latin, Greek and Cyrillic ones VTK's fonts draw.
+bool needsCjkFont(const std::string& utf8) {
+  const QString t = QString::fromStdString(utf8);
+  return std::any_of(t.begin(), t.end(), [](QChar c) { return c.unicode() >= 0x0500; });
+}
 
 using session::Mat4;
 using session::SceneData;
@@ -364,6 +388,12 @@ struct SceneView::Impl {
       l.actor->SetInput(s.text.c_str());
       l.anchor->SetValue(s.at.x(), s.at.y(), s.at.z());
       auto* tp = l.actor->GetTextProperty();
+      if (needsCjkFont(s.text) && !cjkFontFile().empty()) {
+        tp->SetFontFamily(VTK_FONT_FILE);
+        tp->SetFontFile(cjkFontFile().c_str());
+      } else {
+        tp->SetFontFamilyToArial();
+      }
       switch (s.style) {
         case LabelSpec::Robot:  // centred above the body
           tp->SetFontSize(16);
@@ -458,8 +488,11 @@ void SceneView::Impl::build(const SceneData& s) {
     int below = 0;
     for (const auto& other : specs)
       if (other.style == LabelSpec::Robot && (other.at - top).norm() < 1) ++below;
-    specs.push_back(
-        {r.located ? r.label : r.label + " (not located yet)", top, Layer::Robots, LabelSpec::Robot, below});
+    // The label in the operator's language (core's label is the report's English one).
+    QString label = QString::fromStdString(r.robot.empty() ? r.label : r.robot);
+    if (r.is_reference) label = tr("%1 (reference)").arg(label);
+    if (!r.located) label = tr("%1 (not located yet)").arg(label);
+    specs.push_back({label.toStdString(), top, Layer::Robots, LabelSpec::Robot, below});
   }
   setGeometry(bodies, body_mesh.take());
   setGeometry(ghost_bodies, ghost_mesh.take());
@@ -487,7 +520,7 @@ void SceneView::Impl::build(const SceneData& s) {
   for (const auto& t : s.teach_points) {
     Rgb c = {90, 100, 110};
     for (const auto& r : s.robots)
-      if (r.label == t.robot || r.label.rfind(t.robot + " (", 0) == 0) c = darker(brandColor(r.brand), 0.45);
+      if (r.robot == t.robot) c = darker(brandColor(r.brand), 0.45);
     teach_mesh.add(teach_sphere->GetOutput(), translation(t.p_ref_mm), c);
     bounds.add(t.p_ref_mm, kTeachRadius_mm);
   }
@@ -557,7 +590,7 @@ void SceneView::Impl::updateLegend(double scale_mm) {
   legend_scale->setToolTip(
       tr("Wire colour: |measured - predicted length| from 0 (green) to %1 mm or more (red). Grey: not "
          "solved yet. Dark grey dashes: rejected (outlier, stale or disabled).")
-          .arg(scale_mm, 0, 'f', 2));
+          .arg(QLocale().toString(scale_mm, 'f', 2)));
 }
 
 SceneView::SceneView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Impl>()) {
@@ -692,7 +725,7 @@ SceneView::~SceneView() {
 
 void SceneView::setScene(const SceneData& scene) {
   d_->build(scene);
-  d_->legend_max->setText(tr("%1 mm").arg(scene.residual_scale_mm, 0, 'f', 2));
+  d_->legend_max->setText(tr("%1 mm").arg(QLocale().toString(scene.residual_scale_mm, 'f', 2)));
   d_->applyVisibility();
   if (!d_->camera_fitted && !d_->bounds.empty()) {
     resetView();
