@@ -1165,6 +1165,10 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
         <source>Calibration %1</source>
         <translation>Kalibrierung %1</translation>
     </message>
+    <message>
+        <source>The sensor reads %1 mm, but a wire length is greater than 0 mm: check the sensor&apos;s scale and offset in Setup, or draw the wire out.</source>
+        <translation>Der Sensor zeigt %1 mm, eine Seillänge ist aber größer als 0 mm: Prüfen Sie Skalierung und Offset des Sensors in der Einrichtung, oder ziehen Sie das Seil heraus.</translation>
+    </message>
 </context>
 <context>
     <name>wirecal::ui::SetupPage</name>

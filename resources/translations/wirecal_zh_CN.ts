@@ -1164,6 +1164,10 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
         <source>Calibration %1</source>
         <translation>标定 %1</translation>
     </message>
+    <message>
+        <source>The sensor reads %1 mm, but a wire length is greater than 0 mm: check the sensor&apos;s scale and offset in Setup, or draw the wire out.</source>
+        <translation>传感器读数为 %1 mm，但拉线长度必须大于 0 mm：请在“设置”中检查传感器的比例和偏移，或将拉线拉出。</translation>
+    </message>
 </context>
 <context>
     <name>wirecal::ui::SetupPage</name>
