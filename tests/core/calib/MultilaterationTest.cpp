@@ -36,6 +36,17 @@ PointData makePoint(const Vec3& p, int n, double noise, unsigned seed, bool plan
   }
   return pd;
 }
+
+// Both mirror candidates of a flat layout: one at the point, the other through the teach plane.
+// `far_mm`: the least distance of the mirror (0: not checked).
+void checkMirrorPair(const PointFitCandidates& fit, const Vec3& p, double far_mm) {
+  REQUIRE(fit.candidates[0].ok);
+  REQUIRE(fit.ambiguous());
+  const double d0 = (fit.candidates[0].position_mm - p).norm();
+  const double d1 = (fit.candidates[1].position_mm - p).norm();
+  CHECK(std::min(d0, d1) < 2.0);
+  if (far_mm > 0) CHECK(std::max(d0, d1) > far_mm);
+}
 }  // namespace
 
 TEST_CASE("Exact data gives the exact point from the linear start alone", "[multilateration]") {
@@ -183,13 +194,8 @@ TEST_CASE("Coplanar teach points are detected and the mirror solution is kept as
           "[multilateration]") {
   const Vec3 p(1500, -100, 200);
   const auto fit = fitPoint(makePoint(p, 12, 0.05, 11, true), MultilaterationOptions{});
-  REQUIRE(fit.candidates[0].ok);
+  checkMirrorPair(fit, p, 1000.0);  // the mirror is about 2 x 600 mm away, through the teach plane
   CHECK(fit.candidates[0].nearly_coplanar);
-  REQUIRE(fit.ambiguous());
-  const double d0 = (fit.candidates[0].position_mm - p).norm();
-  const double d1 = (fit.candidates[1].position_mm - p).norm();
-  CHECK(std::min(d0, d1) < 2.0);
-  CHECK(std::max(d0, d1) > 1000.0);  // the mirror is about 2 x 600 mm away, through the teach plane
   CHECK_FALSE(fit.candidates[0].warnings.empty());
 }
 
@@ -205,12 +211,7 @@ TEST_CASE("Coplanar teach points with gross faults: both mirror candidates, each
     pd.samples[9].wire_length_mm -= 18;
     const auto fit = fitPoint(pd, MultilaterationOptions{});
     INFO("seed " << seed);
-    REQUIRE(fit.candidates[0].ok);
-    REQUIRE(fit.ambiguous());
-    const double d0 = (fit.candidates[0].position_mm - p).norm();
-    const double d1 = (fit.candidates[1].position_mm - p).norm();
-    CHECK(std::min(d0, d1) < 2.0);
-    CHECK(std::max(d0, d1) > 1000.0);
+    checkMirrorPair(fit, p, 1000.0);
     for (const auto& c : fit.candidates)
       CHECK(c.rejected() == std::vector<int>{3, 10});
   }
@@ -239,13 +240,8 @@ TEST_CASE("Teach points flat in a plane normal to a coordinate axis: both mirror
       }
       const auto fit = fitPoint(pd, MultilaterationOptions{});
       INFO("n " << n << ", seed " << seed);
-      REQUIRE(fit.candidates[0].ok);
+      checkMirrorPair(fit, p, 1000.0);  // the mirror: 2 x 600 mm away, through z = 900
       CHECK(fit.candidates[0].nearly_coplanar);
-      REQUIRE(fit.ambiguous());
-      const double d0 = (fit.candidates[0].position_mm - p).norm();
-      const double d1 = (fit.candidates[1].position_mm - p).norm();
-      CHECK(std::min(d0, d1) < 2.0);
-      CHECK(std::max(d0, d1) > 1000.0);  // the mirror: 2 x 600 mm away, through z = 900
     }
 }
 
@@ -262,11 +258,7 @@ TEST_CASE("Exactly flat teach points with gross faults: the faults are found on 
     pd.samples[11].wire_length_mm += 9;
     const auto fit = fitPoint(pd, MultilaterationOptions{});
     INFO("seed " << seed);
-    REQUIRE(fit.candidates[0].ok);
-    REQUIRE(fit.ambiguous());
-    const double d0 = (fit.candidates[0].position_mm - p).norm();
-    const double d1 = (fit.candidates[1].position_mm - p).norm();
-    CHECK(std::min(d0, d1) < 2.0);
+    checkMirrorPair(fit, p, 0);
     for (const auto& c : fit.candidates)
       CHECK(c.rejected() == std::vector<int>{3, 8, 12});
   }
