@@ -954,10 +954,6 @@
         <translation>verworfen</translation>
     </message>
     <message>
-        <source>residual (mm)</source>
-        <translation>Residuum (mm)</translation>
-    </message>
-    <message>
         <source>sample</source>
         <translation>Messwert</translation>
     </message>

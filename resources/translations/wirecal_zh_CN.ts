@@ -953,10 +953,6 @@
         <translation>已剔除</translation>
     </message>
     <message>
-        <source>residual (mm)</source>
-        <translation>残差 (mm)</translation>
-    </message>
-    <message>
         <source>sample</source>
         <translation>样本</translation>
     </message>

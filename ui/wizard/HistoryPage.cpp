@@ -11,6 +11,7 @@
 #include <QLegendMarker>
 #include <QLineEdit>
 #include <QLineSeries>
+#include <QLocale>
 #include <QPushButton>
 #include <QScatterSeries>
 #include <QSplitter>
@@ -370,6 +371,8 @@ void HistoryPage::showResolve() {
 
 void HistoryPage::showDrift(const QString& cell) {
   auto* chart = new QChart;
+  chart->setLocalizeNumbers(true);  // axis labels in the operator's number format
+  chart->setLocale(QLocale());
   chart->setTitle(cell.isEmpty() ? tr("Drift: select a session or a cell")
                                  : tr("Drift of %1 at the tool since its first calibration (mm)").arg(cell));
   const auto drift = cell.isEmpty() ? std::vector<session::DriftSeries>{} : c_->cellDrift(cell);

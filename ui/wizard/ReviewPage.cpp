@@ -7,6 +7,7 @@
 #include <QLabel>
 #include <QLegendMarker>
 #include <QLineEdit>
+#include <QLocale>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QScatterSeries>
@@ -226,6 +227,8 @@ void ReviewPage::refresh() {
   int i = 0;
   auto* chart = new QChart;
   chart->setTitle(tr("Residual per sample (mm)"));
+  chart->setLocalizeNumbers(true);  // axis labels in the operator's number format
+  chart->setLocale(QLocale());
   double ymax = 0.5;
   int xmax = 1;
   for (const auto& r : res->robots) {
@@ -273,12 +276,12 @@ void ReviewPage::refresh() {
   chart->createDefaultAxes();
   for (auto* a : chart->axes(Qt::Vertical)) {
     static_cast<QValueAxis*>(a)->setRange(-1.2 * ymax, 1.2 * ymax);
-    a->setTitleText(tr("residual (mm)"));
+    a->setTitleText(QStringLiteral("mm"));  // the chart's title says what; a longer one is cut off
   }
   for (auto* a : chart->axes(Qt::Horizontal)) {
     auto* x = static_cast<QValueAxis*>(a);
     x->setRange(0, xmax + 1);
-    x->setLabelFormat(QStringLiteral("%d"));
+    x->setLabelFormat(QStringLiteral("%.0f"));  // "%d" shows nothing when numbers are localized
     x->setTickType(QValueAxis::TicksDynamic);
     x->setTickAnchor(0);
     x->setTickInterval(xmax > 20 ? 5 : 1);

@@ -11,6 +11,7 @@
 
 #include <QAbstractButton>
 #include <QApplication>
+#include <QChartView>
 #include <QComboBox>
 #include <QDir>
 #include <QGroupBox>
@@ -154,6 +155,16 @@ void visitSolved(const QString& data_dir, const session::Session& s, const QStri
   QApplication::processEvents();
   collect(&w, name + QStringLiteral("-review"), texts);
   CHECK(w.width() <= 1366);
+  // The axis labels of every chart that shows data (the residual chart) follow the language's number
+  // format too.
+  int charts = 0;
+  for (const QChartView* v : w.findChildren<QChartView*>()) {
+    if (v->chart()->series().isEmpty()) continue;
+    ++charts;
+    CHECK(v->chart()->localizeNumbers());
+    CHECK(v->chart()->locale() == QLocale());
+  }
+  CHECK(charts > 0);
   // For a look by eye: the summary scrolled to the checks and warnings.
   if (auto* summary = w.findChild<QTextEdit*>(QStringLiteral("reviewSummary")))
     summary->verticalScrollBar()->setValue(summary->verticalScrollBar()->maximum());
