@@ -14,35 +14,101 @@ std::string SensorConfig::endpoint() const {
          std::to_string(stop_bits) + " unit " + std::to_string(unit);
 }
 
-std::string SensorConfig::validate() const {
-  if (transport == Transport::Tcp) {
-    if (host.empty()) return "the sensor's host address is empty";
-    if (port < 1 || port > 65535) return "TCP port " + std::to_string(port) + " is not in 1-65535";
-  } else {
-    if (device.empty()) return "the serial device is empty (for example /dev/ttyUSB0)";
-    if (baud <= 0) return "baud rate " + std::to_string(baud) + " is not positive";
-    if (parity != 'N' && parity != 'E' && parity != 'O') return "parity must be N, E or O";
-    if (data_bits < 5 || data_bits > 8) return "data bits must be 5-8";
-    if (stop_bits != 1 && stop_bits != 2) return "stop bits must be 1 or 2";
-    if (unit < 1 || unit > 247) return "RTU unit id " + std::to_string(unit) + " is not in 1-247";
+std::string configIssueText(ConfigIssue issue, long value) {
+  const std::string v = std::to_string(value);
+  switch (issue) {
+    case ConfigIssue::None:
+      return {};
+    case ConfigIssue::HostEmpty:
+      return "the sensor's host address is empty";
+    case ConfigIssue::TcpPort:
+      return "TCP port " + v + " is not in 1-65535";
+    case ConfigIssue::DeviceEmpty:
+      return "the serial device is empty (for example /dev/ttyUSB0)";
+    case ConfigIssue::Baud:
+      return "baud rate " + v + " is not positive";
+    case ConfigIssue::Parity:
+      return "parity must be N, E or O";
+    case ConfigIssue::DataBits:
+      return "data bits must be 5-8";
+    case ConfigIssue::StopBits:
+      return "stop bits must be 1 or 2";
+    case ConfigIssue::RtuUnit:
+      return "RTU unit id " + v + " is not in 1-247";
+    case ConfigIssue::Unit:
+      return "unit id " + v + " is not in 0-255";
+    case ConfigIssue::Function:
+      return "function must be 3 (holding) or 4 (input registers)";
+    case ConfigIssue::Address:
+      return "register address " + v + " is not in 0-65535";
+    case ConfigIssue::Scale:
+      return "scale must be a non-zero number (mm per count)";
+    case ConfigIssue::Offset:
+      return "offset must be a number (mm)";
+    case ConfigIssue::PollInterval:
+      return "poll interval must be >= 0 ms";
+    case ConfigIssue::Timeout:
+      return "response timeout must be 10-60000 ms";
+    case ConfigIssue::Retries:
+      return "retries must be 0-10";
+    case ConfigIssue::RangeNegative:
+      return "the plausible range starts at 0 mm or above: a wire length is never negative";
+    case ConfigIssue::RangeOrder:
+      return "the plausible range needs min < max";
+    case ConfigIssue::MaxJump:
+      return "maximum jump must be >= 0 mm";
+    case ConfigIssue::SteadyWindow:
+      return "the steady window needs at least 2 readings";
+    case ConfigIssue::SteadyThreshold:
+      return "the steady threshold must be > 0 mm";
+    case ConfigIssue::CaptureWindow:
+      return "the capture window needs at least 1 reading";
+    case ConfigIssue::StaleTime:
+      return "stale time must be >= 0 ms";
   }
-  if (unit < 0 || unit > 255) return "unit id " + std::to_string(unit) + " is not in 0-255";
-  if (function != 3 && function != 4) return "function must be 3 (holding) or 4 (input registers)";
-  if (address < 0 || address + registerCount(type) > 65536)
-    return "register address " + std::to_string(address) + " is not in 0-65535";
-  if (!std::isfinite(scale) || scale == 0) return "scale must be a non-zero number (mm per count)";
-  if (!std::isfinite(offset_mm)) return "offset must be a number (mm)";
-  if (poll_interval_ms < 0) return "poll interval must be >= 0 ms";
-  if (response_timeout_ms < 10 || response_timeout_ms > 60000) return "response timeout must be 10-60000 ms";
-  if (retries < 0 || retries > 10) return "retries must be 0-10";
-  if (!(min_mm >= 0)) return "the plausible range starts at 0 mm or above: a wire length is never negative";
-  if (!(min_mm < max_mm)) return "the plausible range needs min < max";
-  if (!(max_jump_mm >= 0)) return "maximum jump must be >= 0 mm";
-  if (steady_window < 2) return "the steady window needs at least 2 readings";
-  if (!(steady_threshold_mm > 0)) return "the steady threshold must be > 0 mm";
-  if (capture_window < 1) return "the capture window needs at least 1 reading";
-  if (stale_after_ms < 0) return "stale time must be >= 0 ms";
   return {};
+}
+
+SensorConfig::Check SensorConfig::check() const {
+  auto bad = [](ConfigIssue issue, long value = 0) {
+    Check c;
+    c.issue = issue;
+    c.value = value;
+    c.text = configIssueText(issue, value);
+    return c;
+  };
+  using I = ConfigIssue;
+  if (transport == Transport::Tcp) {
+    if (host.empty()) return bad(I::HostEmpty);
+    if (port < 1 || port > 65535) return bad(I::TcpPort, port);
+  } else {
+    if (device.empty()) return bad(I::DeviceEmpty);
+    if (baud <= 0) return bad(I::Baud, baud);
+    if (parity != 'N' && parity != 'E' && parity != 'O') return bad(I::Parity);
+    if (data_bits < 5 || data_bits > 8) return bad(I::DataBits);
+    if (stop_bits != 1 && stop_bits != 2) return bad(I::StopBits);
+    if (unit < 1 || unit > 247) return bad(I::RtuUnit, unit);
+  }
+  if (unit < 0 || unit > 255) return bad(I::Unit, unit);
+  if (function != 3 && function != 4) return bad(I::Function);
+  if (address < 0 || address + registerCount(type) > 65536) return bad(I::Address, address);
+  if (!std::isfinite(scale) || scale == 0) return bad(I::Scale);
+  if (!std::isfinite(offset_mm)) return bad(I::Offset);
+  if (poll_interval_ms < 0) return bad(I::PollInterval);
+  if (response_timeout_ms < 10 || response_timeout_ms > 60000) return bad(I::Timeout);
+  if (retries < 0 || retries > 10) return bad(I::Retries);
+  if (!(min_mm >= 0)) return bad(I::RangeNegative);
+  if (!(min_mm < max_mm)) return bad(I::RangeOrder);
+  if (!(max_jump_mm >= 0)) return bad(I::MaxJump);
+  if (steady_window < 2) return bad(I::SteadyWindow);
+  if (!(steady_threshold_mm > 0)) return bad(I::SteadyThreshold);
+  if (capture_window < 1) return bad(I::CaptureWindow);
+  if (stale_after_ms < 0) return bad(I::StaleTime);
+  return {};
+}
+
+std::string SensorConfig::validate() const {
+  return check().text;
 }
 
 std::vector<SensorConfig> builtInPresets() {

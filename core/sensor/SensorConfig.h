@@ -51,7 +51,48 @@ struct SensorConfig {
   std::string endpoint() const;
   // Empty when valid, else what is wrong, in words an operator can act on.
   std::string validate() const;
+  // The same, with what is wrong as a kind and the number it names (for the operator's language).
+  struct Check;
+  Check check() const;
 };
+
+// What is wrong with a sensor configuration, the first problem found.
+enum class ConfigIssue {
+  None,
+  HostEmpty,
+  TcpPort,  // value: the port
+  DeviceEmpty,
+  Baud,  // value: the baud rate
+  Parity,
+  DataBits,
+  StopBits,
+  RtuUnit,  // value: the unit id
+  Unit,     // value: the unit id
+  Function,
+  Address,  // value: the register address
+  Scale,
+  Offset,
+  PollInterval,
+  Timeout,
+  Retries,
+  RangeNegative,
+  RangeOrder,
+  MaxJump,
+  SteadyWindow,
+  SteadyThreshold,
+  CaptureWindow,
+  StaleTime,
+};
+inline constexpr int kConfigIssueCount = static_cast<int>(ConfigIssue::StaleTime) + 1;
+
+struct SensorConfig::Check {
+  ConfigIssue issue = ConfigIssue::None;
+  long value = 0;
+  std::string text;  // English, as validate() returns it
+};
+
+// The English sentence of an issue (empty for None).
+std::string configIssueText(ConfigIssue issue, long value);
 
 // The built-in presets: "generic-float32" (TCP, holding 0-1 float32 ABCD, mm), "briter-u32-rtu"
 // (RTU 9600 8N1, holding 0-1 u32 counts; set the scale to the model's mm per count), "wirecal-sim"

@@ -379,7 +379,7 @@
     </message>
     <message>
         <source>The value is outside the plausible range or jumped: check the scale, the offset and the wire.</source>
-        <translation>Der Wert liegt außerhalb des plausiblen Bereichs oder ist gesprungen: Prüfen Sie Skalierung, Offset und Seil.</translation>
+        <translation>Der Wert liegt außerhalb des plausiblen Bereichs oder ist gesprungen: Prüfen Sie Skalierung, Versatz und Seil.</translation>
     </message>
     <message>
         <source>The value has not changed while the robot moved: the sensor may be frozen; check it.</source>
@@ -388,6 +388,101 @@
     <message>
         <source>The sensor settings are not valid: correct them on the Setup page.</source>
         <translation>Die Sensoreinstellungen sind ungültig: Korrigieren Sie sie auf der Seite „Einrichtung“.</translation>
+    </message>
+</context>
+<context>
+    <name>SensorSettings</name>
+    <message>
+        <source>the sensor&apos;s host address is empty</source>
+        <translation>die Host-Adresse des Sensors ist leer</translation>
+    </message>
+    <message>
+        <source>TCP port %1 is not in 1-65535</source>
+        <translation>TCP-Port %1 liegt nicht in 1-65535</translation>
+    </message>
+    <message>
+        <source>the serial device is empty (for example /dev/ttyUSB0)</source>
+        <translation>die serielle Schnittstelle ist leer (zum Beispiel /dev/ttyUSB0)</translation>
+    </message>
+    <message>
+        <source>baud rate %1 is not positive</source>
+        <translation>Baudrate %1 ist nicht positiv</translation>
+    </message>
+    <message>
+        <source>parity must be N, E or O</source>
+        <translation>Parität muss N, E oder O sein</translation>
+    </message>
+    <message>
+        <source>data bits must be 5-8</source>
+        <translation>Datenbits müssen 5-8 sein</translation>
+    </message>
+    <message>
+        <source>stop bits must be 1 or 2</source>
+        <translation>Stoppbits müssen 1 oder 2 sein</translation>
+    </message>
+    <message>
+        <source>RTU unit id %1 is not in 1-247</source>
+        <translation>RTU-Geräteadresse %1 liegt nicht in 1-247</translation>
+    </message>
+    <message>
+        <source>unit id %1 is not in 0-255</source>
+        <translation>Geräteadresse %1 liegt nicht in 0-255</translation>
+    </message>
+    <message>
+        <source>function must be 3 (holding) or 4 (input registers)</source>
+        <translation>Funktion muss 3 (Holding-Register) oder 4 (Input-Register) sein</translation>
+    </message>
+    <message>
+        <source>register address %1 is not in 0-65535</source>
+        <translation>Registeradresse %1 liegt nicht in 0-65535</translation>
+    </message>
+    <message>
+        <source>scale must be a non-zero number (mm per count)</source>
+        <translation>Skalierung muss eine Zahl ungleich null sein (mm je Zählwert)</translation>
+    </message>
+    <message>
+        <source>offset must be a number (mm)</source>
+        <translation>Versatz muss eine Zahl sein (mm)</translation>
+    </message>
+    <message>
+        <source>poll interval must be &gt;= 0 ms</source>
+        <translation>Abfrageintervall muss &gt;= 0 ms sein</translation>
+    </message>
+    <message>
+        <source>response timeout must be 10-60000 ms</source>
+        <translation>Antwort-Zeitlimit muss 10-60000 ms sein</translation>
+    </message>
+    <message>
+        <source>retries must be 0-10</source>
+        <translation>Wiederholungen müssen 0-10 sein</translation>
+    </message>
+    <message>
+        <source>the plausible range starts at 0 mm or above: a wire length is never negative</source>
+        <translation>der plausible Bereich beginnt bei 0 mm oder darüber: eine Seillänge ist nie negativ</translation>
+    </message>
+    <message>
+        <source>the plausible range needs min &lt; max</source>
+        <translation>der plausible Bereich braucht Min &lt; Max</translation>
+    </message>
+    <message>
+        <source>maximum jump must be &gt;= 0 mm</source>
+        <translation>maximaler Sprung muss &gt;= 0 mm sein</translation>
+    </message>
+    <message>
+        <source>the steady window needs at least 2 readings</source>
+        <translation>das Ruhefenster braucht mindestens 2 Messwerte</translation>
+    </message>
+    <message>
+        <source>the steady threshold must be &gt; 0 mm</source>
+        <translation>die Ruheschwelle muss &gt; 0 mm sein</translation>
+    </message>
+    <message>
+        <source>the capture window needs at least 1 reading</source>
+        <translation>das Erfassungsfenster braucht mindestens 1 Messwert</translation>
+    </message>
+    <message>
+        <source>stale time must be &gt;= 0 ms</source>
+        <translation>Veraltet-Zeit muss &gt;= 0 ms sein</translation>
     </message>
 </context>
 <context>
@@ -1163,7 +1258,7 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
     </message>
     <message>
         <source>The sensor reads %1 mm, but a wire length is greater than 0 mm: check the sensor&apos;s scale and offset in Setup, or draw the wire out.</source>
-        <translation>Der Sensor zeigt %1 mm, eine Seillänge ist aber größer als 0 mm: Prüfen Sie Skalierung und Offset des Sensors in der Einrichtung, oder ziehen Sie das Seil heraus.</translation>
+        <translation>Der Sensor zeigt %1 mm, eine Seillänge ist aber größer als 0 mm: Prüfen Sie Skalierung und Versatz des Sensors in der Einrichtung, oder ziehen Sie das Seil heraus.</translation>
     </message>
 </context>
 <context>

@@ -391,6 +391,101 @@
     </message>
 </context>
 <context>
+    <name>SensorSettings</name>
+    <message>
+        <source>the sensor&apos;s host address is empty</source>
+        <translation>传感器的主机地址为空</translation>
+    </message>
+    <message>
+        <source>TCP port %1 is not in 1-65535</source>
+        <translation>TCP 端口 %1 不在 1-65535 范围内</translation>
+    </message>
+    <message>
+        <source>the serial device is empty (for example /dev/ttyUSB0)</source>
+        <translation>串口设备为空（例如 /dev/ttyUSB0）</translation>
+    </message>
+    <message>
+        <source>baud rate %1 is not positive</source>
+        <translation>波特率 %1 不是正数</translation>
+    </message>
+    <message>
+        <source>parity must be N, E or O</source>
+        <translation>校验位必须为 N、E 或 O</translation>
+    </message>
+    <message>
+        <source>data bits must be 5-8</source>
+        <translation>数据位必须为 5-8</translation>
+    </message>
+    <message>
+        <source>stop bits must be 1 or 2</source>
+        <translation>停止位必须为 1 或 2</translation>
+    </message>
+    <message>
+        <source>RTU unit id %1 is not in 1-247</source>
+        <translation>RTU 从站地址 %1 不在 1-247 范围内</translation>
+    </message>
+    <message>
+        <source>unit id %1 is not in 0-255</source>
+        <translation>从站地址 %1 不在 0-255 范围内</translation>
+    </message>
+    <message>
+        <source>function must be 3 (holding) or 4 (input registers)</source>
+        <translation>功能码必须为 3（保持寄存器）或 4（输入寄存器）</translation>
+    </message>
+    <message>
+        <source>register address %1 is not in 0-65535</source>
+        <translation>寄存器地址 %1 不在 0-65535 范围内</translation>
+    </message>
+    <message>
+        <source>scale must be a non-zero number (mm per count)</source>
+        <translation>比例系数必须为非零数（每计数值的 mm）</translation>
+    </message>
+    <message>
+        <source>offset must be a number (mm)</source>
+        <translation>偏移量必须为数值（mm）</translation>
+    </message>
+    <message>
+        <source>poll interval must be &gt;= 0 ms</source>
+        <translation>轮询间隔必须 &gt;= 0 ms</translation>
+    </message>
+    <message>
+        <source>response timeout must be 10-60000 ms</source>
+        <translation>响应超时必须为 10-60000 ms</translation>
+    </message>
+    <message>
+        <source>retries must be 0-10</source>
+        <translation>重试次数必须为 0-10</translation>
+    </message>
+    <message>
+        <source>the plausible range starts at 0 mm or above: a wire length is never negative</source>
+        <translation>合理范围必须从 0 mm 或以上开始：拉线长度不可能为负</translation>
+    </message>
+    <message>
+        <source>the plausible range needs min &lt; max</source>
+        <translation>合理范围需要 最小值 &lt; 最大值</translation>
+    </message>
+    <message>
+        <source>maximum jump must be &gt;= 0 mm</source>
+        <translation>最大跳变必须 &gt;= 0 mm</translation>
+    </message>
+    <message>
+        <source>the steady window needs at least 2 readings</source>
+        <translation>稳定窗口至少需要 2 个读数</translation>
+    </message>
+    <message>
+        <source>the steady threshold must be &gt; 0 mm</source>
+        <translation>稳定阈值必须 &gt; 0 mm</translation>
+    </message>
+    <message>
+        <source>the capture window needs at least 1 reading</source>
+        <translation>采集窗口至少需要 1 个读数</translation>
+    </message>
+    <message>
+        <source>stale time must be &gt;= 0 ms</source>
+        <translation>过期时间必须 &gt;= 0 ms</translation>
+    </message>
+</context>
+<context>
     <name>SessionController</name>
     <message>
         <source>Point 1: fit the cable exit to the upper position on the tool&apos;s Z axis</source>
@@ -1162,7 +1257,7 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
     </message>
     <message>
         <source>The sensor reads %1 mm, but a wire length is greater than 0 mm: check the sensor&apos;s scale and offset in Setup, or draw the wire out.</source>
-        <translation>传感器读数为 %1 mm，但拉线长度必须大于 0 mm：请在“设置”中检查传感器的比例和偏移，或将拉线拉出。</translation>
+        <translation>传感器读数为 %1 mm，但拉线长度必须大于 0 mm：请在“设置”中检查传感器的比例系数和偏移量，或将拉线拉出。</translation>
     </message>
 </context>
 <context>

@@ -408,6 +408,66 @@ QString captureText(const sensor::Capture& c) {
   return QString::fromStdString(c.error);
 }
 
+QString configIssueText(const sensor::SensorConfig::Check& c) {
+  // Ports, ids and addresses are identifiers: no thousands separator.
+  const QString v = QString::number(c.value);
+  using I = sensor::ConfigIssue;
+  switch (c.issue) {
+    case I::None:
+      return {};
+    case I::HostEmpty:
+      return QCoreApplication::translate("SensorSettings", "the sensor's host address is empty");
+    case I::TcpPort:
+      return QCoreApplication::translate("SensorSettings", "TCP port %1 is not in 1-65535").arg(v);
+    case I::DeviceEmpty:
+      return QCoreApplication::translate("SensorSettings",
+                                         "the serial device is empty (for example /dev/ttyUSB0)");
+    case I::Baud:
+      return QCoreApplication::translate("SensorSettings", "baud rate %1 is not positive").arg(v);
+    case I::Parity:
+      return QCoreApplication::translate("SensorSettings", "parity must be N, E or O");
+    case I::DataBits:
+      return QCoreApplication::translate("SensorSettings", "data bits must be 5-8");
+    case I::StopBits:
+      return QCoreApplication::translate("SensorSettings", "stop bits must be 1 or 2");
+    case I::RtuUnit:
+      return QCoreApplication::translate("SensorSettings", "RTU unit id %1 is not in 1-247").arg(v);
+    case I::Unit:
+      return QCoreApplication::translate("SensorSettings", "unit id %1 is not in 0-255").arg(v);
+    case I::Function:
+      return QCoreApplication::translate("SensorSettings",
+                                         "function must be 3 (holding) or 4 (input registers)");
+    case I::Address:
+      return QCoreApplication::translate("SensorSettings", "register address %1 is not in 0-65535").arg(v);
+    case I::Scale:
+      return QCoreApplication::translate("SensorSettings", "scale must be a non-zero number (mm per count)");
+    case I::Offset:
+      return QCoreApplication::translate("SensorSettings", "offset must be a number (mm)");
+    case I::PollInterval:
+      return QCoreApplication::translate("SensorSettings", "poll interval must be >= 0 ms");
+    case I::Timeout:
+      return QCoreApplication::translate("SensorSettings", "response timeout must be 10-60000 ms");
+    case I::Retries:
+      return QCoreApplication::translate("SensorSettings", "retries must be 0-10");
+    case I::RangeNegative:
+      return QCoreApplication::translate(
+          "SensorSettings", "the plausible range starts at 0 mm or above: a wire length is never negative");
+    case I::RangeOrder:
+      return QCoreApplication::translate("SensorSettings", "the plausible range needs min < max");
+    case I::MaxJump:
+      return QCoreApplication::translate("SensorSettings", "maximum jump must be >= 0 mm");
+    case I::SteadyWindow:
+      return QCoreApplication::translate("SensorSettings", "the steady window needs at least 2 readings");
+    case I::SteadyThreshold:
+      return QCoreApplication::translate("SensorSettings", "the steady threshold must be > 0 mm");
+    case I::CaptureWindow:
+      return QCoreApplication::translate("SensorSettings", "the capture window needs at least 1 reading");
+    case I::StaleTime:
+      return QCoreApplication::translate("SensorSettings", "stale time must be >= 0 ms");
+  }
+  return QString::fromStdString(c.text);
+}
+
 QString sampleStatusText(calib::SampleStatus s) {
   switch (s) {
     case calib::SampleStatus::Used:

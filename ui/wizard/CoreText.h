@@ -1,7 +1,8 @@
 #pragma once
 // Texts that core produces in English, in the operator's language: sensor faults (by class, with
 // core's technical detail kept for the tool tip), the controller formats' descriptions, the solver's
-// messages (by code, with their numbers in the operator's locale), capture refusals and sample states.
+// messages (by code, with their numbers in the operator's locale), capture refusals, sample states and
+// what is wrong with sensor settings.
 
 #include <QString>
 
@@ -9,6 +10,7 @@
 #include "calib/Multilateration.h"
 #include "exporters/Exporters.h"
 #include "sensor/Poller.h"
+#include "sensor/SensorConfig.h"
 #include "sensor/WireSensor.h"
 
 namespace wirecal::ui {
@@ -28,5 +30,7 @@ QString messageText(const calib::Message& message);
 QString captureText(const sensor::Capture& capture);
 // "used", "outlier", "stale", ... as the samples table shows a sample's state.
 QString sampleStatusText(calib::SampleStatus status);
+// What is wrong with sensor settings ("TCP port 0 is not in 1-65535"); empty when nothing is.
+QString configIssueText(const sensor::SensorConfig::Check& check);
 
 }  // namespace wirecal::ui

@@ -14,6 +14,7 @@
 #include <QVBoxLayout>
 
 #include "session/TcpText.h"
+#include "ui/wizard/CoreText.h"
 #include "ui/wizard/Pages.h"
 #include "ui/wizard/Text.h"
 
@@ -361,8 +362,8 @@ bool SetupPage::apply(QString* error) {
     return true;
   }
   const sensor::SensorConfig cfg = configFromFields();
-  if (const std::string e = cfg.validate(); !e.empty()) {
-    if (error) *error = tr("Sensor settings: %1").arg(qs(e));
+  if (const auto check = cfg.check(); check.issue != sensor::ConfigIssue::None) {
+    if (error) *error = tr("Sensor settings: %1").arg(configIssueText(check));
     return false;
   }
   c_->setSensorMode(SensorMode::Modbus);

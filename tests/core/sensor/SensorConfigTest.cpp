@@ -127,3 +127,37 @@ TEST_CASE("Bad presets name the preset and the field", "[sensor]") {
       presetsFromJson(R"({"schema":"wirecal.sensor-presets/1","presets":[{"name":"c","scale":0}]})", &error));
   CHECK_THAT(error, Catch::Contains("'c'") && Catch::Contains("scale"));
 }
+
+TEST_CASE("Each settings problem has its kind, its number and the text validate() gives", "[sensor]") {
+  auto check = [](const SensorConfig& c, ConfigIssue issue, long value) {
+    const auto k = c.check();
+    CHECK(k.issue == issue);
+    CHECK(k.value == value);
+    CHECK(k.text == c.validate());
+    CHECK(k.text == configIssueText(issue, value));
+    CHECK_FALSE(k.text.empty());
+  };
+  SensorConfig c;
+  CHECK(c.check().issue == ConfigIssue::None);
+  CHECK(c.check().text.empty());
+  c.port = 70000;
+  check(c, ConfigIssue::TcpPort, 70000);
+  CHECK_THAT(c.validate(), Catch::Contains("70000"));
+  c = {};
+  c.transport = Transport::Rtu;
+  c.unit = 250;
+  check(c, ConfigIssue::RtuUnit, 250);
+  c = {};
+  c.address = 65535;
+  c.type = DataType::U32;
+  check(c, ConfigIssue::Address, 65535);
+  c = {};
+  c.scale = 0;
+  check(c, ConfigIssue::Scale, 0);
+  c = {};
+  c.host.clear();
+  check(c, ConfigIssue::HostEmpty, 0);
+  // Every issue has a sentence.
+  for (int i = 1; i < kConfigIssueCount; ++i)
+    CHECK_FALSE(configIssueText(static_cast<ConfigIssue>(i), 7).empty());
+}

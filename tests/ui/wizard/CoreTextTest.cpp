@@ -114,6 +114,17 @@ TEST_CASE("Core's messages: English as core writes them, German and Chinese tran
     const QString steady = captureText(c);
     CHECK_FALSE(steady.contains(QStringLiteral("steady")));
     CHECK(steady.contains(QLocale().toString(0.73, 'f', 2)));
+    // Sensor settings problems: every one translated, its number kept as it is.
+    for (int i = 1; i < sensor::kConfigIssueCount; ++i) {
+      sensor::SensorConfig::Check k;
+      k.issue = static_cast<sensor::ConfigIssue>(i);
+      k.value = 65536;
+      k.text = sensor::configIssueText(k.issue, k.value);
+      const QString t = configIssueText(k);
+      INFO(k.text << " -> " << t.toStdString());
+      CHECK(t != QString::fromStdString(k.text));
+      if (k.text.find("65536") != std::string::npos) CHECK(t.contains(QStringLiteral("65536")));
+    }
     for (auto s : {calib::SampleStatus::Used, calib::SampleStatus::Outlier, calib::SampleStatus::Stale,
                    calib::SampleStatus::Disabled, calib::SampleStatus::Validation})
       CHECK(sampleStatusText(s) != QLatin1String(calib::sampleStatusName(s)));
@@ -127,4 +138,12 @@ TEST_CASE("Core's messages: English as core writes them, German and Chinese tran
       captureText(c) ==
       QStringLiteral("Cannot capture yet: 3 of 10 readings since the robot moved or the last fault; wait."));
   CHECK(sampleStatusText(calib::SampleStatus::Outlier) == QStringLiteral("outlier"));
+  // In English, a settings problem reads exactly as core writes it.
+  for (int i = 0; i < sensor::kConfigIssueCount; ++i) {
+    sensor::SensorConfig::Check k;
+    k.issue = static_cast<sensor::ConfigIssue>(i);
+    k.value = 65536;
+    k.text = sensor::configIssueText(k.issue, k.value);
+    CHECK(configIssueText(k) == QString::fromStdString(k.text));
+  }
 }
