@@ -209,7 +209,13 @@ void VtkWidget::setDefaultFormat() {
 }
 
 bool VtkWidget::probeOpenGL(QString* reason) {
-  static std::optional<std::pair<bool, QString>> cached;
+  // The probe's finding is cached, its words are not: the operator may switch the language later.
+  struct Probe {
+    bool ok = false;
+    bool context = false;  // an OpenGL context could be created
+    QString version;       // of that context
+  };
+  static std::optional<Probe> cached;
   if (!cached) {
     if (!qobject_cast<QGuiApplication*>(QCoreApplication::instance())) {
       // No cache: the application may exist later.
@@ -221,20 +227,24 @@ bool VtkWidget::probeOpenGL(QString* reason) {
     surface.create();
     QOpenGLContext ctx;
     ctx.setFormat(QSurfaceFormat::defaultFormat());
-    if (!ctx.create() || !surface.isValid()) {
-      cached = {false, tooOldText(tr("no OpenGL context could be created"))};
-    } else {
+    Probe p;
+    if (ctx.create() && surface.isValid()) {
       const QSurfaceFormat f = ctx.format();
-      const bool ok = f.version() >= qMakePair(kMinMajor, kMinMinor);
-      cached = {ok, ok ? QString() : tooOldText(QStringLiteral("OpenGL ") + versionText(f))};
+      p.context = true;
+      p.ok = f.version() >= qMakePair(kMinMajor, kMinMinor);
+      p.version = versionText(f);
     }
+    cached = p;
   }
   if (g_simulate_old_gl) {
     if (reason) *reason = tooOldText(QStringLiteral("OpenGL 2.1 (simulated)"));
     return false;
   }
-  if (reason) *reason = cached->second;
-  return cached->first;
+  if (reason)
+    *reason = cached->ok        ? QString()
+              : cached->context ? tooOldText(QStringLiteral("OpenGL ") + cached->version)
+                                : tooOldText(tr("no OpenGL context could be created"));
+  return cached->ok;
 }
 
 void VtkWidget::simulateOldOpenGLForTesting(bool old) {
