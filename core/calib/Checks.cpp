@@ -105,8 +105,9 @@ SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const Multi
     for (int h = 0; h < 2; ++h) {
       PointData part;
       part.point = k;
-      part.samples.assign(usable.begin() + (h == 0 ? 0 : static_cast<std::ptrdiff_t>(half)),
-                          h == 0 ? usable.begin() + static_cast<std::ptrdiff_t>(half) : usable.end());
+      const auto mid = usable.begin() + static_cast<std::ptrdiff_t>(half);
+      part.samples = h == 0 ? std::vector<Observation>(usable.begin(), mid)
+                            : std::vector<Observation>(mid, usable.end());
       if (k == 1) {
         (h == 0 ? lo_first : lo_second) = part.samples.front().sample;
         (h == 0 ? hi_first : hi_second) = part.samples.back().sample;
