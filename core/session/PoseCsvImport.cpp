@@ -1,6 +1,7 @@
 #include "session/PoseCsvImport.h"
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <fstream>
 #include <map>
@@ -210,9 +211,17 @@ class PoseImporter {
       case Brand::Staubli:
         R = geometry::rotationFromStaubli(e);
         return std::nullopt;
-      case Brand::Ur:
-        R = geometry::rotationFromUrRotationVector(geometry::Vec3(o[0], o[1], o[2]));
+      case Brand::Ur: {
+        const geometry::Vec3 v(o[0], o[1], o[2]);
+        // Its length is the rotation angle: one too long to compute (1e200 rad) is no orientation.
+        if (!std::isfinite(v.norm()))
+          return CsvError{
+              line, "rx_rad",
+              "the rotation vector rx,ry,rz is too long to compute; its length is the rotation angle "
+              "in radians, e.g. 0,0,1.5708 for 90 degrees about z"};
+        R = geometry::rotationFromUrRotationVector(v);
         return std::nullopt;
+      }
       case Brand::Abb:
         break;
     }

@@ -478,6 +478,10 @@ TEST_CASE("pose error: values", "[posecsv][error]") {
                "rx_rad", {"empty", "radians"});
     checkError(expectError("pose,x_mm,y_mm,z_mm,q1,q2,q3,q4\n1,0,0,0,1,0,0,\n", Brand::Abb), 2, "q4",
                {"empty", "quaternion"});
+    // A rotation vector whose length overflows gave a rotation of NaNs (found by fuzzing).
+    checkError(expectError("pose,x_mm,y_mm,z_mm,rx_rad,ry_rad,rz_rad\n1,1500,-250,100,0.04,0.19,0.1e308\n",
+                           Brand::Ur),
+               2, "rx_rad", {"too long", "radians"});
   }
   SECTION("the first bad column of a line is reported") {
     checkError(expectError(row("2,0,abc,0,0,xyz,0"), Brand::Kuka), 3, "y_mm", {"\"abc\""});
