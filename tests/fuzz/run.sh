@@ -3,6 +3,8 @@
 #   tests/fuzz/run.sh [BUILD_DIR]          default build/fuzz
 #   FUZZ_SECONDS=20  time per target       FUZZ_JOBS=nproc  targets run at the same time
 #   FUZZ_TARGETS="fuzz_session_file ..."   a subset
+#   FUZZ_SEED=1      libFuzzer's seed: fixed, so that make test on a fresh clone tries the inputs it
+#                    tried here (a slower machine a prefix of them); 0 for a new random one each run
 # Each target starts from its committed seeds (corpus/<name>/, never written to) copied into
 # BUILD_DIR/fuzz-corpus/<name>/, which keeps what earlier runs found. A crash, leak, timeout or failed
 # invariant fails the run; the input is saved under BUILD_DIR/fuzz-artifacts/<name>/ and the command
@@ -12,6 +14,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 build="$(cd "${1:-$here/../../build/fuzz}" && pwd)"
 seconds="${FUZZ_SECONDS:-20}"
+seed="${FUZZ_SEED:-1}"
 jobs="${FUZZ_JOBS:-$(nproc)}"
 targets="${FUZZ_TARGETS:-fuzz_measurement_csv fuzz_pose_csv fuzz_session_file fuzz_tcp_text fuzz_frame}"
 
@@ -31,7 +34,7 @@ run_one() {
   cp "$here/corpus/$name/"* "$corpus/"
   local rc=0
   "$exe" "$corpus" -dict="$here/dict/$name.dict" -artifact_prefix="$artifacts" \
-    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -detect_leaks=1 -print_final_stats=1 \
+    -seed="$seed" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -detect_leaks=1 -print_final_stats=1 \
     >"$log" 2>&1 || rc=$?
   if [ "$rc" -ne 0 ]; then
     echo "fuzz: $target FAILED (exit $rc); log $log" >&2
@@ -46,7 +49,7 @@ run_one() {
   echo "fuzz: $target ok: ${runs:-?} inputs in ${seconds} s, corpus $(ls "$corpus" | wc -l) files"
 }
 export -f run_one
-export build here seconds
+export build here seconds seed
 
 echo "fuzz: $targets, ${seconds} s each, $jobs at a time"
 # xargs exits non-zero when any target failed.
