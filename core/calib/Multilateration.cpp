@@ -57,8 +57,15 @@ void gather(const FitSet& s, const std::vector<int>& idx, FitSet& out) {
   }
 }
 
+// The half-space {q : normal . (q - point) < 0}.
+struct HalfSpace {
+  Vec3 point, normal;
+  bool contains(const Vec3& q) const { return normal.dot(q - point) < 0; }
+};
+
+// Levenberg-Marquardt; with `within`, a step that leaves the half-space ends it (returns false).
 bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_iterations,
-            const double* weights);
+            const double* weights, const HalfSpace* within = nullptr);
 
 // Critical values depend only on (probability, degrees of freedom) and recur for every point and
 // candidate: computed once per thread.
@@ -421,7 +428,7 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
     }
     if (nonzero < 4) break;
     Vec3 q = p;
-    if (!refine(set.tcp.data(), set.range.data(), n, q, 20, w.data())) break;
+    if (!refine(set.tcp.data(), set.range.data(), n, q, 1, w.data())) break;
     const double step = (q - p).norm();
     p = q;
     if (step < 1e-7) break;
@@ -605,7 +612,7 @@ bool linearStart(const std::vector<Vec3>& tcp, const std::vector<double>& range_
 namespace {
 
 bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_iterations,
-            const double* weights) {
+            const double* weights, const HalfSpace* within) {
   if (n < 3 || !p.allFinite()) return false;
   auto eval = [&](const Vec3& q, Mat3* JtJ, Vec3* Jtr) {
     double c = 0;
@@ -645,6 +652,7 @@ bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_
       // The trial evaluation computes the normal equations as well: most steps are accepted.
       const double cq = eval(q, &JtJ_q, &Jtr_q);
       if (cq <= c) {
+        if (within && !within->contains(q)) return false;
         const double rel = (c - cq) / std::max(c, 1e-30);
         p = q;
         lambda = std::max(lambda / 10, 1e-12);
@@ -710,48 +718,43 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     return out;
   }
   const Layout layout = layoutOf(set.tcp);
-  // Starts: the linear solution and, when robust, the least-median one; each with its mirror through
-  // the teach plane. The least-squares path is tried from every start, the Tukey path from the robust ones.
+  // Starts: the linear solution and, when robust, the least-median one. The least-squares path is
+  // tried from every start, the Tukey path from the robust one. The mirror through the teach plane is
+  // looked for once, from the preferred fit (below).
   std::vector<std::pair<Vec3, bool>> starts;
-  auto addWithMirror = [&](const Vec3& q, bool tukey) {
-    starts.emplace_back(q, tukey);
-    starts.emplace_back(q - 2.0 * (q - layout.centroid).dot(layout.normal) * layout.normal, tukey);
-  };
   Vec3 lin;
   const bool have_lin = linearStart(set.tcp, set.range, lin);
-  if (have_lin) addWithMirror(lin, false);
+  if (have_lin) starts.emplace_back(lin, false);
   // Teach points close to one plane determine the linear start's distance from that plane by their
-  // small spread about it, which noise swamps: the planar starts take that distance from the wire
-  // lengths instead. Both compete when the layout is nearly flat.
-  if (!have_lin || (layout.extent > 0 && layout.thickness < o.coplanar_ratio * layout.extent))
+  // small spread about it, which noise swamps: the planar starts (both sides) take that distance from
+  // the wire lengths instead. Both compete when the layout is nearly flat.
+  const bool flat = layout.extent > 0 && layout.thickness < o.coplanar_ratio * layout.extent;
+  if (!have_lin || flat)
     for (const Vec3& q : planarStarts(set, layout))
       starts.emplace_back(q, false);
   Vec3 rob;
-  const bool flat = layout.extent > 0 && layout.thickness < o.coplanar_ratio * layout.extent;
   if (o.robust && lmedsStart(set, have_lin ? &lin : nullptr, flat ? &layout : nullptr, rob)) {
     // When the robust start is the linear one (clean data), plain least squares from it would only
-    // repeat the fits above.
-    if (starts.empty() || (rob - starts.front().first).norm() > 0.5) addWithMirror(rob, false);
-    addWithMirror(rob, true);
+    // repeat the fit above.
+    if (starts.empty() || (rob - starts.front().first).norm() > 0.5) starts.emplace_back(rob, false);
+    starts.emplace_back(rob, true);
   }
 
   std::vector<PointFit> fits;
   std::vector<std::pair<std::vector<int>, Layout>> layouts;
-  VisitedStates visited;
-  for (const auto& [start, tukey] : starts) {
-    Robust rf = robustFit(set, start, layout, o, tukey, visited);
-    if (!rf.ok || rf.repeat) continue;  // a repeat adds nothing: its fit is in `fits` already
+  // The fit at p on the samples `inliers` (indices into the fit set), with its covariance and layout.
+  auto makeFit = [&](const Vec3& p, const std::vector<int>& inliers, bool used_global) {
     PointFit f = base;
     f.ok = true;
-    f.used_global_search = rf.used_global;
-    f.position_mm = rf.p;
+    f.used_global_search = used_global;
+    f.position_mm = p;
     std::vector<char> in(n, 0);
-    for (int i : rf.inliers)
+    for (int i : inliers)
       in[static_cast<size_t>(i)] = 1;
     double rss = 0;
     for (size_t k = 0; k < n; ++k) {
       auto& sf = f.samples[map[k]];
-      sf.residual_mm = (set.tcp[k] - rf.p).norm() - set.range[k];
+      sf.residual_mm = (set.tcp[k] - p).norm() - set.range[k];
       if (in[k]) {
         rss += sf.residual_mm * sf.residual_mm;
       } else {
@@ -764,31 +767,30 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
       if (sf.status == SampleStatus::Validation || sf.status == SampleStatus::Stale ||
           sf.status == SampleStatus::Disabled)
         sf.residual_mm =
-            (data.samples[i].tcp_mm - rf.p).norm() - (data.samples[i].wire_length_mm + o.wire_offset_mm);
+            (data.samples[i].tcp_mm - p).norm() - (data.samples[i].wire_length_mm + o.wire_offset_mm);
     }
-    f.used = static_cast<int>(rf.inliers.size());
+    f.used = static_cast<int>(inliers.size());
     f.cost = rss;
     f.rms_mm = std::sqrt(rss / f.used);
     const double s_hat = f.used > 3 ? std::sqrt(rss / (f.used - 3)) : 0.0;
     f.sigma_mm = std::max(s_hat, o.sensor_noise_mm);
-    const Mat3 N = normalMatrix(set, rf.p, rf.inliers);
+    const Mat3 N = normalMatrix(set, p, inliers);
     Eigen::FullPivLU<Mat3> lu(N);
     if (lu.rank() < 3) {
       f.ok = false;
       f.error_message = pointMessage(MessageCode::PointUndetermined, data.point);
       f.error = f.error_message.text;
-      fits.push_back(std::move(f));
-      continue;
+      return f;
     }
     f.covariance_mm2 = f.sigma_mm * f.sigma_mm * N.inverse();
     // Layout of the used teach points; the starts mostly end on the same inlier sets.
     auto cached =
-        std::find_if(layouts.begin(), layouts.end(), [&](const auto& e) { return e.first == rf.inliers; });
+        std::find_if(layouts.begin(), layouts.end(), [&](const auto& e) { return e.first == inliers; });
     if (cached == layouts.end()) {
       std::vector<Vec3> used_tcp;
-      for (int i : rf.inliers)
+      for (int i : inliers)
         used_tcp.push_back(set.tcp[static_cast<size_t>(i)]);
-      layouts.emplace_back(rf.inliers, layoutOf(used_tcp));
+      layouts.emplace_back(inliers, layoutOf(used_tcp));
       cached = layouts.end() - 1;
     }
     const Layout& ul = cached->second;
@@ -797,7 +799,14 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     f.extent_mm = ul.extent;
     f.normal_sd_mm = std::sqrt(std::max(0.0, ul.normal.dot(f.covariance_mm2 * ul.normal)));
     f.nearly_coplanar = ul.extent > 0 && ul.thickness < o.coplanar_ratio * ul.extent;
-    fits.push_back(std::move(f));
+    return f;
+  };
+  FitSet mirror_set;
+  VisitedStates visited;
+  for (const auto& [start, tukey] : starts) {
+    Robust rf = robustFit(set, start, layout, o, tukey, visited);
+    if (!rf.ok || rf.repeat) continue;  // a repeat adds nothing: its fit is in `fits` already
+    fits.push_back(makeFit(rf.p, rf.inliers, rf.used_global));
   }
   if (fits.empty()) {
     base.error_message = pointMessage(MessageCode::PointNotConverged, data.point);
@@ -818,16 +827,56 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     const bool prefer_fewer = F > fCritical(1.0 - o.outlier_alpha, more.used - 3, fewer.used - 3);
     return (&a == &fewer) == prefer_fewer;
   };
-  size_t bi = 0;
-  for (size_t i = 1; i < fits.size(); ++i)
-    if (better(fits[i], fits[bi])) bi = i;
+  auto preferred = [&]() {
+    size_t bi = 0;
+    for (size_t i = 1; i < fits.size(); ++i)
+      if (better(fits[i], fits[bi])) bi = i;
+    return bi;
+  };
+  auto usedIndices = [&](const PointFit& f) {
+    std::vector<int> idx;
+    for (size_t k = 0; k < n; ++k)
+      if (f.samples[map[k]].status == SampleStatus::Used) idx.push_back(static_cast<int>(k));
+    return idx;
+  };
+  size_t bi = preferred();
+  if (fits[bi].ok) {
+    // The mirror of the preferred fit through the plane of its teach points, refined on its samples
+    // for as long as it stays on the far side of that plane: a descent that crosses the plane leads
+    // back to the preferred fit's side, where no mirror lies. A mirror that fits better than the
+    // preferred fit starts a fit of its own (the samples it rejects may differ).
+    for (int pass = 0; pass < 2; ++pass) {
+      const PointFit& b = fits[bi];
+      const std::vector<int> idx = usedIndices(b);
+      Vec3 centre = Vec3::Zero();
+      for (int i : idx)
+        centre += set.tcp[static_cast<size_t>(i)];
+      centre /= static_cast<double>(idx.size());
+      const Vec3 normal = b.plane_normal;
+      const double h = normal.dot(b.position_mm - centre);
+      if (!(std::abs(h) > 0)) break;
+      const HalfSpace far_side{centre, h > 0 ? normal : Vec3(-normal)};
+      Vec3 q = b.position_mm - 2.0 * h * normal;
+      gather(set, idx, mirror_set);
+      if (!refine(mirror_set.tcp.data(), mirror_set.range.data(), mirror_set.tcp.size(), q, o.max_iterations,
+                  nullptr, &far_side))
+        break;
+      const bool lower = cost(set, q, idx) < b.cost;
+      PointFit m = makeFit(q, idx, b.used_global_search);
+      fits.push_back(std::move(m));
+      if (!lower) break;
+      Robust rf = robustFit(set, q, layout, o, false, visited);
+      if (rf.ok && !rf.repeat) fits.push_back(makeFit(rf.p, rf.inliers, rf.used_global));
+      const size_t nb = preferred();
+      if (nb == bi) break;
+      bi = nb;
+    }
+  }
   const PointFit& best = fits[bi];  // fits is not changed below
   out.candidates.push_back(best);
   if (best.ok) {
     // A mirror: another fit far from the best that explains the best's samples almost as well.
-    std::vector<int> idx;
-    for (size_t k = 0; k < n; ++k)
-      if (best.samples[map[k]].status == SampleStatus::Used) idx.push_back(static_cast<int>(k));
+    const std::vector<int> idx = usedIndices(best);
     const double c_best = cost(set, best.position_mm, idx);
     double best_delta = std::numeric_limits<double>::infinity();
     int mirror = -1;
@@ -840,10 +889,7 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
         mirror = static_cast<int>(i);
       }
     }
-    if (mirror >= 0 && best_delta < o.mirror_chi2) {
-      // Refit the mirror on the best's samples so that both candidates describe the same data.
-      out.candidates.push_back(std::move(fits[static_cast<size_t>(mirror)]));
-    }
+    if (mirror >= 0 && best_delta < o.mirror_chi2) out.candidates.push_back(std::move(fits[static_cast<size_t>(mirror)]));
   }
   for (auto& f : out.candidates) {
     if (!f.ok) continue;
