@@ -83,20 +83,22 @@ double fCritical(double p, double d1, double d2) {
   return cache[key] = stats::fQuantile(p, d1, d2);
 }
 
-// Exact solution through 4 samples (the minimal case of the linear start), fixed-size and fast.
+// Exact solution through 4 samples (the minimal case of the linear start). Subtracting sample 0's
+// range equation from the others leaves three linear equations in d = p - t_0:
+//   d . e_k = (|e_k|^2 - L_k^2 + L_0^2) / 2,   e_k = t_k - t_0,
+// solved by Cramer's rule. False when the four are (nearly) coplanar: the volume they span is below
+// 1e-6 of the box of their edges, and the solution's distance from their plane is noise.
 bool linearStart4(const Vec3* t, const double* range, Vec3& p) {
-  const Vec3 c = 0.25 * (t[0] + t[1] + t[2] + t[3]);
-  Eigen::Matrix4d A;
-  Eigen::Vector4d b;
-  for (int i = 0; i < 4; ++i) {
-    const Vec3 d = t[i] - c;
-    A.row(i) << -2 * d.x(), -2 * d.y(), -2 * d.z(), 1.0;
-    b(i) = range[i] * range[i] - d.squaredNorm();
-  }
-  // Relative pivot threshold: 4 nearly coplanar samples determine nothing reliable.
-  Eigen::Vector4d x;
-  if (!fullPivSolve4(A, b, 1e-6, x)) return false;
-  p = c + x.head<3>();
+  const Vec3 e1 = t[1] - t[0], e2 = t[2] - t[0], e3 = t[3] - t[0];
+  const double l0 = range[0] * range[0];
+  const double b1 = 0.5 * (e1.squaredNorm() - range[1] * range[1] + l0);
+  const double b2 = 0.5 * (e2.squaredNorm() - range[2] * range[2] + l0);
+  const double b3 = 0.5 * (e3.squaredNorm() - range[3] * range[3] + l0);
+  const Vec3 c23 = e2.cross(e3), c31 = e3.cross(e1), c12 = e1.cross(e2);
+  const double det = e1.dot(c23);
+  const double box = std::sqrt(e1.squaredNorm() * e2.squaredNorm() * e3.squaredNorm());
+  if (!(std::abs(det) > 1e-6 * box)) return false;
+  p = t[0] + (b1 * c23 + b2 * c31 + b3 * c12) / det;
   return p.allFinite();
 }
 
@@ -303,11 +305,13 @@ bool lmedsStart(const FitSet& set, const Vec3* linear, const Layout* flat, Vec3&
   const size_t n = set.tcp.size();
   double best_med = std::numeric_limits<double>::infinity();
   std::vector<double> r(n);
-  // Most candidates cannot beat the best median: a count tells without the selection.
+  // Most candidates cannot beat the best median: a count tells without the selection, usually
+  // before all residuals are computed.
   auto score = [&](const Vec3& p) {
-    for (size_t i = 0; i < n; ++i)
-      r[i] = std::abs((set.tcp[i] - p).norm() - set.range[i]);
-    if (!stats::medianMayBeBelow(r.data(), n, best_med)) return;
+    if (!stats::fillWhileMedianMayBeBelow(r.data(), n, best_med, [&](size_t i) {
+          return std::abs((set.tcp[i] - p).norm() - set.range[i]);
+        }))
+      return;
     const double med = stats::medianInPlace(r.data(), n);
     if (med < best_med) {
       best_med = med;
@@ -738,6 +742,9 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     // repeat the fit above.
     if (starts.empty() || (rob - starts.front().first).norm() > 0.5) starts.emplace_back(rob, false);
     starts.emplace_back(rob, true);
+    // In a nearly flat layout the two sides fit almost alike and may reject different samples: the
+    // robust path is followed from the far side as well.
+    if (flat) starts.emplace_back(rob - 2.0 * (rob - layout.centroid).dot(layout.normal) * layout.normal, true);
   }
 
   std::vector<PointFit> fits;

@@ -20,13 +20,6 @@ double medianInPlace(double* values, size_t n) {
   return 0.5 * (lower + upper);
 }
 
-bool medianMayBeBelow(const double* values, size_t n, double bound) {
-  size_t below = 0;
-  for (size_t i = 0; i < n; ++i)
-    below += values[i] < bound ? 1 : 0;
-  return below >= (n % 2 == 1 ? n / 2 + 1 : n / 2);
-}
-
 double madScale(const std::vector<double>& residuals) {
   std::vector<double> a;
   a.reserve(residuals.size());

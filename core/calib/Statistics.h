@@ -10,9 +10,19 @@ namespace wirecal::calib::stats {
 double median(std::vector<double> values);
 // The same median of values[0..n), reordering them in place (no allocation).
 double medianInPlace(double* values, size_t n);
-// False only when median(values[0..n)) >= bound, from a count alone: the median can be below the
-// bound only when more than half of the values are (for an even n, both middle values must be).
-bool medianMayBeBelow(const double* values, size_t n, double bound);
+// Fills values[i] = value(i) for i = 0, 1, ... and returns false as soon as median(values[0..n)) is
+// certain to be >= bound, from a count alone: the median can be below the bound only when more than
+// half of the values are (for an even n, both middle values must be). True: all n values are filled.
+template <class Value>
+bool fillWhileMedianMayBeBelow(double* values, size_t n, double bound, Value&& value) {
+  const size_t need = n % 2 == 1 ? n / 2 + 1 : n / 2;
+  size_t not_below = 0;
+  for (size_t i = 0; i < n; ++i) {
+    values[i] = value(i);
+    if (!(values[i] < bound) && ++not_below > n - need) return false;
+  }
+  return true;
+}
 
 // 1.4826 * median(|v|): a robust estimate of the standard deviation of residuals centred on zero.
 double madScale(const std::vector<double>& residuals);

@@ -5,7 +5,6 @@
 #include <random>
 
 #include <Eigen/Cholesky>
-#include <Eigen/LU>
 
 #include "calib/SmallLinalg.h"
 #include "calib/Statistics.h"
@@ -45,48 +44,6 @@ TEST_CASE("The 3x3 LDLT solve is bit-identical to Eigen's LDLT", "[linalg]") {
 }
 
 // The exact 4-sample solve of the least-median search: same pivots, same rank test, same bits.
-TEST_CASE("The 4x4 complete-pivoting solve is bit-identical to Eigen's FullPivLU", "[linalg]") {
-  std::mt19937_64 rng(11);
-  std::normal_distribution<double> g(0, 1);
-  int differ = 0, invertible = 0;
-  for (int t = 0; t < 20000; ++t) {
-    Eigen::Matrix4d A;
-    Eigen::Vector4d b;
-    const int kind = t % 5;  // random; 4 teach points; nearly coplanar; coplanar; repeated rows
-    Vec3 pts[4];
-    Vec3 c = Vec3::Zero();
-    for (auto& q : pts) {
-      q = Vec3(500 * g(rng), 500 * g(rng), kind == 2 ? 1e-4 * g(rng) : kind == 3 ? 0.0 : 500 * g(rng));
-      c += 0.25 * q;
-    }
-    for (int i = 0; i < 4; ++i) {
-      if (kind == 0) {
-        A.row(i) << g(rng), g(rng), g(rng), g(rng);
-        b(i) = g(rng);
-        continue;
-      }
-      const Vec3 d = pts[i] - c;
-      A.row(i) << -2 * d.x(), -2 * d.y(), -2 * d.z(), 1.0;
-      b(i) = 1e5 * g(rng);
-    }
-    if (kind == 4) {
-      A.row(2) = A.row(1);
-      if (t % 10 == 4) A.setZero();
-    }
-    Eigen::FullPivLU<Eigen::Matrix4d> lu(A);
-    lu.setThreshold(1e-6);
-    Eigen::Vector4d expected = Eigen::Vector4d::Zero(), got = Eigen::Vector4d::Zero();
-    const bool inv = lu.isInvertible();
-    if (inv) expected = lu.solve(b);
-    invertible += inv ? 1 : 0;
-    if (calib::fullPivSolve4(A, b, 1e-6, got) != inv ||
-        std::memcmp(expected.data(), got.data(), 4 * sizeof(double)) != 0)
-      ++differ;
-  }
-  CHECK(differ == 0);
-  CHECK(invertible > 5000);
-}
-
 TEST_CASE("The in-place median equals the copying one", "[stats]") {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-5, 5);
@@ -103,18 +60,26 @@ TEST_CASE("The in-place median equals the copying one", "[stats]") {
 TEST_CASE("The median pre-check never rejects a median below the bound", "[stats]") {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(0, 1);
-  int wrong = 0, skipped = 0;
+  int wrong = 0, skipped = 0, early = 0;
   for (int t = 0; t < 20000; ++t) {
     const size_t n = 1 + static_cast<size_t>(t % 15);
     std::vector<double> v(n);
     for (auto& x : v)
       x = t % 3 == 0 ? std::floor(4 * u(rng)) : u(rng);  // ties too
     const double bound = t % 3 == 0 ? std::floor(5 * u(rng)) : u(rng);
-    const bool may = calib::stats::medianMayBeBelow(v.data(), n, bound);
+    std::vector<double> filled(n, -1.0);
+    size_t asked = 0;
+    const bool may = calib::stats::fillWhileMedianMayBeBelow(filled.data(), n, bound, [&](size_t i) {
+      ++asked;
+      return v[i];
+    });
     const double med = calib::stats::median(v);
     if (med < bound && !may) ++wrong;
+    if (may && (asked != n || filled != v)) ++wrong;  // all values, in order, when it may be below
     if (!may) ++skipped;
+    if (!may && asked < n) ++early;
   }
   CHECK(wrong == 0);
   CHECK(skipped > 1000);
+  CHECK(early > 500);  // it decides before the last value when it can
 }
