@@ -22,16 +22,29 @@ using geometry::Mat3;
 // is j = M u with the unit vector u and one 10 x 3 matrix M of the group (rows: dP = R_i u,
 // drho = -u, dphi = [x]x^T u, and the offset row -1 handled apart). J^T W J and J^T W r therefore
 // need only the sums of u u^T, u, u r and r over the group's samples.
+//
+// The second-order part S = sum_j w^2 r_j d^2 r_j of the Hessian of chi2 / 2 (for Newton steps) needs
+// two more sums: r/d and (r/d) u u^T, the curvature (I - u u^T) / d of the distance weighted by r;
+// the rotation's own curvature enters through the sum of u r alone.
 struct GroupSums {
   Mat3 uu = Mat3::Zero();
   Vec3 u = Vec3::Zero(), ur = Vec3::Zero();
   double r = 0;
   int count = 0;
+  double rd = 0;
+  Mat3 rduu = Mat3::Zero();
 };
 
+// chi2 at s; with JtJ and Jtr the normal equations J^T W J and J^T W r; with S (needs JtJ) the
+// second-order part of the Hessian, so that J^T W J + S is the exact Hessian of chi2 / 2.
+// `centres` (in each robot's frame; none: its origin) are the points the pose perturbations rotate
+// about, see apply().
 double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Eigen::MatrixXd* JtJ,
-                Eigen::VectorXd* Jtr, std::vector<double>* residuals) {
+                Eigen::VectorXd* Jtr, std::vector<double>* residuals, Eigen::MatrixXd* S = nullptr,
+                const std::vector<Vec3>* centres = nullptr) {
   const int n = L.size();
+  if (!JtJ) S = nullptr;
+  if (S) S->setZero(n, n);
   if (JtJ) JtJ->setZero(n, n);
   if (Jtr) Jtr->setZero(n);
   if (residuals) residuals->assign(pb.observations.size(), 0.0);
@@ -66,6 +79,11 @@ double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Ei
     gs.ur += u * r;
     gs.r += r;
     ++gs.count;
+    if (S) {
+      const double rd = r / dn;
+      gs.rd += rd;
+      gs.rduu += rd * u * u.transpose();
+    }
   }
   if (!JtJ) return chi2;
   const int ic = L.offsetIndex();
@@ -80,9 +98,12 @@ double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Ei
       Eigen::Matrix<double, 9, 3> M;
       M.block<3, 3>(0, 0) = R[i];
       M.block<3, 3>(3, 0) = -Mat3::Identity();
-      M.block<3, 3>(6, 0) = geometry::skew(x_in[i * points + k]).transpose();
+      const Vec3 y0 = centres ? Vec3(x_in[i * points + k] - (*centres)[i]) : x_in[i * points + k];
+      M.block<3, 3>(6, 0) = geometry::skew(y0).transpose();
       const int rows = ix >= 0 ? 9 : 3;
-      const Eigen::Matrix<double, 9, 9> H = w2 * (M * gs.uu * M.transpose());
+      // Coefficient-wise products: at these sizes Eigen would otherwise take its blocked GEMM path.
+      const Eigen::Matrix<double, 3, 9> UMt = gs.uu.lazyProduct(M.transpose());
+      const Eigen::Matrix<double, 9, 9> H = w2 * M.lazyProduct(UMt);
       const Eigen::Matrix<double, 9, 1> hu = w2 * (M * gs.u);
       const Eigen::Matrix<double, 9, 1> g = w2 * (M * gs.ur);
       int idx[9];
@@ -104,12 +125,36 @@ double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Ei
         (*Jtr)(ic) -= w2 * gs.r;
         (*JtJ)(ic, ic) += w2 * gs.count;
       }
+      if (!S) continue;
+      // With T_i' = T_i [Exp(phi), rho] and P' = P + dP: x = Exp(-phi) (x0 + R_i^T dP - rho)
+      //   = x0 + R_i^T dP - rho - phi x x0 - phi x R_i^T dP + phi x rho + phi x (phi x x0) / 2 + ...
+      // and r = |x - t| - L: the terms of second order give the blocks below, times r u.
+      const Mat3 A = gs.rd * Mat3::Identity() - gs.rduu;
+      const Eigen::Matrix<double, 3, 9> AMt = A.lazyProduct(M.transpose());
+      Eigen::Matrix<double, 9, 9> Sl = M.lazyProduct(AMt);
+      if (ix >= 0) {
+        const Mat3 ur_x = geometry::skew(gs.ur);
+        const Vec3& x0 = y0;
+        const Mat3 phi_P = ur_x * R[i].transpose();
+        Sl.block<3, 3>(6, 0) += phi_P;
+        Sl.block<3, 3>(0, 6) += phi_P.transpose();
+        const Mat3 urx0 = gs.ur * x0.transpose();
+        Sl.block<3, 3>(6, 6) += 0.5 * (urx0 + urx0.transpose()) - gs.ur.dot(x0) * Mat3::Identity();
+        Sl.block<3, 3>(6, 3) -= ur_x;
+        Sl.block<3, 3>(3, 6) += ur_x;
+      }
+      for (int a = 0; a < rows; ++a)
+        for (int b = 0; b < rows; ++b)
+          (*S)(idx[a], idx[b]) += w2 * Sl(a, b);
     }
   }
   return chi2;
 }
 
-JointState apply(const Layout& L, const JointState& s, const Eigen::VectorXd& dx) {
+// The update: points += dx; T_ref_i = T_ref_i * C_i * [Exp(phi), rho] * C_i^-1 with C_i the translation
+// to robot i's centre (none: its origin), a rotation about the centre; offset += dc.
+JointState apply(const Layout& L, const JointState& s, const Eigen::VectorXd& dx,
+                 const std::vector<Vec3>* centres = nullptr) {
   JointState t = s;
   for (int k = 0; k < L.points; ++k)
     t.points_ref_mm[static_cast<size_t>(k)] += dx.segment<3>(3 * k);
@@ -118,8 +163,11 @@ JointState apply(const Layout& L, const JointState& s, const Eigen::VectorXd& dx
     if (ix < 0) continue;
     const Vec3 rho = dx.segment<3>(ix);
     const Vec3 phi = dx.segment<3>(ix + 3);
+    const Mat3 Rphi = geometry::expSO3(phi);
+    const Vec3 shift = centres ? Vec3((*centres)[static_cast<size_t>(i)] - Rphi * (*centres)[static_cast<size_t>(i)])
+                               : Vec3::Zero();
     t.T_ref_robot[static_cast<size_t>(i)] =
-        s.T_ref_robot[static_cast<size_t>(i)] * geometry::makeTransform(geometry::expSO3(phi), rho);
+        s.T_ref_robot[static_cast<size_t>(i)] * geometry::makeTransform(Rphi, rho + shift);
   }
   if (L.offset) t.offset_mm += dx(L.offsetIndex());
   return t;
@@ -142,6 +190,14 @@ Eigen::MatrixXd jointInformation(const JointProblem& pb, const JointState& s) {
   Eigen::VectorXd Jtr;
   evaluate(pb, L, s, &JtJ, &Jtr, nullptr);
   return JtJ;
+}
+
+Eigen::MatrixXd jointHessian(const JointProblem& pb, const JointState& s) {
+  const Layout L{pb.points, pb.robots, pb.reference, pb.estimate_offset};
+  Eigen::MatrixXd JtJ, S;
+  Eigen::VectorXd Jtr;
+  evaluate(pb, L, s, &JtJ, &Jtr, nullptr, &S);
+  return JtJ + S;
 }
 
 JointState jointRetract(const JointProblem& pb, const JointState& s, const Eigen::VectorXd& dx) {
@@ -170,9 +226,19 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
     return sol;
   }
   JointState s = start;
-  Eigen::MatrixXd JtJ, JtJ_t, A;
+  Eigen::MatrixXd JtJ, JtJ_t, S, S_t, H, A;
   Eigen::VectorXd Jtr, Jtr_t, dx;
-  double chi2 = evaluate(pb, L, s, &JtJ, &Jtr, nullptr);
+  // The poses rotate about the centroid of the calibration points in each robot's frame: about its
+  // origin, metres away, a rotation of the tool is a rotation plus a translation that must cancel,
+  // and the valley between them is curved (the paper's dual data took 14 iterations instead of 5).
+  std::vector<Vec3> centres(static_cast<size_t>(pb.robots), Vec3::Zero());
+  for (size_t i = 0; i < centres.size(); ++i) {
+    const Iso3 inv = s.T_ref_robot[i].inverse();
+    for (const auto& P : s.points_ref_mm)
+      centres[i] += inv * P;
+    if (!s.points_ref_mm.empty()) centres[i] /= static_cast<double>(s.points_ref_mm.size());
+  }
+  double chi2 = evaluate(pb, L, s, &JtJ, &Jtr, nullptr, &S, &centres);
   double lambda = 1e-4;
   double nu = 2;  // growth of lambda after consecutive rejections
   int it = 0;
@@ -180,11 +246,21 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
     bool improved = false;
     bool converged = false;
     for (int tries = 0; tries < 25; ++tries) {
-      A = JtJ;
+      // Newton's step on the exact Hessian J^T W J + S, damped: the range's curvature makes plain
+      // Gauss-Newton crawl along the weakly determined directions (14 iterations on the paper's dual
+      // data against 5). Where the damped Hessian is not positive definite (far from the minimum),
+      // the Gauss-Newton matrix, which is whenever the problem is determined; the pivoted LDL^T for
+      // the rest.
+      H = JtJ + S;
+      A = H;
       A.diagonal().array() += lambda * (JtJ.diagonal().array() + 1e-12);
-      // The damped matrix is positive definite whenever the problem is determined: Cholesky, with the
-      // pivoted LDL^T for the rest.
       Eigen::LLT<Eigen::MatrixXd> llt(A);
+      if (llt.info() != Eigen::Success) {
+        H = JtJ;
+        A = H;
+        A.diagonal().array() += lambda * (JtJ.diagonal().array() + 1e-12);
+        llt.compute(A);
+      }
       if (llt.info() == Eigen::Success)
         dx = -llt.solve(Jtr);
       else
@@ -192,14 +268,14 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
       if (!dx.allFinite()) break;
       // Converged: the step moves no point by a nanometre and no pose by a nanoradian, or the decrease
       // of chi2 it promises is below the rounding of chi2 itself.
-      const double predicted = -(2.0 * Jtr.dot(dx) + dx.dot(JtJ * dx));
+      const double predicted = -(2.0 * Jtr.dot(dx) + dx.dot(H * dx));
       if (dx.lpNorm<Eigen::Infinity>() < 1e-9 || (predicted >= 0 && predicted < 1e-16 * chi2)) {
         converged = true;
         break;
       }
-      const JointState t = apply(L, s, dx);
+      const JointState t = apply(L, s, dx, &centres);
       // The trial evaluation computes the normal equations as well: most steps are accepted.
-      const double c2 = evaluate(pb, L, t, &JtJ_t, &Jtr_t, nullptr);
+      const double c2 = evaluate(pb, L, t, &JtJ_t, &Jtr_t, nullptr, &S_t, &centres);
       if (c2 <= chi2) {
         const double rel = (chi2 - c2) / std::max(chi2, 1e-300);
         // Nielsen's update: lambda follows how well the quadratic model predicted the decrease, so
@@ -211,6 +287,7 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
         chi2 = c2;
         JtJ.swap(JtJ_t);
         Jtr.swap(Jtr_t);
+        S.swap(S_t);
         improved = true;
         converged = rel < 1e-14 || dx.norm() < 1e-11;
         break;

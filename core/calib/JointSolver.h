@@ -5,7 +5,9 @@
 // robot (6 each, right perturbation T_ref_i * Exp([rho; phi]), rho in mm, phi in rad) and optionally
 // one common wire offset c. Residual of sample j of robot i at point k, weighted by 1/sigma_i:
 //   r = || T_ref_i^-1 * P_k - t_ij || - (L_ij + c)
-// Levenberg-Marquardt on the normal equations (the problem is small: 3K + 6(N-1) + 1 unknowns).
+// Damped Newton steps on the exact Hessian (Gauss-Newton's where that is not positive definite), the
+// poses perturbed about the calibration points' centroid while solving (the problem is small:
+// 3K + 6(N-1) + 1 unknowns). The covariance and the functions below use the perturbation above.
 
 #include <string>
 #include <vector>
@@ -78,6 +80,8 @@ JointSolution solveJoint(const JointProblem& problem, const JointState& start);
 double jointChi2(const JointProblem& problem, const JointState& state, Eigen::VectorXd* gradient);
 // Fisher information J^T W J of the weighted residuals at a state (the Cramer-Rao bound is its inverse).
 Eigen::MatrixXd jointInformation(const JointProblem& problem, const JointState& state);
+// The exact Hessian of chi2 / 2 at a state: J^T W J plus the second-order part sum w^2 r d^2 r.
+Eigen::MatrixXd jointHessian(const JointProblem& problem, const JointState& state);
 JointState jointRetract(const JointProblem& problem, const JointState& state, const Eigen::VectorXd& dx);
 
 }  // namespace wirecal::calib

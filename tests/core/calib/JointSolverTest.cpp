@@ -1,5 +1,8 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
+
 #include "calib/JointSolver.h"
 #include "support/SyntheticCell.h"
 
@@ -53,6 +56,47 @@ TEST_CASE("The joint solver's analytic gradient matches finite differences", "[j
         (2 * h) / 2;  // gradient of chi2 / 2
     CHECK(g(i) == Approx(num).epsilon(1e-4).margin(1e-3));
   }
+}
+
+TEST_CASE("The joint solver's exact Hessian matches second differences of chi2", "[joint]") {
+  testing::CellSpec spec = testing::CellSpec::threeRobots();
+  spec.wire_offset_mm = 1.5;
+  const auto cell = testing::makeCell(spec);
+  const auto jp = problemOf(cell, true);
+  // Millimetres away from the optimum, so that the residuals and with them the second-order part
+  // of the Hessian are large.
+  const int n = 3 * jp.points + 6 * (jp.robots - 1) + 1;
+  auto isRotation = [&](int i) {
+    return i >= 3 * jp.points && i < 3 * jp.points + 6 * (jp.robots - 1) && (i - 3 * jp.points) % 6 >= 3;
+  };
+  Eigen::VectorXd d(n);
+  for (int i = 0; i < n; ++i)
+    d(i) = (i % 3 == 0 ? 4.0 : i % 3 == 1 ? -3.0 : 2.5) * (isRotation(i) ? 0.004 : 1.0);
+  const JointState s = jointRetract(jp, truthOf(cell), d);
+  const Eigen::MatrixXd H = jointHessian(jp, s);
+  const Eigen::MatrixXd JtJ = jointInformation(jp, s);
+  Eigen::MatrixXd num(n, n);
+  auto f = [&](const Eigen::VectorXd& e) { return 0.5 * jointChi2(jp, jointRetract(jp, s, e), nullptr); };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double hi = isRotation(i) ? 1e-5 : 1e-2, hj = isRotation(j) ? 1e-5 : 1e-2;
+      Eigen::VectorXd a = Eigen::VectorXd::Zero(n), b = Eigen::VectorXd::Zero(n);
+      a(i) = hi;
+      b(j) = hj;
+      num(i, j) = (f(a + b) - f(a - b) - f(b - a) + f(-a - b)) / (4 * hi * hj);
+    }
+  // Entry by entry, relative to the scale of its row and column.
+  double worst = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      worst = std::max(worst, std::abs(H(i, j) - num(i, j)) / std::sqrt(std::abs(num(i, i) * num(j, j))));
+  CHECK(worst < 1e-4);
+  // The second-order part is far above that tolerance here: Gauss-Newton's J^T W J alone fails.
+  double gn = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      gn = std::max(gn, std::abs(JtJ(i, j) - num(i, j)) / std::sqrt(std::abs(num(i, i) * num(j, j))));
+  CHECK(gn > 100 * worst);
 }
 
 TEST_CASE("The joint solver converges from a perturbed start to the truth", "[joint]") {
