@@ -112,8 +112,9 @@ SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const Multi
         (h == 0 ? lo_first : lo_second) = part.samples.front().sample;
         (h == 0 ? hi_first : hi_second) = part.samples.back().sample;
       }
-      // The halves hold only samples the full fit accepted: plain least squares is the right fit.
-      PointFitCandidates c = fitPoint(part, half_options);
+      // The halves hold only samples the full fit accepted: plain least squares is the right fit,
+      // started from the full fit (the mirror through the half's teach plane is looked for as well).
+      PointFitCandidates c = fitPoint(part, half_options, &pr->fit.position_mm);
       if (!c.candidates[0].ok) {
         setNote(out, halfMessage(MessageCode::SplitHalfFailed, h, c.candidates[0].error_message));
         return out;

@@ -381,12 +381,15 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
   for (size_t i = 0; i < all.size(); ++i)
     all[i] = static_cast<int>(i);
   Vec3 p = start;
-  // Plain least squares from the start; the robust path below starts from `start` itself so that
-  // faulty samples cannot pull it first.
-  Vec3 ls = start;
-  bool local_ok = refinePoint(set.tcp, set.range, ls, o.max_iterations);
-  if (!o.robust || !tukey) p = ls;
+  // Plain least squares from the start. The robust path starts from `start` itself so that faulty
+  // samples cannot pull it first: it needs the least-squares fit only to compare with a global search.
   using GS = MultilaterationOptions::GlobalSearch;
+  const bool robust_path = o.robust && tukey;
+  Vec3 ls = start;
+  bool local_ok = robust_path && o.global_search != GS::Always
+                      ? start.allFinite()
+                      : refinePoint(set.tcp, set.range, ls, o.max_iterations);
+  if (!robust_path) p = ls;
   if (o.global_search == GS::Always || (!local_ok && o.global_search == GS::Fallback)) {
     Vec3 g;
     if (globalSearch(set, layout.centroid, o.global_box_half_mm, g)) {
@@ -435,7 +438,7 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
     if (!refine(set.tcp.data(), set.range.data(), n, q, 1, w.data())) break;
     const double step = (q - p).norm();
     p = q;
-    if (step < 1e-7) break;
+    if (step < 1e-3 * scale) break;
   }
   residuals(p);
   std::vector<char> in(n, 1);
@@ -682,7 +685,7 @@ bool refinePoint(const std::vector<Vec3>& tcp, const std::vector<double>& range_
                 weights ? weights->data() : nullptr);
 }
 
-PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions& o) {
+PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions& o, const Vec3* given_start) {
   PointFit base;
   base.point = data.point;
   // Status of every sample; stale readings among enabled ones.
@@ -726,18 +729,22 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
   // tried from every start, the Tukey path from the robust one. The mirror through the teach plane is
   // looked for once, from the preferred fit (below).
   std::vector<std::pair<Vec3, bool>> starts;
+  const bool flat = layout.extent > 0 && layout.thickness < o.coplanar_ratio * layout.extent;
+  if (given_start) {
+    starts.emplace_back(*given_start, false);
+    if (o.robust) starts.emplace_back(*given_start, true);
+  }
   Vec3 lin;
-  const bool have_lin = linearStart(set.tcp, set.range, lin);
+  const bool have_lin = !given_start && linearStart(set.tcp, set.range, lin);
   if (have_lin) starts.emplace_back(lin, false);
   // Teach points close to one plane determine the linear start's distance from that plane by their
   // small spread about it, which noise swamps: the planar starts (both sides) take that distance from
   // the wire lengths instead. Both compete when the layout is nearly flat.
-  const bool flat = layout.extent > 0 && layout.thickness < o.coplanar_ratio * layout.extent;
-  if (!have_lin || flat)
+  if (!given_start && (!have_lin || flat))
     for (const Vec3& q : planarStarts(set, layout))
       starts.emplace_back(q, false);
   Vec3 rob;
-  if (o.robust && lmedsStart(set, have_lin ? &lin : nullptr, flat ? &layout : nullptr, rob)) {
+  if (!given_start && o.robust && lmedsStart(set, have_lin ? &lin : nullptr, flat ? &layout : nullptr, rob)) {
     // When the robust start is the linear one (clean data), plain least squares from it would only
     // repeat the fit above.
     if (starts.empty() || (rob - starts.front().first).norm() > 0.5) starts.emplace_back(rob, false);

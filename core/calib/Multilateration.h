@@ -81,7 +81,11 @@ struct PointFitCandidates {
   bool ambiguous() const { return candidates.size() == 2; }
 };
 
-PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions& options);
+// `start`, when given, is a position near the wanted fit (the fit of a superset of the samples, say):
+// the local solves start there instead of at the linear and least-median starts. The mirror is looked
+// for all the same.
+PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions& options,
+                            const Vec3* start = nullptr);
 
 // Local refinement from a given start on a fixed set of samples (weights 1): Levenberg-Marquardt.
 // Returns false when it does not converge to a finite point.

@@ -201,9 +201,9 @@ TEST_CASE("Coplanar teach points are detected and the mirror solution is kept as
 
 TEST_CASE("Coplanar teach points with gross faults: both mirror candidates, each without the faults",
           "[multilateration]") {
-  // The starts (linear, least-median, and their mirrors) meet in shared states of the outlier
-  // confirmation; a start that reaches an earlier one's state is not followed further. Neither
-  // candidate may be lost that way, and both must reject exactly the faulty samples.
+  // The starts (linear, planar, least-median) and the mirror of the preferred fit meet in shared
+  // states of the outlier confirmation; a start that reaches an earlier one's state is not followed
+  // further. Neither candidate may be lost that way, and both must reject exactly the faulty samples.
   for (unsigned seed = 20; seed < 30; ++seed) {
     const Vec3 p(1400, 150, -100);
     PointData pd = makePoint(p, 14, 0.3, seed, true, 0.2);
@@ -261,6 +261,31 @@ TEST_CASE("Exactly flat teach points with gross faults: the faults are found on 
     checkMirrorPair(fit, p, 0);
     for (const auto& c : fit.candidates)
       CHECK(c.rejected() == std::vector<int>{3, 8, 12});
+  }
+}
+
+TEST_CASE("A fit from a given start equals the fit from scratch; a flat layout's mirror is found from either side",
+          "[multilateration]") {
+  MultilaterationOptions ls;
+  ls.robust = false;
+  for (unsigned seed = 40; seed < 45; ++seed) {
+    INFO("seed " << seed);
+    const Vec3 p(1500, -100, 200);
+    const PointData pd = makePoint(p, 7, 0.2, seed);
+    const auto scratch = fitPoint(pd, ls);
+    REQUIRE(scratch.candidates[0].ok);
+    const Vec3 near = p + Vec3(3, -2, 4);
+    const auto from = fitPoint(pd, ls, &near);
+    REQUIRE(from.candidates[0].ok);
+    CHECK((from.candidates[0].position_mm - scratch.candidates[0].position_mm).norm() < 1e-6);
+    CHECK(from.candidates[0].rms_mm == Approx(scratch.candidates[0].rms_mm).epsilon(1e-9));
+    CHECK(from.ambiguous() == scratch.ambiguous());
+    // Flat: started on the true side or next to the mirror, both candidates come back.
+    const PointData flat = makePoint(p, 7, 0.05, seed, true);
+    const auto both = fitPoint(flat, ls);
+    checkMirrorPair(both, p, 1000.0);
+    const Vec3 mirror_side = both.candidates[0].position_mm + both.candidates[1].position_mm - p + Vec3(2, 1, -1);
+    checkMirrorPair(fitPoint(flat, ls, &mirror_side), p, 1000.0);
   }
 }
 
