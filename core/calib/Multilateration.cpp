@@ -159,7 +159,8 @@ Layout layoutOf(const std::vector<Vec3>& pts) {
   for (const auto& t : pts)
     S += (t - l.centroid) * (t - l.centroid).transpose();
   const double n = static_cast<double>(pts.size());
-  Eigen::SelfAdjointEigenSolver<Mat3> es(S / n);
+  Eigen::SelfAdjointEigenSolver<Mat3> es;
+  es.computeDirect(S / n);  // closed form for 3 x 3
   const Vec3 ev = es.eigenvalues().cwiseMax(0.0);
   l.extent = std::sqrt(ev(2));
   l.thickness = std::sqrt(ev(0));
@@ -422,23 +423,71 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
     for (size_t i = 0; i < n; ++i)
       r[i] = (set.tcp[i] - q).norm() - set.range[i];
   };
-  // 1. Tukey biweight IRLS with a MAD scale: finds a fit that gross faults do not pull.
+  // 1. Tukey biweight IRLS with a MAD scale: finds a fit that gross faults do not pull. One damped
+  // Gauss-Newton step per reweighting (the fixed point is the same as solving each weighted problem
+  // in full), on the distances kept from the step before.
   double scale = o.sensor_noise_mm;
-  for (int it = 0; it < (tukey ? 30 : 0); ++it) {
-    residuals(p);
-    scale = std::max(madScale() * small_n, o.sensor_noise_mm);
-    int nonzero = 0;
-    for (size_t i = 0; i < n; ++i) {
-      const double u = r[i] / (kTukeyC * scale);
-      w[i] = std::abs(u) < 1.0 ? (1 - u * u) * (1 - u * u) : 0.0;
-      if (w[i] > 0) ++nonzero;
+  if (tukey) {
+    std::vector<Vec3> d(n), d_q(n);
+    std::vector<double> dist(n), dist_q(n), r_q(n);
+    auto distances = [&](const Vec3& q, std::vector<Vec3>& dv, std::vector<double>& dn, std::vector<double>& rr) {
+      for (size_t i = 0; i < n; ++i) {
+        dv[i] = q - set.tcp[i];
+        dn[i] = dv[i].norm();
+        rr[i] = dn[i] - set.range[i];
+      }
+    };
+    distances(p, d, dist, r);
+    for (int it = 0; it < 30; ++it) {
+      scale = std::max(madScale() * small_n, o.sensor_noise_mm);
+      int nonzero = 0;
+      for (size_t i = 0; i < n; ++i) {
+        const double u = r[i] / (kTukeyC * scale);
+        w[i] = std::abs(u) < 1.0 ? (1 - u * u) * (1 - u * u) : 0.0;
+        if (w[i] > 0) ++nonzero;
+      }
+      if (nonzero < 4) break;
+      Mat3 JtJ = Mat3::Zero();
+      Vec3 Jtr = Vec3::Zero();
+      double c = 0;
+      for (size_t i = 0; i < n; ++i) {
+        if (w[i] <= 0) continue;
+        c += w[i] * r[i] * r[i];
+        if (dist[i] > 0) {
+          const Vec3 u = d[i] / dist[i];
+          JtJ += w[i] * u * u.transpose();
+          Jtr += w[i] * u * r[i];
+        }
+      }
+      double lambda = 1e-3, moved = -1;
+      bool finite = true;
+      for (int tries = 0; tries < 20; ++tries) {
+        Mat3 A = JtJ;
+        A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-9).matrix();
+        const Vec3 step = -ldltSolve3(A, Jtr);
+        if (!step.allFinite()) {
+          finite = false;
+          break;
+        }
+        const double predicted = -(2.0 * Jtr.dot(step) + step.dot(JtJ * step));
+        if (step.norm() < 1e-9 || predicted < 1e-14 * c) break;
+        const Vec3 q = p + step;
+        distances(q, d_q, dist_q, r_q);
+        double cq = 0;
+        for (size_t i = 0; i < n; ++i)
+          if (w[i] > 0) cq += w[i] * r_q[i] * r_q[i];
+        if (cq <= c) {
+          p = q;
+          d.swap(d_q);
+          dist.swap(dist_q);
+          r.swap(r_q);
+          moved = step.norm();
+          break;
+        }
+        lambda *= 10;
+      }
+      if (!finite || moved < 1e-3 * scale) break;
     }
-    if (nonzero < 4) break;
-    Vec3 q = p;
-    if (!refine(set.tcp.data(), set.range.data(), n, q, 1, w.data())) break;
-    const double step = (q - p).norm();
-    p = q;
-    if (step < 1e-3 * scale) break;
   }
   residuals(p);
   std::vector<char> in(n, 1);
@@ -621,22 +670,35 @@ namespace {
 bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_iterations,
             const double* weights, const HalfSpace* within) {
   if (n < 3 || !p.allFinite()) return false;
+  // Cost and normal equations at q. The Jacobian row of ||q - t|| is u = d / |d|, so the sums are
+  // w d d^T / |d|^2 (its six distinct entries) and w r d / |d|.
   auto eval = [&](const Vec3& q, Mat3* JtJ, Vec3* Jtr) {
     double c = 0;
-    if (JtJ) JtJ->setZero();
-    if (Jtr) Jtr->setZero();
+    double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0, g0 = 0, g1 = 0, g2 = 0;
     for (size_t i = 0; i < n; ++i) {
       const double w = weights ? weights[i] : 1.0;
       if (w <= 0) continue;
-      const Vec3 d = q - tcp[i];
-      const double dn = d.norm();
+      const double dx = q.x() - tcp[i].x(), dy = q.y() - tcp[i].y(), dz = q.z() - tcp[i].z();
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      const double dn = std::sqrt(d2);
       const double r = dn - range_mm[i];
       c += w * r * r;
       if (JtJ && dn > 0) {
-        const Vec3 u = d / dn;  // analytic Jacobian of ||q - t|| with respect to q
-        *JtJ += w * u * u.transpose();
-        *Jtr += w * u * r;
+        const double s = w / d2, g = w * r / dn;
+        a00 += s * dx * dx;
+        a01 += s * dx * dy;
+        a02 += s * dx * dz;
+        a11 += s * dy * dy;
+        a12 += s * dy * dz;
+        a22 += s * dz * dz;
+        g0 += g * dx;
+        g1 += g * dy;
+        g2 += g * dz;
       }
+    }
+    if (JtJ) {
+      *JtJ << a00, a01, a02, a01, a11, a12, a02, a12, a22;
+      *Jtr = Vec3(g0, g1, g2);
     }
     return c;
   };
