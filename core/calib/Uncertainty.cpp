@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Eigenvalues>
 
@@ -161,20 +162,35 @@ double sphereRadius(const Mat3& cov, double p) {
     hi *= 1.25;
     fhi = cdf(lam, hi) - p;
   }
+  // Inverse quadratic interpolation through the bracket and the latest point (true values of cdf - p)
+  // when it lands inside the bracket: cdf is smooth, so it converges in one or two steps. Else
+  // regula falsi (Illinois, on the weighted values wlo, whi).
   int side = 0;
+  double wlo = flo, whi = fhi;
+  double last = std::numeric_limits<double>::quiet_NaN(), flast = 0;
   for (int i = 0; i < 100 && (hi - lo) > 1e-9 * hi; ++i) {
-    const double x = (lo * fhi - hi * flo) / (fhi - flo);
+    double x = (lo * whi - hi * wlo) / (whi - wlo);
+    if (std::isfinite(last) && flast != flo && flast != fhi && flo != fhi) {
+      const double iqi = lo * fhi * flast / ((flo - fhi) * (flo - flast)) +
+                         hi * flo * flast / ((fhi - flo) * (fhi - flast)) +
+                         last * flo * fhi / ((flast - flo) * (flast - fhi));
+      if (iqi > lo && iqi < hi) x = iqi;
+    }
     const double fx = cdf(lam, x) - p;
     if (std::abs(fx) < 1e-10) return std::sqrt(x);
     if ((fx < 0) == (flo < 0)) {
+      last = lo;
+      flast = flo;
       lo = x;
-      flo = fx;
-      if (side == -1) fhi *= 0.5;
+      flo = wlo = fx;
+      if (side == -1) whi *= 0.5;
       side = -1;
     } else {
+      last = hi;
+      flast = fhi;
       hi = x;
-      fhi = fx;
-      if (side == 1) flo *= 0.5;
+      fhi = whi = fx;
+      if (side == 1) wlo *= 0.5;
       side = 1;
     }
   }
