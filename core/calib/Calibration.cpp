@@ -655,7 +655,7 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
     const auto& rr = res.robots[r];
     for (const auto& p : rr.points) {
       for (const auto& w : p.fit.warning_messages)
-        append(res.warnings, res.warning_messages, forRobot(w, rr.name));
+        appendComposed(res.warnings, res.warning_messages, forRobot(w, rr.name));
       if (const auto rej = p.fit.rejected(); !rej.empty()) {
         Message w;
         w.code = MessageCode::RejectedSamples;

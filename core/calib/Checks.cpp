@@ -68,7 +68,9 @@ void setNote(SplitHalf& out, Message m) {
 
 // A message about half h (0-based) of the samples, wrapping the half's own.
 Message halfMessage(MessageCode code, int h, const Message& cause) {
-  Message m = wrapping(code, cause);
+  Message m;
+  m.code = code;
+  m.cause.push_back(cause);
   m.ints = {h + 1};
   return composed(std::move(m));
 }
@@ -127,7 +129,7 @@ SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const Multi
       }
       const PointFit& f = c.candidates[pick];
       for (const auto& w : f.warning_messages)
-        append(out.warnings, out.warning_messages, halfMessage(MessageCode::SplitHalfWarning, h, w));
+        appendComposed(out.warnings, out.warning_messages, halfMessage(MessageCode::SplitHalfWarning, h, w));
       pts[h][k - 1] = f.position_mm;
     }
   }

@@ -368,7 +368,10 @@ Message wrapping(MessageCode code, Message cause) {
 }
 
 void append(std::vector<std::string>& texts, std::vector<Message>& messages, Message m) {
-  m = composed(std::move(m));
+  appendComposed(texts, messages, composed(std::move(m)));
+}
+
+void appendComposed(std::vector<std::string>& texts, std::vector<Message>& messages, Message m) {
   texts.push_back(m.text);
   messages.push_back(std::move(m));
 }

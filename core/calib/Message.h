@@ -134,5 +134,8 @@ Message wrapping(MessageCode code, Message cause);
 
 // Appends the composed message and its text to the two lists that carry them side by side.
 void append(std::vector<std::string>& texts, std::vector<Message>& messages, Message m);
+// The same for a message just composed (by composed(), forRobot(), wrapping() and the like): its text
+// is not composed again.
+void appendComposed(std::vector<std::string>& texts, std::vector<Message>& messages, Message m);
 
 }  // namespace wirecal::calib

@@ -375,6 +375,24 @@ bool lmedsStart(const FitSet& set, const Vec3* linear, const Layout* flat, Vec3&
 // from every sample (rejects only what is significant). tukey == true: a Tukey biweight fit from the
 // start first, whose tentative outliers the confirmation then re-admits or keeps out.
 // `visited` holds the confirmation states of the earlier starts of the same point (see ConfirmState).
+// Working storage of robustFit, kept per thread: it runs for every point and start, and allocating
+// it each time cost a tenth of the whole solve.
+struct RobustScratch {
+  std::vector<double> r, w, a, dist, dist_q, r_q;
+  std::vector<Vec3> d, d_q;
+  std::vector<char> in;
+  std::vector<int> idx;
+  FitSet part;
+};
+RobustScratch& robustScratch(size_t n) {
+  thread_local RobustScratch s;
+  for (auto* v : {&s.r, &s.w, &s.a, &s.dist, &s.dist_q, &s.r_q})
+    v->resize(n);
+  s.d.resize(n);
+  s.d_q.resize(n);
+  return s;
+}
+
 Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, const MultilaterationOptions& o,
                  bool tukey, VisitedStates& visited) {
   Robust out;
@@ -413,7 +431,10 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
 
   const size_t n = set.tcp.size();
   const double small_n = n > 3 ? std::sqrt(static_cast<double>(n) / static_cast<double>(n - 3)) : 1.0;
-  std::vector<double> r(n), w(n), a(n);
+  RobustScratch& sc = robustScratch(n);
+  std::vector<double>& r = sc.r;
+  std::vector<double>& w = sc.w;
+  std::vector<double>& a = sc.a;
   auto madScale = [&]() {
     for (size_t i = 0; i < n; ++i)
       a[i] = std::abs(r[i]);
@@ -428,8 +449,11 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
   // in full), on the distances kept from the step before.
   double scale = o.sensor_noise_mm;
   if (tukey) {
-    std::vector<Vec3> d(n), d_q(n);
-    std::vector<double> dist(n), dist_q(n), r_q(n);
+    std::vector<Vec3>& d = sc.d;
+    std::vector<Vec3>& d_q = sc.d_q;
+    std::vector<double>& dist = sc.dist;
+    std::vector<double>& dist_q = sc.dist_q;
+    std::vector<double>& r_q = sc.r_q;
     auto distances = [&](const Vec3& q, std::vector<Vec3>& dv, std::vector<double>& dn, std::vector<double>& rr) {
       for (size_t i = 0; i < n; ++i) {
         dv[i] = q - set.tcp[i];
@@ -490,7 +514,8 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
     }
   }
   residuals(p);
-  std::vector<char> in(n, 1);
+  std::vector<char>& in = sc.in;
+  in.assign(n, 1);
   int count = 0;
   for (size_t i = 0; tukey && i < n; ++i) {
     in[i] = std::abs(r[i]) <= kTentativeK * scale ? 1 : 0;
@@ -499,16 +524,13 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
   if (tukey && count < 4) std::fill(in.begin(), in.end(), 1);
 
   // 2. Confirm: one sample at a time, externally studentised residuals against a Bonferroni t.
-  std::vector<int> idx;
-  idx.reserve(n);
+  std::vector<int>& idx = sc.idx;
   auto indices = [&]() {
     idx.clear();
     for (size_t i = 0; i < n; ++i)
       if (in[i]) idx.push_back(static_cast<int>(i));
   };
-  FitSet part;
-  part.tcp.reserve(n);
-  part.range.reserve(n);
+  FitSet& part = sc.part;
   // The least-squares path enters with the fit of every sample already made; the Tukey path must
   // refit its tentative inliers. After that, only a changed inlier set needs a new fit.
   bool need_refit = tukey;
@@ -750,6 +772,7 @@ bool refinePoint(const std::vector<Vec3>& tcp, const std::vector<double>& range_
 PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions& o, const Vec3* given_start) {
   PointFit base;
   base.point = data.point;
+  base.samples.reserve(data.samples.size());
   // Status of every sample; stale readings among enabled ones.
   const Observation* prev = nullptr;
   for (const auto& s : data.samples) {
@@ -768,6 +791,9 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
   }
   FitSet set;
   std::vector<size_t> map;  // fit-set index -> sample index
+  set.tcp.reserve(data.samples.size());
+  set.range.reserve(data.samples.size());
+  map.reserve(data.samples.size());
   for (size_t i = 0; i < data.samples.size(); ++i) {
     if (base.samples[i].status != SampleStatus::Used) continue;
     set.tcp.push_back(data.samples[i].tcp_mm);
@@ -817,6 +843,7 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
   }
 
   std::vector<PointFit> fits;
+  fits.reserve(starts.size() + 3);  // the starts, the mirror and its own fit
   std::vector<std::pair<std::vector<int>, Layout>> layouts;
   // The fit at p on the samples `inliers` (indices into the fit set), with its covariance and layout.
   auto makeFit = [&](const Vec3& p, const std::vector<int>& inliers, bool used_global) {
@@ -878,6 +905,8 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     return f;
   };
   FitSet mirror_set;
+  mirror_set.tcp.reserve(n);
+  mirror_set.range.reserve(n);
   VisitedStates visited;
   for (const auto& [start, tukey] : starts) {
     Robust rf = robustFit(set, start, layout, o, tukey, visited);
