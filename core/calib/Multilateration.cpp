@@ -692,11 +692,13 @@ namespace {
 bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_iterations,
             const double* weights, const HalfSpace* within) {
   if (n < 3 || !p.allFinite()) return false;
-  // Cost and normal equations at q. The Jacobian row of ||q - t|| is u = d / |d|, so the sums are
-  // w d d^T / |d|^2 (its six distinct entries) and w r d / |d|.
-  auto eval = [&](const Vec3& q, Mat3* JtJ, Vec3* Jtr) {
+  // Cost, normal equations and the second-order part of the Hessian at q. The Jacobian row of
+  // ||q - t|| is u = d / |d| and its Hessian (I - u u^T) / |d|, so the sums are w d d^T / |d|^2 (its
+  // six distinct entries), w r d / |d|, and S = sum w r (I - u u^T) / |d|.
+  auto eval = [&](const Vec3& q, Mat3* JtJ, Vec3* Jtr, Mat3* S) {
     double c = 0;
     double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0, g0 = 0, g1 = 0, g2 = 0;
+    double sr = 0, b00 = 0, b01 = 0, b02 = 0, b11 = 0, b12 = 0, b22 = 0;
     for (size_t i = 0; i < n; ++i) {
       const double w = weights ? weights[i] : 1.0;
       if (w <= 0) continue;
@@ -716,32 +718,53 @@ bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_
         g0 += g * dx;
         g1 += g * dy;
         g2 += g * dz;
+        const double b = g / d2;  // w r / |d|^3
+        sr += g;
+        b00 += b * dx * dx;
+        b01 += b * dx * dy;
+        b02 += b * dx * dz;
+        b11 += b * dy * dy;
+        b12 += b * dy * dz;
+        b22 += b * dz * dz;
       }
     }
     if (JtJ) {
       *JtJ << a00, a01, a02, a01, a11, a12, a02, a12, a22;
       *Jtr = Vec3(g0, g1, g2);
+      *S << sr - b00, -b01, -b02, -b01, sr - b11, -b12, -b02, -b12, sr - b22;
     }
     return c;
   };
   double lambda = 1e-3;
-  Mat3 JtJ, JtJ_q;
+  Mat3 JtJ, JtJ_q, S, S_q;
   Vec3 Jtr, Jtr_q;
-  double c = eval(p, &JtJ, &Jtr);
+  double c = eval(p, &JtJ, &Jtr, &S);
   for (int it = 0; it < max_iterations; ++it) {
     bool improved = false;
     for (int tries = 0; tries < 20; ++tries) {
-      Mat3 A = JtJ;
+      // Newton's step on the exact Hessian J^T J + S, damped: from far starts (a mirror through the
+      // teach plane) Gauss-Newton crawls where the wire lengths' curvature matters. Where the damped
+      // Hessian is not positive definite, Gauss-Newton's matrix with the pivoted LDL^T, which stays
+      // defined when the layout is (nearly) planar.
+      Mat3 H = JtJ + S;
+      Mat3 A = H;
       A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-9).matrix();
-      const Vec3 step = -ldltSolve3(A, Jtr);  // pivoted: robust when the layout is (nearly) planar
+      Vec3 step;
+      if (!choleskySolve3(A, Jtr, step)) {
+        H = JtJ;
+        A = H;
+        A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-9).matrix();
+        step = ldltSolve3(A, Jtr);
+      }
+      step = -step;
       if (!step.allFinite()) return false;
       // At a minimum within numerical precision: the step is sub-nanometre, or the cost it promises to
       // save is below the rounding of the cost itself (evaluating it would decide by rounding noise).
-      const double predicted = -(2.0 * Jtr.dot(step) + step.dot(JtJ * step));
+      const double predicted = -(2.0 * Jtr.dot(step) + step.dot(H * step));
       if (step.norm() < 1e-9 || predicted < 1e-14 * c) return p.allFinite();
       const Vec3 q = p + step;
       // The trial evaluation computes the normal equations as well: most steps are accepted.
-      const double cq = eval(q, &JtJ_q, &Jtr_q);
+      const double cq = eval(q, &JtJ_q, &Jtr_q, &S_q);
       if (cq <= c) {
         if (within && !within->contains(q)) return false;
         const double rel = (c - cq) / std::max(c, 1e-30);
@@ -750,6 +773,7 @@ bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_
         c = cq;
         JtJ = JtJ_q;
         Jtr = Jtr_q;
+        S = S_q;
         improved = true;
         if (rel < 1e-12) return p.allFinite();  // no progress
         break;

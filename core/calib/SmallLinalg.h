@@ -84,4 +84,28 @@ inline geometry::Vec3 ldltSolve3(const geometry::Mat3& A, const geometry::Vec3& 
   return geometry::Vec3(x[0], x[1], x[2]);
 }
 
+// x = A^-1 b by the Cholesky factorisation of the symmetric A (its lower triangle is read); false
+// (x untouched) when A is not positive definite: a pivot is not above 1e-12 of its diagonal entry.
+inline bool choleskySolve3(const geometry::Mat3& A, const geometry::Vec3& b, geometry::Vec3& x) {
+  const double d0 = A(0, 0);
+  if (!(d0 > 0)) return false;
+  const double l00 = std::sqrt(d0);
+  const double l10 = A(1, 0) / l00, l20 = A(2, 0) / l00;
+  const double d1 = A(1, 1) - l10 * l10;
+  if (!(d1 > 1e-12 * A(1, 1))) return false;
+  const double l11 = std::sqrt(d1);
+  const double l21 = (A(2, 1) - l20 * l10) / l11;
+  const double d2 = A(2, 2) - l20 * l20 - l21 * l21;
+  if (!(d2 > 1e-12 * A(2, 2))) return false;
+  const double l22 = std::sqrt(d2);
+  const double y0 = b(0) / l00;
+  const double y1 = (b(1) - l10 * y0) / l11;
+  const double y2 = (b(2) - l20 * y0 - l21 * y1) / l22;
+  const double x2 = y2 / l22;
+  const double x1 = (y1 - l21 * x2) / l11;
+  const double x0 = (y0 - l10 * x1 - l20 * x2) / l00;
+  x = geometry::Vec3(x0, x1, x2);
+  return x.allFinite();
+}
+
 }  // namespace wirecal::calib

@@ -1,10 +1,12 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 
 #include "calib/SmallLinalg.h"
 #include "calib/Statistics.h"
@@ -43,7 +45,41 @@ TEST_CASE("The 3x3 LDLT solve is bit-identical to Eigen's LDLT", "[linalg]") {
   CHECK(differ == 0);
 }
 
-// The exact 4-sample solve of the least-median search: same pivots, same rank test, same bits.
+TEST_CASE("The 3x3 Cholesky solve agrees with Eigen's and refuses matrices that are not positive definite",
+          "[linalg]") {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g(0, 1);
+  int solved = 0, refused_spd = 0, accepted_indefinite = 0;
+  double worst = 0;
+  for (int t = 0; t < 20000; ++t) {
+    Mat3 M;
+    for (int i = 0; i < 9; ++i)
+      M(i / 3, i % 3) = g(rng);
+    const Vec3 b(g(rng), g(rng), g(rng));
+    Vec3 x = Vec3::Constant(42);
+    if (t % 2 == 0) {
+      const Mat3 A = M * M.transpose() + 1e-3 * Mat3::Identity();  // positive definite
+      if (!calib::choleskySolve3(A, b, x)) {
+        ++refused_spd;
+        continue;
+      }
+      ++solved;
+      const Vec3 ref = A.llt().solve(b);
+      worst = std::max(worst, (x - ref).norm() / std::max(1.0, ref.norm()) / (A.norm() * A.inverse().norm()));
+    } else {
+      Mat3 A = M + M.transpose();
+      A.diagonal() -= Vec3::Constant(std::abs(A.eigenvalues().real().maxCoeff()) + 0.1);  // negative definite
+      if (t % 4 == 1) A(2, 2) = 1.0;  // or indefinite
+      if (calib::choleskySolve3(A, b, x)) ++accepted_indefinite;
+      CHECK(x == Vec3::Constant(42));  // untouched when refused
+    }
+  }
+  CHECK(refused_spd == 0);
+  CHECK(solved == 10000);
+  CHECK(accepted_indefinite == 0);
+  CHECK(worst < 1e-14);  // relative error per unit of condition number: rounding only
+}
+
 TEST_CASE("The in-place median equals the copying one", "[stats]") {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-5, 5);
