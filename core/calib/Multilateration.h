@@ -95,4 +95,12 @@ bool refinePoint(const std::vector<Vec3>& tcp, const std::vector<double>& range_
 // Linear start from >= 4 non-coplanar samples; false when the system is rank deficient.
 bool linearStart(const std::vector<Vec3>& tcp, const std::vector<double>& range_mm, Vec3& p);
 
+namespace detail {
+// True when no point on the far side of the plane (centre, normal) from a fit at signed height h above
+// it can fit the samples with a sum of squared residuals below `cost_bound`: proven from the linear
+// form of the range equations, without a search (Multilateration.cpp). Exposed for its tests.
+bool mirrorExcluded(const std::vector<Vec3>& tcp, const std::vector<double>& range_mm, const Vec3& centre,
+                    const Vec3& normal, double h, double cost_bound);
+}  // namespace detail
+
 }  // namespace wirecal::calib

@@ -1,6 +1,10 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <limits>
 #include <random>
+
+#include <Eigen/SVD>
 
 #include "calib/Multilateration.h"
 
@@ -287,6 +291,65 @@ TEST_CASE("A fit from a given start equals the fit from scratch; a flat layout's
     const Vec3 mirror_side = both.candidates[0].position_mm + both.candidates[1].position_mm - p + Vec3(2, 1, -1);
     checkMirrorPair(fitPoint(flat, ls, &mirror_side), p, 1000.0);
   }
+}
+
+TEST_CASE("The mirror is excluded without a search only where no far-side point fits as well",
+          "[multilateration]") {
+  // Layouts from exactly flat to 100 mm thick. Where the bound excludes the far side of the teach
+  // plane, Levenberg-Marquardt from far-side starts and random far-side points must find nothing
+  // that fits within the mirror threshold; exactly flat layouts (where the mirror fits as well) are
+  // never excluded, thick ones are.
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int excluded_thick = 0, thick = 0;
+  for (double thickness : {0.0, 0.5, 2.0, 10.0, 30.0, 100.0})
+    for (unsigned seed = 60; seed < 66; ++seed) {
+      INFO("thickness " << thickness << " seed " << seed);
+      const Vec3 p(1500, -100, 200);
+      const PointData pd = makePoint(p, 10, 0.2, seed, true, thickness);
+      std::vector<Vec3> t;
+      std::vector<double> L;
+      for (const auto& smp : pd.samples) {
+        t.push_back(smp.tcp_mm);
+        L.push_back(smp.wire_length_mm);
+      }
+      Vec3 c = Vec3::Zero();
+      for (const auto& x : t)
+        c += x;
+      c /= static_cast<double>(t.size());
+      Eigen::Matrix<double, 10, 3> X;
+      for (int i = 0; i < 10; ++i)
+        X.row(i) = (t[static_cast<size_t>(i)] - c).transpose();
+      const Vec3 normal = Eigen::JacobiSVD<Eigen::Matrix<double, 10, 3>>(X, Eigen::ComputeFullV).matrixV().col(2);
+      Vec3 best = p;
+      REQUIRE(refinePoint(t, L, best, 100));
+      auto cost = [&](const Vec3& q) {
+        double s2 = 0;
+        for (size_t i = 0; i < t.size(); ++i)
+          s2 += std::pow((q - t[i]).norm() - L[i], 2);
+        return s2;
+      };
+      const double c_best = cost(best);
+      const double bound = c_best + 10.83 * std::max(c_best / 7.0, 0.05 * 0.05);
+      const double h = normal.dot(best - c);
+      const bool excluded = detail::mirrorExcluded(t, L, c, normal, h, bound);
+      if (thickness == 0.0) CHECK_FALSE(excluded);
+      if (thickness >= 10.0) {
+        ++thick;
+        excluded_thick += excluded ? 1 : 0;
+      }
+      if (!excluded) continue;
+      const Vec3 mirror = best - 2.0 * h * normal;
+      double lowest = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < 60; ++k) {
+        Vec3 q = mirror + (k == 0 ? 0.0 : 300.0) * Vec3(u(rng), u(rng), u(rng));
+        if (normal.dot(q - c) * h > 0) q -= 2.0 * normal.dot(q - c) * normal;  // onto the far side
+        lowest = std::min(lowest, cost(q));
+        if (refinePoint(t, L, q, 200) && normal.dot(q - c) * h < 0) lowest = std::min(lowest, cost(q));
+      }
+      CHECK(lowest >= bound);
+    }
+  CHECK(excluded_thick == thick);
 }
 
 TEST_CASE("Only four samples still solve exactly, three are refused", "[multilateration]") {
