@@ -23,19 +23,34 @@ std::string num(int v) {
   return std::to_string(v);
 }
 
-// "point 3: " and the point fit's sentence, with the robot's name in front when it is set.
-std::string pointText(const Message& m, const std::string& what) {
-  const std::string s = "point " + num(m.point) + ": " + what;
-  return m.robot.empty() ? s : m.robot + " " + s;
+// "point 3: " with the robot's name in front when it is set: the start of a point fit's sentence.
+std::string pointPrefix(const Message& m, size_t reserve) {
+  std::string s;
+  s.reserve(m.robot.size() + 16 + reserve);
+  if (!m.robot.empty()) s.append(m.robot).append(" ");
+  s.append("point ").append(num(m.point)).append(": ");
+  return s;
 }
 
+// "point 3: " and the point fit's sentence, with the robot's name in front when it is set.
+std::string pointText(const Message& m, const std::string& what) {
+  return pointPrefix(m, what.size()).append(what);
+}
+
+// The most frequent message of a solve (every nearly flat teach layout, every split half): built in
+// one string.
 std::string coplanar(const Message& m, bool mirror) {
-  return pointText(m, "the teach points lie close to one plane (" + fixed(valueAt(m, 0)) + " mm thick over " +
-                          fixed(valueAt(m, 1)) +
-                          " mm): the point's distance along the plane normal is poorly determined (sd " +
-                          fixed(valueAt(m, 2)) + " mm)" +
-                          (mirror ? " and a mirror solution fits the wire lengths as well" : "") +
-                          "; teach poses at different distances from that plane");
+  std::string s = pointPrefix(m, 260);
+  s.append("the teach points lie close to one plane (")
+      .append(fixed(valueAt(m, 0)))
+      .append(" mm thick over ")
+      .append(fixed(valueAt(m, 1)))
+      .append(" mm): the point's distance along the plane normal is poorly determined (sd ")
+      .append(fixed(valueAt(m, 2)))
+      .append(" mm)");
+  if (mirror) s.append(" and a mirror solution fits the wire lengths as well");
+  s.append("; teach poses at different distances from that plane");
+  return s;
 }
 
 std::string advice(const Message& m, const std::string& where) {
