@@ -897,8 +897,8 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
   }
   const Layout layout = layoutOf(set.tcp);
   // Starts: the linear solution and, when robust, the least-median one. The least-squares path is
-  // tried from every start, the Tukey path from the robust one. The mirror through the teach plane is
-  // looked for once, from the preferred fit (below).
+  // tried from the linear (and planar) starts, the Tukey path from the robust one. The mirror through
+  // the teach plane is looked for once, from the preferred fit (below).
   std::vector<std::pair<Vec3, bool>> starts;
   const bool flat = layout.extent > 0 && layout.thickness < o.coplanar_ratio * layout.extent;
   if (given_start) {
@@ -916,9 +916,10 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
       starts.emplace_back(q, false);
   Vec3 rob;
   if (!given_start && o.robust && lmedsStart(set, have_lin ? &lin : nullptr, flat ? &layout : nullptr, rob)) {
-    // When the robust start is the linear one (clean data), plain least squares from it would only
-    // repeat the fit above.
-    if (starts.empty() || (rob - starts.front().first).norm() > 0.5) starts.emplace_back(rob, false);
+    // Plain least squares from the robust start ended where it ended from the linear start on every
+    // point of wirecal-bench's robust/ layouts and of the paper's and RobotCali's data: it is tried
+    // only when there is no linear start.
+    if (starts.empty()) starts.emplace_back(rob, false);
     starts.emplace_back(rob, true);
     // In a nearly flat layout the two sides fit almost alike and may reject different samples: the
     // robust path is followed from the far side as well.
