@@ -35,6 +35,24 @@ struct GroupSums {
   Mat3 rduu = Mat3::Zero();
 };
 
+// M Q M^T for the group's Jacobian rows M = [R; -I; K^T] (K = [y0]x), block by block: R Q R^T, -R Q,
+// R Q K; Q, -Q K; K^T Q K (the upper blocks; the lower ones are their transposes). `pose`: the robot
+// has a pose among the unknowns (else only the first block).
+void groupBlocks(const Mat3& Q, const Mat3& R, const Mat3& K, bool pose, Eigen::Matrix<double, 9, 9>& H) {
+  const Mat3 RQ = R.lazyProduct(Q);
+  H.block<3, 3>(0, 0) = RQ.lazyProduct(R.transpose());
+  if (!pose) return;
+  const Mat3 QK = Q.lazyProduct(K);
+  H.block<3, 3>(0, 3) = -RQ;
+  H.block<3, 3>(0, 6) = RQ.lazyProduct(K);
+  H.block<3, 3>(3, 3) = Q;
+  H.block<3, 3>(3, 6) = -QK;
+  H.block<3, 3>(6, 6) = K.transpose().lazyProduct(QK);
+  H.block<3, 3>(3, 0) = H.block<3, 3>(0, 3).transpose();
+  H.block<3, 3>(6, 0) = H.block<3, 3>(0, 6).transpose();
+  H.block<3, 3>(6, 3) = H.block<3, 3>(3, 6).transpose();
+}
+
 // chi2 at s; with JtJ and Jtr the normal equations J^T W J and J^T W r; with S (needs JtJ) the
 // second-order part of the Hessian, so that J^T W J + S is the exact Hessian of chi2 / 2.
 // `centres` (in each robot's frame; none: its origin) are the points the pose perturbations rotate
@@ -101,9 +119,9 @@ double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Ei
       const Vec3 y0 = centres ? Vec3(x_in[i * points + k] - (*centres)[i]) : x_in[i * points + k];
       M.block<3, 3>(6, 0) = geometry::skew(y0).transpose();
       const int rows = ix >= 0 ? 9 : 3;
-      // Coefficient-wise products: at these sizes Eigen would otherwise take its blocked GEMM path.
-      const Eigen::Matrix<double, 3, 9> UMt = gs.uu.lazyProduct(M.transpose());
-      const Eigen::Matrix<double, 9, 9> H = w2 * M.lazyProduct(UMt);
+      const Mat3 K = M.block<3, 3>(6, 0).transpose();
+      Eigen::Matrix<double, 9, 9> H;
+      groupBlocks(w2 * gs.uu, R[i], K, ix >= 0, H);
       const Eigen::Matrix<double, 9, 1> hu = w2 * (M * gs.u);
       const Eigen::Matrix<double, 9, 1> g = w2 * (M * gs.ur);
       int idx[9];
@@ -130,8 +148,8 @@ double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Ei
       //   = x0 + R_i^T dP - rho - phi x x0 - phi x R_i^T dP + phi x rho + phi x (phi x x0) / 2 + ...
       // and r = |x - t| - L: the terms of second order give the blocks below, times r u.
       const Mat3 A = gs.rd * Mat3::Identity() - gs.rduu;
-      const Eigen::Matrix<double, 3, 9> AMt = A.lazyProduct(M.transpose());
-      Eigen::Matrix<double, 9, 9> Sl = M.lazyProduct(AMt);
+      Eigen::Matrix<double, 9, 9> Sl;
+      groupBlocks(A, R[i], K, ix >= 0, Sl);
       if (ix >= 0) {
         const Mat3 ur_x = geometry::skew(gs.ur);
         const Vec3& x0 = y0;
