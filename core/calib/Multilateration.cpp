@@ -973,7 +973,10 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     // Layout of the used teach points; the starts mostly end on the same inlier sets.
     auto cached =
         std::find_if(layouts.begin(), layouts.end(), [&](const auto& e) { return e.first == inliers; });
-    if (cached == layouts.end()) {
+    if (cached == layouts.end() && inliers.size() == n) {
+      layouts.emplace_back(inliers, layout);  // every sample: the layout of the fit set
+      cached = layouts.end() - 1;
+    } else if (cached == layouts.end()) {
       std::vector<Vec3> used_tcp;
       for (int i : inliers)
         used_tcp.push_back(set.tcp[static_cast<size_t>(i)]);
@@ -1062,14 +1065,13 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
       bi = nb;
     }
   }
-  const PointFit& best = fits[bi];  // fits is not changed below
-  out.candidates.push_back(best);
+  const PointFit& best = fits[bi];
+  int mirror = -1;
   if (best.ok) {
     // A mirror: another fit far from the best that explains the best's samples almost as well.
     const std::vector<int> idx = usedIndices(best);
     const double c_best = cost(set, best.position_mm, idx);
     double best_delta = std::numeric_limits<double>::infinity();
-    int mirror = -1;
     for (size_t i = 0; i < fits.size(); ++i) {
       if (i == bi || !fits[i].ok) continue;
       if ((fits[i].position_mm - best.position_mm).norm() <= std::max(1.0, 3.0 * best.normal_sd_mm)) continue;
@@ -1079,8 +1081,10 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
         mirror = static_cast<int>(i);
       }
     }
-    if (mirror >= 0 && best_delta < o.mirror_chi2) out.candidates.push_back(std::move(fits[static_cast<size_t>(mirror)]));
+    if (!(best_delta < o.mirror_chi2)) mirror = -1;
   }
+  out.candidates.push_back(std::move(fits[bi]));
+  if (mirror >= 0) out.candidates.push_back(std::move(fits[static_cast<size_t>(mirror)]));
   for (auto& f : out.candidates) {
     if (!f.ok) continue;
     if (f.nearly_coplanar || out.ambiguous()) {
