@@ -1,10 +1,10 @@
 #include "calib/JointSolver.h"
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Cholesky>
-#include <Eigen/LU>
 
 namespace wirecal::calib {
 
@@ -317,8 +317,12 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
   }
   sol.iterations = it;
   chi2 = evaluate(pb, L, s, &JtJ, &Jtr, &sol.residuals_mm);
-  Eigen::FullPivLU<Eigen::MatrixXd> lu(JtJ);
-  if (lu.rank() < n) {
+  // J^T W J is symmetric and positive semi-definite: its pivoted LDL^T factorisation, with the rank
+  // test of a complete-pivoting LU (pivots above n * epsilon of the largest), at a fraction of the cost.
+  Eigen::LDLT<Eigen::MatrixXd> ldlt(JtJ);
+  const Eigen::VectorXd D = ldlt.vectorD();
+  const double cut = static_cast<double>(n) * std::numeric_limits<double>::epsilon() * D.cwiseAbs().maxCoeff();
+  if (ldlt.info() != Eigen::Success || !(D.minCoeff() > cut)) {
     sol.error_message = message(MessageCode::JointUndetermined);
     sol.error = sol.error_message.text;
     return sol;
@@ -326,7 +330,7 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
   sol.chi2 = chi2;
   sol.dof = m - n;
   sol.variance_factor = std::max(1.0, chi2 / sol.dof);
-  sol.covariance = lu.inverse() * sol.variance_factor;
+  sol.covariance = ldlt.solve(Eigen::MatrixXd::Identity(n, n)) * sol.variance_factor;
   sol.state = s;
   sol.ok = std::isfinite(chi2);
   if (!sol.ok) {

@@ -429,7 +429,7 @@ bool mirrorExcluded(const FitSet& set, const std::vector<int>& idx, const Vec3& 
 // it each time cost a tenth of the whole solve.
 struct RobustScratch {
   std::vector<double> r, w, a, dist, dist_q, r_q;
-  std::vector<Vec3> d, d_q;
+  std::vector<Vec3> d, d_q, u;
   std::vector<char> in;
   std::vector<int> idx;
   FitSet part;
@@ -440,6 +440,7 @@ RobustScratch& robustScratch(size_t n) {
     v->resize(n);
   s.d.resize(n);
   s.d_q.resize(n);
+  s.u.resize(n);
   return s;
 }
 
@@ -597,11 +598,20 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
       out.repeat = true;
       return out;
     }
-    residuals(p);
+    // Residuals and unit vectors (p - t) / |p - t| of every sample at p, once per round.
+    std::vector<Vec3>& uv = sc.u;
+    for (size_t i = 0; i < n; ++i) {
+      const Vec3 d = p - set.tcp[i];
+      const double dn = d.norm();
+      r[i] = dn - set.range[i];
+      uv[i] = dn > 0 ? Vec3(d / dn) : Vec3::Zero();
+    }
     const int m = static_cast<int>(idx.size());
     const double df_ext = m - 4;
     if (df_ext < 1) break;
-    const Mat3 N = normalMatrix(set, p, idx);
+    Mat3 N = Mat3::Zero();
+    for (int i : idx)
+      N += uv[static_cast<size_t>(i)] * uv[static_cast<size_t>(i)].transpose();
     const Mat3 Ninv = N.inverse();
     double rss = 0;
     for (int i : idx)
@@ -612,8 +622,7 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
     int worst = -1;
     double worst_t = 0;
     for (int i : idx) {
-      const Vec3 d = p - set.tcp[static_cast<size_t>(i)];
-      const Vec3 u = d.normalized();
+      const Vec3& u = uv[static_cast<size_t>(i)];
       const double h = std::clamp(u.dot(Ninv * u), 0.0, 0.999999);
       const double ri = r[static_cast<size_t>(i)];
       const double s2i =
@@ -629,7 +638,7 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
     const double crit_pred = tCritical(1.0 - o.outlier_alpha / (2.0 * static_cast<double>(n)), m - 3);
     for (size_t i = 0; i < n; ++i) {
       if (in[i]) continue;
-      const Vec3 u = (p - set.tcp[i]).normalized();
+      const Vec3& u = uv[i];
       const double h = u.dot(Ninv * u);
       const double t = std::abs(r[i]) / std::sqrt(s2 * (1 + h));
       if (t <= crit_pred) {

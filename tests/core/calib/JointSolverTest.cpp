@@ -143,3 +143,20 @@ TEST_CASE("The joint solver ends at the same minimum from different starts on il
     CHECK((a.state.points_ref_mm[k] - b.state.points_ref_mm[k]).norm() < 1e-5);
   CHECK(a.chi2 == Approx(b.chi2).epsilon(1e-12));
 }
+
+TEST_CASE("A pose the points cannot fix is reported as undetermined, not solved", "[joint]") {
+  // Two calibration points: the rotation of the second robot about the line through them changes no
+  // wire length.
+  testing::CellSpec spec;
+  spec.points_G = {Vec3(0, 0, 170), Vec3(0, 0, 85)};
+  const auto cell = testing::makeCell(spec);
+  const auto jp = problemOf(cell, false);
+  REQUIRE(jp.points == 2);
+  const auto sol = solveJoint(jp, truthOf(cell));
+  CHECK_FALSE(sol.ok);
+  CHECK(sol.error_message.code == MessageCode::JointUndetermined);
+  // With the third point it is determined.
+  const auto full = solveJoint(problemOf(testing::makeCell(testing::CellSpec{}), false),
+                               truthOf(testing::makeCell(testing::CellSpec{})));
+  CHECK(full.ok);
+}
