@@ -306,17 +306,32 @@ bool lmedsStart(const FitSet& set, const Vec3* linear, const Layout* flat, Vec3&
   const size_t n = set.tcp.size();
   double best_med = std::numeric_limits<double>::infinity();
   std::vector<double> r(n);
+  // |(|p - t_i|) - L_i| < m  <=>  (L_i - m)^2 < |p - t_i|^2 < (L_i + m)^2 (the lower bound only when
+  // L_i > m): squared distances against bounds kept for the best median m, widened by 1e-12 so that
+  // rounding can only let a candidate through, never turn one away.
+  std::vector<double> lo2(n, -1.0), hi2(n, std::numeric_limits<double>::infinity());
+  auto setBounds = [&](double m) {
+    for (size_t i = 0; i < n; ++i) {
+      const double lo = set.range[i] - m, hi = set.range[i] + m;
+      lo2[i] = lo > 0 ? lo * lo * (1 - 1e-12) : -1.0;
+      hi2[i] = hi * hi * (1 + 1e-12);
+    }
+  };
   // Most candidates cannot beat the best median: a count tells without the selection, usually
-  // before all residuals are computed.
+  // before half of the distances are computed, and without a square root.
   auto score = [&](const Vec3& p) {
-    if (!stats::fillWhileMedianMayBeBelow(r.data(), n, best_med, [&](size_t i) {
-          return std::abs((set.tcp[i] - p).norm() - set.range[i]);
+    if (!stats::medianMayBeBelow(n, [&](size_t i) {
+          const double d2 = (set.tcp[i] - p).squaredNorm();
+          return d2 > lo2[i] && d2 < hi2[i];
         }))
       return;
+    for (size_t i = 0; i < n; ++i)
+      r[i] = std::abs((set.tcp[i] - p).norm() - set.range[i]);
     const double med = stats::medianInPlace(r.data(), n);
     if (med < best_med) {
       best_med = med;
       best = p;
+      setBounds(med);
     }
   };
   if (linear) score(*linear);

@@ -10,17 +10,15 @@ namespace wirecal::calib::stats {
 double median(std::vector<double> values);
 // The same median of values[0..n), reordering them in place (no allocation).
 double medianInPlace(double* values, size_t n);
-// Fills values[i] = value(i) for i = 0, 1, ... and returns false as soon as median(values[0..n)) is
-// certain to be >= bound, from a count alone: the median can be below the bound only when more than
-// half of the values are (for an even n, both middle values must be). True: all n values are filled.
-template <class Value>
-bool fillWhileMedianMayBeBelow(double* values, size_t n, double bound, Value&& value) {
+// The median of n values can be below a bound only when more than half of them are (for an even n,
+// both middle values must be). below(i) tells whether value i is, for i = 0, 1, ...; false as soon as
+// too few can be: the median is then certain to be >= the bound.
+template <class Below>
+bool medianMayBeBelow(size_t n, Below&& below) {
   const size_t need = n % 2 == 1 ? n / 2 + 1 : n / 2;
   size_t not_below = 0;
-  for (size_t i = 0; i < n; ++i) {
-    values[i] = value(i);
-    if (!(values[i] < bound) && ++not_below > n - need) return false;
-  }
+  for (size_t i = 0; i < n; ++i)
+    if (!below(i) && ++not_below > n - need) return false;
   return true;
 }
 

@@ -103,15 +103,15 @@ TEST_CASE("The median pre-check never rejects a median below the bound", "[stats
     for (auto& x : v)
       x = t % 3 == 0 ? std::floor(4 * u(rng)) : u(rng);  // ties too
     const double bound = t % 3 == 0 ? std::floor(5 * u(rng)) : u(rng);
-    std::vector<double> filled(n, -1.0);
-    size_t asked = 0;
-    const bool may = calib::stats::fillWhileMedianMayBeBelow(filled.data(), n, bound, [&](size_t i) {
+    size_t asked = 0, next = 0;
+    const bool may = calib::stats::medianMayBeBelow(n, [&](size_t i) {
+      if (i != next++) ++wrong;  // in order, each once
       ++asked;
-      return v[i];
+      return v[i] < bound;
     });
     const double med = calib::stats::median(v);
     if (med < bound && !may) ++wrong;
-    if (may && (asked != n || filled != v)) ++wrong;  // all values, in order, when it may be below
+    if (may && asked != n) ++wrong;  // every value asked when it may be below
     if (!may) ++skipped;
     if (!may && asked < n) ++early;
   }
