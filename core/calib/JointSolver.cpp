@@ -182,8 +182,9 @@ JointState apply(const Layout& L, const JointState& s, const Eigen::VectorXd& dx
     const Vec3 rho = dx.segment<3>(ix);
     const Vec3 phi = dx.segment<3>(ix + 3);
     const Mat3 Rphi = geometry::expSO3(phi);
-    const Vec3 shift = centres ? Vec3((*centres)[static_cast<size_t>(i)] - Rphi * (*centres)[static_cast<size_t>(i)])
-                               : Vec3::Zero();
+    const Vec3 shift =
+        centres ? Vec3((*centres)[static_cast<size_t>(i)] - Rphi * (*centres)[static_cast<size_t>(i)])
+                : Vec3::Zero();
     t.T_ref_robot[static_cast<size_t>(i)] =
         s.T_ref_robot[static_cast<size_t>(i)] * geometry::makeTransform(Rphi, rho + shift);
   }
@@ -321,7 +322,8 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
   // test of a complete-pivoting LU (pivots above n * epsilon of the largest), at a fraction of the cost.
   Eigen::LDLT<Eigen::MatrixXd> ldlt(JtJ);
   const Eigen::VectorXd D = ldlt.vectorD();
-  const double cut = static_cast<double>(n) * std::numeric_limits<double>::epsilon() * D.cwiseAbs().maxCoeff();
+  const double cut =
+      static_cast<double>(n) * std::numeric_limits<double>::epsilon() * D.cwiseAbs().maxCoeff();
   if (ldlt.info() != Eigen::Success || !(D.minCoeff() > cut)) {
     sol.error_message = message(MessageCode::JointUndetermined);
     sol.error = sol.error_message.text;

@@ -428,7 +428,7 @@ bool mirrorExcluded(const FitSet& set, const std::vector<int>& idx, const Vec3& 
   const double rho2 = std::max(0.0, g2 - 2.0 * u.dot(mv));  // |g - 2 V u|^2 at the solution
   const double dmax = 2.0 * lmax * std::sqrt(C) + C;
   const double R2 = dmax * dmax - rho2;
-  if (!(R2 > 0)) return false;  // only by rounding: the fit itself lies in the set
+  if (!(R2 > 0)) return false;                // only by rounding: the fit itself lies in the set
   const Vec3 col = llt.solve(Vec3::UnitZ());  // M^-1 e_h'; (A^T A)^-1 on (b, h') is M^-1 / 4
   const double width = std::sqrt(R2 * col.z() / 4.0);
   if (!std::isfinite(width)) return false;
@@ -520,7 +520,8 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
     std::vector<double>& dist = sc.dist;
     std::vector<double>& dist_q = sc.dist_q;
     std::vector<double>& r_q = sc.r_q;
-    auto distances = [&](const Vec3& q, std::vector<Vec3>& dv, std::vector<double>& dn, std::vector<double>& rr) {
+    auto distances = [&](const Vec3& q, std::vector<Vec3>& dv, std::vector<double>& dn,
+                         std::vector<double>& rr) {
       for (size_t i = 0; i < n; ++i) {
         dv[i] = q - set.tcp[i];
         dn[i] = dv[i].norm();
@@ -763,6 +764,24 @@ bool linearStart(const std::vector<Vec3>& tcp, const std::vector<double>& range_
 
 namespace {
 
+// The six distinct entries of a sum of s d d^T.
+struct SymSum3 {
+  double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  void add(double s, double dx, double dy, double dz) {
+    xx += s * dx * dx;
+    xy += s * dx * dy;
+    xz += s * dx * dz;
+    yy += s * dy * dy;
+    yz += s * dy * dz;
+    zz += s * dz * dz;
+  }
+  Mat3 matrix() const {
+    Mat3 m;
+    m << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+    return m;
+  }
+};
+
 bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_iterations,
             const double* weights, const HalfSpace* within) {
   if (n < 3 || !p.allFinite()) return false;
@@ -770,9 +789,8 @@ bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_
   // ||q - t|| is u = d / |d| and its Hessian (I - u u^T) / |d|, so the sums are w d d^T / |d|^2 (its
   // six distinct entries), w r d / |d|, and S = sum w r (I - u u^T) / |d|.
   auto eval = [&](const Vec3& q, Mat3* JtJ, Vec3* Jtr, Mat3* S) {
-    double c = 0;
-    double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0, g0 = 0, g1 = 0, g2 = 0;
-    double sr = 0, b00 = 0, b01 = 0, b02 = 0, b11 = 0, b12 = 0, b22 = 0;
+    double c = 0, g0 = 0, g1 = 0, g2 = 0, sr = 0;
+    SymSum3 uu, ruu;  // sums of w d d^T / |d|^2 and of w r d d^T / |d|^3
     for (size_t i = 0; i < n; ++i) {
       const double w = weights ? weights[i] : 1.0;
       if (w <= 0) continue;
@@ -782,30 +800,19 @@ bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_
       const double r = dn - range_mm[i];
       c += w * r * r;
       if (JtJ && dn > 0) {
-        const double s = w / d2, g = w * r / dn;
-        a00 += s * dx * dx;
-        a01 += s * dx * dy;
-        a02 += s * dx * dz;
-        a11 += s * dy * dy;
-        a12 += s * dy * dz;
-        a22 += s * dz * dz;
+        const double g = w * r / dn;
+        uu.add(w / d2, dx, dy, dz);
         g0 += g * dx;
         g1 += g * dy;
         g2 += g * dz;
-        const double b = g / d2;  // w r / |d|^3
         sr += g;
-        b00 += b * dx * dx;
-        b01 += b * dx * dy;
-        b02 += b * dx * dz;
-        b11 += b * dy * dy;
-        b12 += b * dy * dz;
-        b22 += b * dz * dz;
+        ruu.add(g / d2, dx, dy, dz);
       }
     }
     if (JtJ) {
-      *JtJ << a00, a01, a02, a01, a11, a12, a02, a12, a22;
+      *JtJ = uu.matrix();
       *Jtr = Vec3(g0, g1, g2);
-      *S << sr - b00, -b01, -b02, -b01, sr - b11, -b12, -b02, -b12, sr - b22;
+      *S = sr * Mat3::Identity() - ruu.matrix();
     }
     return c;
   };
@@ -947,7 +954,8 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     starts.emplace_back(rob, true);
     // In a nearly flat layout the two sides fit almost alike and may reject different samples: the
     // robust path is followed from the far side as well.
-    if (flat) starts.emplace_back(rob - 2.0 * (rob - layout.centroid).dot(layout.normal) * layout.normal, true);
+    if (flat)
+      starts.emplace_back(rob - 2.0 * (rob - layout.centroid).dot(layout.normal) * layout.normal, true);
   }
 
   std::vector<PointFit> fits;
@@ -1071,7 +1079,8 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
       const Vec3 normal = b.plane_normal;
       const double h = normal.dot(b.position_mm - centre);
       if (!(std::abs(h) > 0)) break;
-      if (mirrorExcluded(set, idx, centre, normal, h, b.cost + o.mirror_chi2 * b.sigma_mm * b.sigma_mm)) break;
+      if (mirrorExcluded(set, idx, centre, normal, h, b.cost + o.mirror_chi2 * b.sigma_mm * b.sigma_mm))
+        break;
       const HalfSpace far_side{centre, h > 0 ? normal : Vec3(-normal)};
       Vec3 q = b.position_mm - 2.0 * h * normal;
       gather(set, idx, mirror_set);

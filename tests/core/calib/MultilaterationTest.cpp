@@ -268,8 +268,9 @@ TEST_CASE("Exactly flat teach points with gross faults: the faults are found on 
   }
 }
 
-TEST_CASE("A fit from a given start equals the fit from scratch; a flat layout's mirror is found from either side",
-          "[multilateration]") {
+TEST_CASE(
+    "A fit from a given start equals the fit from scratch; a flat layout's mirror is found from either side",
+    "[multilateration]") {
   MultilaterationOptions ls;
   ls.robust = false;
   for (unsigned seed = 40; seed < 45; ++seed) {
@@ -288,7 +289,8 @@ TEST_CASE("A fit from a given start equals the fit from scratch; a flat layout's
     const PointData flat = makePoint(p, 7, 0.05, seed, true);
     const auto both = fitPoint(flat, ls);
     checkMirrorPair(both, p, 1000.0);
-    const Vec3 mirror_side = both.candidates[0].position_mm + both.candidates[1].position_mm - p + Vec3(2, 1, -1);
+    const Vec3 mirror_side =
+        both.candidates[0].position_mm + both.candidates[1].position_mm - p + Vec3(2, 1, -1);
     checkMirrorPair(fitPoint(flat, ls, &mirror_side), p, 1000.0);
   }
 }
@@ -320,7 +322,8 @@ TEST_CASE("The mirror is excluded without a search only where no far-side point 
       Eigen::Matrix<double, 10, 3> X;
       for (int i = 0; i < 10; ++i)
         X.row(i) = (t[static_cast<size_t>(i)] - c).transpose();
-      const Vec3 normal = Eigen::JacobiSVD<Eigen::Matrix<double, 10, 3>>(X, Eigen::ComputeFullV).matrixV().col(2);
+      const Vec3 normal =
+          Eigen::JacobiSVD<Eigen::Matrix<double, 10, 3>>(X, Eigen::ComputeFullV).matrixV().col(2);
       Vec3 best = p;
       REQUIRE(refinePoint(t, L, best, 100));
       auto cost = [&](const Vec3& q) {

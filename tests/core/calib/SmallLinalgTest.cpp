@@ -69,7 +69,7 @@ TEST_CASE("The 3x3 Cholesky solve agrees with Eigen's and refuses matrices that 
     } else {
       Mat3 A = M + M.transpose();
       A.diagonal() -= Vec3::Constant(std::abs(A.eigenvalues().real().maxCoeff()) + 0.1);  // negative definite
-      if (t % 4 == 1) A(2, 2) = 1.0;  // or indefinite
+      if (t % 4 == 1) A(2, 2) = 1.0;                                                      // or indefinite
       if (calib::choleskySolve3(A, b, x)) ++accepted_indefinite;
       CHECK(x == Vec3::Constant(42));  // untouched when refused
     }
