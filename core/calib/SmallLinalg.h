@@ -1,7 +1,8 @@
 #pragma once
 // Fixed-size linear algebra for the hot loops of the point fit, written out so that it needs no
-// generic machinery: the same operations in the same order as Eigen's implementation, so that the
-// results are identical to the last bit (tests/core/calib/SmallLinalgTest.cpp compares them).
+// generic machinery. ldltSolve3 does the same operations in the same order as Eigen's LDLT, so that
+// its results are identical to the last bit; choleskySolve3 agrees with Eigen's LLT to rounding
+// (tests/core/calib/SmallLinalgTest.cpp compares both).
 
 #include <cmath>
 #include <limits>
