@@ -10,8 +10,10 @@ add_library(wirecal_calib STATIC
   TcpCalibration.cpp
   MonteCarlo.cpp
   Guidance.cpp
+  TaskGroup.cpp
   Calibration.cpp)
 add_library(WireCal::calib ALIAS wirecal_calib)
 target_include_directories(wirecal_calib PUBLIC ${PROJECT_SOURCE_DIR}/core)
+find_package(Threads REQUIRED)
 target_link_libraries(wirecal_calib PUBLIC WireCal::geometry Eigen3::Eigen
-                                    PRIVATE PkgConfig::NLOPT WireCal::flags)
+                                    PRIVATE Threads::Threads PkgConfig::NLOPT WireCal::flags)

@@ -12,6 +12,7 @@
 #include "calib/Checks.h"
 #include "calib/JointSolver.h"
 #include "calib/Registration.h"
+#include "calib/TaskGroup.h"
 #include "calib/ToolFrame.h"
 
 namespace wirecal::calib {
@@ -371,16 +372,24 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
   const size_t N = pb.robots.size();
   const size_t ref = static_cast<size_t>(pb.reference);
 
-  // 1. Per-point fits.
+  // 1. Per-point fits, independent of each other: side by side on the machine's cores.
   std::vector<std::vector<PointFitCandidates>> fits(N);
+  {
+    TaskGroup group;
+    for (size_t r = 0; r < N; ++r) {
+      fits[r].resize(pb.robots[r].points.size());
+      for (size_t k = 0; k < fits[r].size(); ++k)
+        group.run([out = &fits[r][k], in = &pb.robots[r].points[k], &po] { *out = fitPoint(*in, po); });
+    }
+    group.wait();
+  }
   res.robots.resize(N);
   for (size_t r = 0; r < N; ++r) {
     auto& rr = res.robots[r];
     rr.name = pb.robots[r].name;
     rr.is_reference = r == ref;
-    for (const auto& pd : pb.robots[r].points) {
-      fits[r].push_back(fitPoint(pd, po));
-      const PointFit& f = fits[r].back().candidates[0];
+    for (const auto& fc : fits[r]) {
+      const PointFit& f = fc.candidates[0];
       if (!f.ok) {
         setMessage(res, forRobot(f.error_message, rr.name));
         return res;
@@ -392,6 +401,15 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
   }
   // 2. Mirror solutions.
   resolveMirrors(pb, fits, res.robots, res.warnings, res.warning_messages);
+
+  // The split-half check needs the point fits alone: it runs beside the steps that follow, on its own
+  // copy of each robot's fits (the group waits for it before any return).
+  std::vector<SplitHalf> halves(options.split_half ? N : 0);
+  TaskGroup split_half;
+  for (size_t r = 0; r < halves.size(); ++r)
+    split_half.run([out = &halves[r], in = &pb.robots[r], full = res.robots[r], &po, paper] {
+      *out = splitHalf(*in, full, po, paper);
+    });
 
   // 3. Tool frames.
   for (auto& rr : res.robots) {
@@ -590,17 +608,28 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
     }
     res.tool_centre_ref_mm = c / std::max(n, 1);
     res.point_of_use_mm = options.point_of_use_mm;
+    // Each place's figures (a 95 % radius is a root search on a quadrature) are independent of the
+    // others': side by side.
+    TaskGroup places;
     for (auto& rr : res.robots) {
       if (rr.is_reference) {
         if (options.point_of_use_mm) rr.at_point_of_use = PointUncertainty{};
         continue;
       }
       if (!rr.has_uncertainty) continue;
-      rr.at_tool = uncertaintyAt(rr.covariance, rr.T_reference_robot, res.tool_centre_ref_mm);
-      rr.at_origin =
-          uncertaintyAt(rr.covariance, rr.T_reference_robot, rr.T_reference_robot.block<3, 1>(0, 3));
+      const auto at = [&rr](PointUncertainty& out, const Vec3& q) {
+        out = uncertaintyAt(rr.covariance, rr.T_reference_robot, q);
+      };
+      places.run([&rr, &res, at] { at(rr.at_tool, res.tool_centre_ref_mm); });
+      places.run([&rr, at] { at(rr.at_origin, rr.T_reference_robot.block<3, 1>(0, 3)); });
       if (options.point_of_use_mm)
-        rr.at_point_of_use = uncertaintyAt(rr.covariance, rr.T_reference_robot, *options.point_of_use_mm);
+        places.run([&rr, &options] {
+          rr.at_point_of_use = uncertaintyAt(rr.covariance, rr.T_reference_robot, *options.point_of_use_mm);
+        });
+    }
+    places.wait();
+    for (auto& rr : res.robots) {
+      if (rr.is_reference || !rr.has_uncertainty) continue;
       rr.advice_messages =
           uncertaintyAdvice(rr, res.tool_centre_ref_mm, toolSpanMm(res.robots[ref]), options.point_of_use_mm);
       for (const auto& a : rr.advice_messages)
@@ -611,9 +640,8 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
   // 7. Checks and warnings.
   res.checks.inter_point_distances = interPointDistances(res.robots);
   res.checks.mapped_residuals = mappedResiduals(res.robots, pb.reference);
-  if (options.split_half)
-    for (size_t r = 0; r < N; ++r)
-      res.checks.split_half.push_back(splitHalf(pb.robots[r], res.robots[r], po, paper));
+  split_half.wait();
+  res.checks.split_half = std::move(halves);
 
   // Acceptance gate on the held-out samples.
   for (size_t r = 0; r < N; ++r) {

@@ -1,0 +1,211 @@
+#include "calib/TaskGroup.h"
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <cstdlib>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace wirecal::calib {
+
+namespace {
+
+using Task = TaskGroup::Task;
+using Clock = std::chrono::steady_clock;
+
+// How long an idle helper keeps looking for work before it sleeps, and how long a waiting caller
+// looks at its task before it sleeps: a solve's parallel phases follow each other within tens of
+// microseconds, and waking a sleeping thread costs about as much as a small task.
+constexpr auto kSpin = std::chrono::microseconds(200);
+
+void cpuRelax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+// Spins until done() or kSpin has passed; true when done.
+template <class Done>
+bool spinUntil(Done&& done) {
+  const auto until = Clock::now() + kSpin;
+  for (unsigned i = 1;; ++i) {
+    if (done()) return true;
+    cpuRelax();
+    if (i % 64 == 0 && Clock::now() > until) return false;
+  }
+}
+
+int initialThreads() {
+  if (const char* env = std::getenv("WIRECAL_THREADS")) {
+    char* end = nullptr;
+    const long n = std::strtol(env, &end, 10);
+    if (end != env && *end == '\0' && n >= 1 && n <= 256) return static_cast<int>(n);
+  }
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+// The process-wide helpers. A task's state changes under the mutex, so that a task taken from the
+// queue is never also run by its group's caller, and a group that saw its last task done may be
+// destroyed at once: a helper touches nothing of a task after marking it done.
+class Pool {
+ public:
+  static Pool& get() {
+    static Pool pool;
+    return pool;
+  }
+
+  int threads() const { return threads_.load(std::memory_order_relaxed); }
+
+  void setThreads(int n) {
+    {
+      std::lock_guard lock(m_);
+      threads_.store(std::max(1, n), std::memory_order_relaxed);
+    }
+    wake_.notify_all();
+  }
+
+  // False when there are no helpers to give it to.
+  bool post(Task* t) {
+    {
+      std::lock_guard lock(m_);
+      const int want = threads() - 1;
+      if (want <= 0) return false;
+      while (static_cast<int>(helpers_.size()) < want) {
+        const int index = static_cast<int>(helpers_.size());
+        helpers_.emplace_back([this, index] { helperLoop(index); });
+      }
+      queue_.push_back(t);
+      t->posted = true;
+      queued_.fetch_add(1, std::memory_order_release);
+    }
+    wake_.notify_one();
+    return true;
+  }
+
+  // One of g's tasks that no helper has started, marked started; the latest posted first (the
+  // helpers take the earliest), so the caller and the helpers meet in the middle.
+  Task* reclaim(const TaskGroup* g) {
+    std::lock_guard lock(m_);
+    for (auto it = queue_.rbegin(); it != queue_.rend(); ++it)
+      if ((*it)->group == g) {
+        Task* t = *it;
+        queue_.erase(std::next(it).base());
+        queued_.fetch_sub(1, std::memory_order_relaxed);
+        t->state.store(1, std::memory_order_relaxed);
+        return t;
+      }
+    return nullptr;
+  }
+
+  void await(const Task& t) {
+    if (spinUntil([&] { return t.state.load(std::memory_order_acquire) == 2; })) return;
+    std::unique_lock lock(m_);
+    done_.wait(lock, [&] { return t.state.load(std::memory_order_relaxed) == 2; });
+  }
+
+  ~Pool() {
+    {
+      std::lock_guard lock(m_);
+      stop_ = true;
+      queued_.fetch_add(1, std::memory_order_release);
+    }
+    wake_.notify_all();
+    for (auto& h : helpers_)
+      h.join();
+  }
+
+ private:
+  Pool() : threads_(initialThreads()) {}
+
+  bool active(int index) const { return index + 1 < threads(); }
+
+  void helperLoop(int index) {
+    std::unique_lock lock(m_);
+    for (;;) {
+      if (stop_) return;
+      if (!queue_.empty() && active(index)) {
+        Task* t = queue_.front();
+        queue_.pop_front();
+        queued_.fetch_sub(1, std::memory_order_relaxed);
+        t->state.store(1, std::memory_order_relaxed);
+        lock.unlock();
+        try {
+          t->fn();
+        } catch (...) {
+          t->error = std::current_exception();
+        }
+        lock.lock();
+        t->state.store(2, std::memory_order_release);
+        done_.notify_all();
+        continue;
+      }
+      lock.unlock();
+      spinUntil([&] { return queued_.load(std::memory_order_acquire) != 0; });
+      lock.lock();
+      wake_.wait(lock, [&] { return stop_ || (!queue_.empty() && active(index)); });
+    }
+  }
+
+  mutable std::mutex m_;
+  std::condition_variable wake_, done_;
+  std::deque<Task*> queue_;
+  std::atomic<size_t> queued_{0};  // queue_.size(), read without the lock while spinning
+  std::vector<std::thread> helpers_;
+  bool stop_ = false;
+  std::atomic<int> threads_;
+};
+
+void execute(Task& t) {
+  try {
+    t.fn();
+  } catch (...) {
+    t.error = std::current_exception();
+  }
+  t.state.store(2, std::memory_order_release);
+}
+
+}  // namespace
+
+int TaskGroup::threads() {
+  return Pool::get().threads();
+}
+
+void TaskGroup::setThreads(int n) {
+  Pool::get().setThreads(n);
+}
+
+void TaskGroup::run(std::function<void()> fn) {
+  Task& t = tasks_.emplace_back();
+  t.fn = std::move(fn);
+  t.group = this;
+  Pool::get().post(&t);
+}
+
+void TaskGroup::wait() {
+  Pool& pool = Pool::get();
+  while (Task* t = pool.reclaim(this))
+    execute(*t);
+  for (Task& t : tasks_)
+    if (!t.posted && t.state.load(std::memory_order_relaxed) == 0) {
+      t.state.store(1, std::memory_order_relaxed);
+      execute(t);
+    }
+  std::exception_ptr first;
+  for (Task& t : tasks_) {
+    pool.await(t);
+    if (t.error && !first) first = t.error;
+  }
+  tasks_.clear();
+  if (first) std::rethrow_exception(first);
+}
+
+TaskGroup::~TaskGroup() {
+  try {
+    wait();
+  } catch (...) {
+  }
+}
+
+}  // namespace wirecal::calib
