@@ -6,6 +6,8 @@
 
 #include <Eigen/Cholesky>
 
+#include "calib/SmallLinalg.h"
+
 namespace wirecal::calib {
 
 int JointLayout::poseIndex(int robot) const {
@@ -247,6 +249,7 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
   JointState s = start;
   Eigen::MatrixXd JtJ, JtJ_t, S, S_t, H, A;
   Eigen::VectorXd Jtr, Jtr_t, dx;
+  SmallCholesky chol;
   // The poses rotate about the centroid of the calibration points in each robot's frame: about its
   // origin, metres away, a rotation of the tool is a rotation plus a translation that must cancel,
   // and the valley between them is curved (the paper's dual data took 14 iterations instead of 5).
@@ -273,17 +276,18 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
       H = JtJ + S;
       A = H;
       A.diagonal().array() += lambda * (JtJ.diagonal().array() + 1e-12);
-      Eigen::LLT<Eigen::MatrixXd> llt(A);
-      if (llt.info() != Eigen::Success) {
+      if (!chol.compute(A)) {
         H = JtJ;
         A = H;
         A.diagonal().array() += lambda * (JtJ.diagonal().array() + 1e-12);
-        llt.compute(A);
+        chol.compute(A);
       }
-      if (llt.info() == Eigen::Success)
-        dx = -llt.solve(Jtr);
-      else
+      if (chol.ok()) {
+        chol.solve(Jtr, dx);
+        dx = -dx;
+      } else {
         dx = -A.ldlt().solve(Jtr);
+      }
       if (!dx.allFinite()) break;
       // Converged: the step moves no point by a nanometre and no pose by a nanoradian, or the decrease
       // of chi2 it promises is below the rounding of chi2 itself.
@@ -295,7 +299,12 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
       const JointState t = apply(L, s, dx, &centres);
       // The trial evaluation computes the normal equations as well: most steps are accepted.
       const double c2 = evaluate(pb, L, t, &JtJ_t, &Jtr_t, nullptr, &S_t, &centres);
-      if (c2 <= chi2) {
+      // Near the minimum the change of chi2 is below the rounding of its sum: a step that promised a
+      // decrease of that size and does not make chi2 larger than rounding can is as good as the
+      // point it leaves, and ends the iteration (rel <= 0 below) instead of being retried with ever
+      // larger damping.
+      const bool within_rounding = predicted < 1e-13 * chi2 && c2 - chi2 <= 1e-14 * chi2;
+      if (c2 <= chi2 || within_rounding) {
         const double rel = (chi2 - c2) / std::max(chi2, 1e-300);
         // Nielsen's update: lambda follows how well the quadratic model predicted the decrease, so
         // that it settles where steps succeed instead of alternating between failure and success.
@@ -332,7 +341,11 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
   sol.chi2 = chi2;
   sol.dof = m - n;
   sol.variance_factor = std::max(1.0, chi2 / sol.dof);
-  sol.covariance = ldlt.solve(Eigen::MatrixXd::Identity(n, n)) * sol.variance_factor;
+  // Positive definite by the test above: the inverse from its Cholesky factor (the LDL^T's where
+  // rounding makes the Cholesky fail).
+  sol.covariance =
+      (chol.compute(JtJ) ? chol.inverse() : Eigen::MatrixXd(ldlt.solve(Eigen::MatrixXd::Identity(n, n)))) *
+      sol.variance_factor;
   sol.state = s;
   sol.ok = std::isfinite(chi2);
   if (!sol.ok) {

@@ -1,8 +1,9 @@
 #pragma once
-// Fixed-size linear algebra for the hot loops of the point fit, written out so that it needs no
-// generic machinery. ldltSolve3 does the same operations in the same order as Eigen's LDLT, so that
-// its results are identical to the last bit; choleskySolve3 agrees with Eigen's LLT to rounding
-// (tests/core/calib/SmallLinalgTest.cpp compares both).
+// Small linear algebra for the hot loops of the point fit and the joint solve, written out so that it
+// needs no generic machinery. ldltSolve3 does the same operations in the same order as Eigen's LDLT,
+// so that its results are identical to the last bit; choleskySolve3 and the Cholesky of a few tens of
+// unknowns (SmallCholesky) agree with Eigen's LLT to rounding (tests/core/calib/SmallLinalgTest.cpp
+// compares them).
 
 #include <cmath>
 #include <limits>
@@ -108,5 +109,80 @@ inline bool choleskySolve3(const geometry::Mat3& A, const geometry::Vec3& b, geo
   x = geometry::Vec3(x0, x1, x2);
   return x.allFinite();
 }
+
+// The Cholesky factorisation A = L L^T of a symmetric matrix of a few tens of rows (its lower triangle
+// is read), for the joint solve's normal equations: plain loops, which at these sizes do a fifth of
+// the work of Eigen's general LLT. compute() is false when A is not positive definite (a pivot is not
+// above zero, or not finite).
+class SmallCholesky {
+ public:
+  bool compute(const Eigen::MatrixXd& A) {
+    const Eigen::Index n = A.rows();
+    L_.resize(n, n);
+    for (Eigen::Index j = 0; j < n; ++j) {
+      double d = A(j, j);
+      for (Eigen::Index k = 0; k < j; ++k)
+        d -= L_(j, k) * L_(j, k);
+      if (!(d > 0) || !std::isfinite(d)) return ok_ = false;
+      d = std::sqrt(d);
+      L_(j, j) = d;
+      for (Eigen::Index i = j + 1; i < n; ++i) {
+        double s = A(i, j);
+        for (Eigen::Index k = 0; k < j; ++k)
+          s -= L_(i, k) * L_(j, k);
+        L_(i, j) = s / d;
+      }
+    }
+    return ok_ = true;
+  }
+
+  // x = A^-1 b (after a successful compute).
+  void solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
+    const Eigen::Index n = L_.rows();
+    x = b;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double s = x(i);
+      for (Eigen::Index k = 0; k < i; ++k)
+        s -= L_(i, k) * x(k);
+      x(i) = s / L_(i, i);
+    }
+    for (Eigen::Index i = n - 1; i >= 0; --i) {
+      double s = x(i);
+      for (Eigen::Index k = i + 1; k < n; ++k)
+        s -= L_(k, i) * x(k);
+      x(i) = s / L_(i, i);
+    }
+  }
+
+  // A^-1 = L^-T L^-1 (after a successful compute): the inverse of L, then the product.
+  Eigen::MatrixXd inverse() const {
+    const Eigen::Index n = L_.rows();
+    Eigen::MatrixXd Li = Eigen::MatrixXd::Zero(n, n);  // lower triangular
+    for (Eigen::Index j = 0; j < n; ++j) {
+      Li(j, j) = 1.0 / L_(j, j);
+      for (Eigen::Index i = j + 1; i < n; ++i) {
+        double s = 0;
+        for (Eigen::Index k = j; k < i; ++k)
+          s -= L_(i, k) * Li(k, j);
+        Li(i, j) = s / L_(i, i);
+      }
+    }
+    Eigen::MatrixXd inv(n, n);
+    for (Eigen::Index j = 0; j < n; ++j)
+      for (Eigen::Index i = j; i < n; ++i) {
+        double s = 0;
+        for (Eigen::Index k = i; k < n; ++k)
+          s += Li(k, i) * Li(k, j);
+        inv(i, j) = inv(j, i) = s;
+      }
+    return inv;
+  }
+
+  bool ok() const { return ok_; }
+
+ private:
+  Eigen::MatrixXd L_;
+  bool ok_ = false;
+};
 
 }  // namespace wirecal::calib

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 #include "calib/SmallLinalg.h"
 #include "calib/Statistics.h"
@@ -78,6 +80,51 @@ TEST_CASE("The 3x3 Cholesky solve agrees with Eigen's and refuses matrices that 
   CHECK(solved == 10000);
   CHECK(accepted_indefinite == 0);
   CHECK(worst < 1e-14);  // relative error per unit of condition number: rounding only
+}
+
+TEST_CASE(
+    "The small Cholesky agrees with Eigen's LLT, inverts, and refuses matrices that are not positive "
+    "definite",
+    "[linalg]") {
+  std::mt19937_64 rng(12);
+  std::normal_distribution<double> g(0, 1);
+  double worst_solve = 0, worst_inverse = 0;
+  int refused_spd = 0, accepted_indefinite = 0;
+  for (int t = 0; t < 600; ++t) {
+    const int n = 1 + t % 30;
+    const Eigen::MatrixXd M = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return g(rng); });
+    const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(n, [&] { return g(rng); });
+    calib::SmallCholesky chol;
+    if (t % 3 != 2) {
+      const Eigen::MatrixXd A = M * M.transpose() + 1e-3 * Eigen::MatrixXd::Identity(n, n);
+      if (!chol.compute(A)) {
+        ++refused_spd;
+        continue;
+      }
+      Eigen::VectorXd x;
+      chol.solve(b, x);
+      const Eigen::VectorXd ref = A.llt().solve(b);
+      const double cond = A.norm() * A.inverse().norm();
+      worst_solve = std::max(worst_solve, (x - ref).norm() / std::max(1.0, ref.norm()) / cond);
+      const Eigen::MatrixXd inv = chol.inverse();
+      worst_inverse = std::max(worst_inverse, (A * inv - Eigen::MatrixXd::Identity(n, n)).norm() / cond);
+      CHECK(inv == inv.transpose());
+    } else {
+      Eigen::MatrixXd A = M + M.transpose();
+      A(n / 2, n / 2) = -std::abs(A(n / 2, n / 2)) - 1.0;  // a negative diagonal entry: indefinite
+      if (chol.compute(A)) ++accepted_indefinite;
+      CHECK_FALSE(chol.ok());
+    }
+  }
+  CHECK(refused_spd == 0);
+  CHECK(accepted_indefinite == 0);
+  // Relative error per unit of condition number: rounding only.
+  CHECK(worst_solve < 1e-13);
+  CHECK(worst_inverse < 1e-13);
+  calib::SmallCholesky nan;
+  Eigen::MatrixXd A = Eigen::MatrixXd::Identity(3, 3);
+  A(1, 1) = std::numeric_limits<double>::quiet_NaN();
+  CHECK_FALSE(nan.compute(A));
 }
 
 TEST_CASE("The in-place median equals the copying one", "[stats]") {
