@@ -92,39 +92,54 @@ const Nodes& nodes() {
 // rho = rho_max sin(tau) make the integrand smooth, erf(sqrt(x / (2 l1)) cos tau). The angle integrand
 // is even and pi-periodic, so a midpoint rule on a quarter turn is exponentially accurate. On the
 // full quarter turn in tau the erf factors do not depend on the angle phi: computed once.
-double cdf(const Vec3& lam, double x) {
+// With `pdf`, also the density d cdf / dx: differentiating the erf factor under the integral gives
+// exp(-a^2 cos^2 tau) / (sqrt(2 pi l1 x) cos tau), and the cos tau cancels against the Jacobian of
+// rho, so the density is the same smooth quadrature with exp(-a^2 cos^2 tau) in place of the erf
+// factor and cos tau.
+double cdf(const Vec3& lam, double x, double* pdf = nullptr) {
+  if (pdf) *pdf = 0.0;
   if (!(x > 0)) return 0.0;
   const Nodes& nd = nodes();
   const double a = std::sqrt(x / (2 * lam(0)));
-  double erf_full[16];
-  bool have_erf_full = false;
-  double total = 0;
+  double erf_full[16], gauss_full[16];
+  bool have_full = false;
+  double total = 0, density = 0;
   for (int i = 0; i < kPhi; ++i) {
     const double c = lam(1) * nd.cos_phi[i] * nd.cos_phi[i] + lam(2) * nd.sin_phi[i] * nd.sin_phi[i];
     const double rho_max = std::sqrt(x / c);
     // Beyond rho = 12 the Gaussian factor is below 1e-31: stop there when the ellipse is wider.
-    double inner = 0;
+    double inner = 0, inner_pdf = 0;
     double tau_max = geometry::kPi / 2;
     if (rho_max > 12.0) {
       tau_max = std::asin(12.0 / rho_max);
       for (int k = 0; k < 16; ++k) {
         const double tau = tau_max * kNodes[k];
         const double rho = rho_max * std::sin(tau);
-        inner += kWeights[k] * std::exp(-0.5 * rho * rho) * rho * std::cos(tau) * std::erf(a * std::cos(tau));
+        const double ac = a * std::cos(tau);
+        const double g = kWeights[k] * std::exp(-0.5 * rho * rho) * rho;
+        inner += g * std::cos(tau) * std::erf(ac);
+        if (pdf) inner_pdf += g * std::exp(-ac * ac);
       }
     } else {
-      if (!have_erf_full) {
-        for (int k = 0; k < 16; ++k)
-          erf_full[k] = std::erf(a * nd.cos_tau[k]);
-        have_erf_full = true;
+      if (!have_full) {
+        for (int k = 0; k < 16; ++k) {
+          const double ac = a * nd.cos_tau[k];
+          erf_full[k] = std::erf(ac);
+          if (pdf) gauss_full[k] = std::exp(-ac * ac);
+        }
+        have_full = true;
       }
       for (int k = 0; k < 16; ++k) {
         const double rho = rho_max * nd.sin_tau[k];
-        inner += kWeights[k] * std::exp(-0.5 * rho * rho) * rho * nd.cos_tau[k] * erf_full[k];
+        const double g = kWeights[k] * std::exp(-0.5 * rho * rho) * rho;
+        inner += g * nd.cos_tau[k] * erf_full[k];
+        if (pdf) inner_pdf += g * gauss_full[k];
       }
     }
     total += inner * tau_max * rho_max;
+    density += inner_pdf * tau_max * rho_max;
   }
+  if (pdf) *pdf = std::max(0.0, density / (kPhi * std::sqrt(2 * geometry::kPi * lam(0) * x)));
   return std::clamp(total / kPhi, 0.0, 1.0);
 }
 
@@ -140,61 +155,39 @@ double sphereRadius(const Mat3& cov, double p) {
   if (!(cov.trace() > 0)) return 0.0;
   const Vec3 lam = varianceAxes(cov);
   // Start: a scaled chi-square with matched mean and variance (Patnaik), its quantile by
-  // Wilson-Hilferty; then regula falsi (Illinois) on cdf(x) - p within a bracket.
+  // Wilson-Hilferty: good to a few percent unless one axis dominates. Then Newton's method on
+  // cdf(x) - p with the density from the same quadrature, inside the bracket [lo, hi] that every
+  // evaluation narrows; a step that leaves the bracket bisects it instead (or, with no upper bound
+  // yet, doubles x). Past the mode the cdf is concave, so Newton converges from either side.
   const double s1 = lam.sum(), s2 = lam.squaredNorm();
   const double scale = s2 / s1, nu = s1 * s1 / s2;
   const double q = stats::normalQuantile(p);
   const double h = 2.0 / (9.0 * nu);
-  const double guess = scale * nu * std::pow(std::max(1e-3, 1 - h + q * std::sqrt(h)), 3);
-  // The approximation is good to a few percent: a tight bracket around it, widened geometrically
-  // when it does not hold the root.
-  double lo = 0.97 * guess, hi = 1.03 * guess;
-  double flo = cdf(lam, lo) - p, fhi = cdf(lam, hi) - p;
-  while (flo > 0 && lo > 1e-300) {
-    hi = lo;
-    fhi = flo;
-    lo *= 0.8;
-    flo = cdf(lam, lo) - p;
+  double x = scale * nu * std::pow(std::max(1e-3, 1 - h + q * std::sqrt(h)), 3);
+  double lo = 0, hi = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 200; ++i) {
+    double density = 0;
+    const double f = cdf(lam, x, &density) - p;
+    if (std::abs(f) < 1e-10) return std::sqrt(x);
+    (f < 0 ? lo : hi) = x;
+    if (std::isfinite(hi) && hi - lo <= 1e-9 * hi) break;
+    double next = density > 0 ? x - f / density : std::numeric_limits<double>::quiet_NaN();
+    if (!(next > lo && next < hi)) next = std::isfinite(hi) ? 0.5 * (lo + hi) : 2 * x;
+    if (!std::isfinite(hi)) next = std::min(next, 4 * x);  // no leap into the far tail
+    x = next;
   }
-  while (fhi < 0 && hi < 1e300) {
-    lo = hi;
-    flo = fhi;
-    hi *= 1.25;
-    fhi = cdf(lam, hi) - p;
-  }
-  // Inverse quadratic interpolation through the bracket and the latest point (true values of cdf - p)
-  // when it lands inside the bracket: cdf is smooth, so it converges in one or two steps. Else
-  // regula falsi (Illinois, on the weighted values wlo, whi).
-  int side = 0;
-  double wlo = flo, whi = fhi;
-  double last = std::numeric_limits<double>::quiet_NaN(), flast = 0;
-  for (int i = 0; i < 100 && (hi - lo) > 1e-9 * hi; ++i) {
-    double x = (lo * whi - hi * wlo) / (whi - wlo);
-    if (std::isfinite(last) && flast != flo && flast != fhi && flo != fhi) {
-      const double iqi = lo * fhi * flast / ((flo - fhi) * (flo - flast)) +
-                         hi * flo * flast / ((fhi - flo) * (fhi - flast)) +
-                         last * flo * fhi / ((flast - flo) * (flast - fhi));
-      if (iqi > lo && iqi < hi) x = iqi;
-    }
-    const double fx = cdf(lam, x) - p;
-    if (std::abs(fx) < 1e-10) return std::sqrt(x);
-    if ((fx < 0) == (flo < 0)) {
-      last = lo;
-      flast = flo;
-      lo = x;
-      flo = wlo = fx;
-      if (side == -1) whi *= 0.5;
-      side = -1;
-    } else {
-      last = hi;
-      flast = fhi;
-      hi = x;
-      fhi = whi = fx;
-      if (side == 1) wlo *= 0.5;
-      side = 1;
-    }
-  }
-  return std::sqrt(0.5 * (lo + hi));
+  return std::sqrt(std::isfinite(hi) ? 0.5 * (lo + hi) : x);
 }
+
+namespace detail {
+void squaredRadiusDistribution(const Mat3& cov, double x, double& cdf_out, double& pdf_out) {
+  if (!(cov.trace() > 0)) {
+    cdf_out = x >= 0 ? 1.0 : 0.0;
+    pdf_out = 0.0;
+    return;
+  }
+  cdf_out = cdf(varianceAxes(cov), x, &pdf_out);
+}
+}  // namespace detail
 
 }  // namespace wirecal::calib

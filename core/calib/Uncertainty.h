@@ -34,10 +34,18 @@ PointUncertainty uncertaintyAt(const PoseCovariance& cov, const Mat4& T_ref_robo
 double sdIfSpread(const PoseCovariance& cov, const Mat4& T_ref_robot, const Vec3& tool_ref_mm,
                   const Vec3& q_ref_mm, double k);
 
-// P(|e| <= r) for e ~ N(0, cov) in 3-D: exact quadrature, accurate to about 1e-9.
+// P(|e| <= r) for e ~ N(0, cov) in 3-D by quadrature: within 1e-8 where the covariance's axes are
+// within a factor 3 of each other, within 5e-5 for axis ratios up to 1e4 (the 95 % radius then within
+// about 1e-4 of itself); UncertaintyTest compares it with an independent quadrature.
 double probabilityInSphere(const Mat3& cov, double r);
 
 // The radius r with probabilityInSphere(cov, r) == p.
 double sphereRadius(const Mat3& cov, double p);
+
+namespace detail {
+// The distribution of |e|^2 at x: its cumulative probability and its density (d cdf / dx), by the
+// quadrature of probabilityInSphere. Exposed for tests.
+void squaredRadiusDistribution(const Mat3& cov, double x, double& cdf, double& pdf);
+}  // namespace detail
 
 }  // namespace wirecal::calib

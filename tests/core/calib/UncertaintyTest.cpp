@@ -1,6 +1,11 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <random>
+#include <vector>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include "calib/Calibration.h"
 #include "calib/MonteCarlo.h"
@@ -30,6 +35,141 @@ TEST_CASE("The 95 % sphere of an anisotropic covariance agrees with sampling", "
     inside += (L * Vec3(g(rng), g(rng), g(rng))).norm() <= r;
   // Binomial sd at 0.95 over 200000 draws: 0.0005; 4 sigma.
   CHECK(static_cast<double>(inside) / n == Approx(0.95).margin(0.002));
+}
+
+namespace {
+// Covariances with random axes and variances spread over `decades` (and the paper's two kinds: at the
+// tool, nearly round; at a robot's origin, a needle along the lever arm).
+std::vector<Mat3> testCovariances(double decades, int count = 60) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1), d(0, decades);
+  std::vector<Mat3> out = {Mat3::Identity(), Eigen::Vector3d(1.4e4, 1.78e3, 4.08).asDiagonal(),
+                           Eigen::Vector3d(6.12, 1.28, 0.912).asDiagonal()};
+  for (int i = 0; i < count; ++i) {
+    const Mat3 Q = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+    const Vec3 lam(std::pow(10.0, d(rng)), std::pow(10.0, d(rng)), std::pow(10.0, d(rng)));
+    out.push_back(Q * lam.asDiagonal() * Q.transpose());
+  }
+  return out;
+}
+
+// P(|e|^2 <= x) computed another way: Gauss-Legendre in Cartesian coordinates (z2, z3) of the two
+// smaller axes, each over the part of the ellipse where the Gaussian matters, with the erf of the
+// largest axis inside; the edge of the ellipse handled by z = m sin(t). Slow, and independent of the
+// polar quadrature under test.
+double cartesianCdf(const Mat3& cov, double x) {
+  Eigen::SelfAdjointEigenSolver<Mat3> es(cov);
+  const double l1 = es.eigenvalues()(2), l2 = es.eigenvalues()(1), l3 = es.eigenvalues()(0);
+  constexpr int n = 160;
+  static const auto nodes = [] {
+    // Legendre nodes and weights on [0, 1] by Newton on P_n.
+    std::vector<std::pair<double, double>> out;
+    for (int i = 1; i <= n; ++i) {
+      double t = std::cos(geometry::kPi * (i - 0.25) / (n + 0.5));
+      double dp = 0;
+      for (int it = 0; it < 100; ++it) {
+        double p0 = 1, p1 = t;
+        for (int k = 2; k <= n; ++k) {
+          const double p2 = ((2 * k - 1) * t * p1 - (k - 1) * p0) / k;
+          p0 = p1;
+          p1 = p2;
+        }
+        dp = n * (t * p1 - p0) / (t * t - 1);
+        const double step = p1 / dp;
+        t -= step;
+        if (std::abs(step) < 1e-16) break;
+      }
+      out.push_back({0.5 * (t + 1), 1.0 / ((1 - t * t) * dp * dp)});
+    }
+    return out;
+  }();
+  const double g = 1.0 / std::sqrt(2 * geometry::kPi);
+  // Both halves of each axis: 4 times the quarter.
+  const double m3 = std::sqrt(x / l3);
+  const bool cut3 = m3 > 10;
+  double total = 0;
+  for (const auto& [s, w] : nodes) {
+    const double t3 = cut3 ? 10 * s : geometry::kPi / 2 * s;
+    const double z3 = cut3 ? t3 : m3 * std::sin(t3);
+    const double j3 = cut3 ? 10 : geometry::kPi / 2 * m3 * std::cos(t3);
+    const double rest = x - l3 * z3 * z3;
+    if (rest <= 0) continue;
+    const double m2 = std::sqrt(rest / l2);
+    const bool cut2 = m2 > 10;
+    double inner = 0;
+    for (const auto& [s2, w2] : nodes) {
+      const double t2 = cut2 ? 10 * s2 : geometry::kPi / 2 * s2;
+      const double z2 = cut2 ? t2 : m2 * std::sin(t2);
+      const double j2 = cut2 ? 10 : geometry::kPi / 2 * m2 * std::cos(t2);
+      const double left = std::max(0.0, rest - l2 * z2 * z2);
+      inner += w2 * j2 * g * std::exp(-0.5 * z2 * z2) * std::erf(std::sqrt(left / (2 * l1)));
+    }
+    total += w * j3 * g * std::exp(-0.5 * z3 * z3) * inner;
+  }
+  return 4 * total;
+}
+}  // namespace
+
+TEST_CASE("The sphere probability agrees with an independent quadrature", "[uncertainty]") {
+  // Axis ratios up to 1e4: the polar quadrature's error is largest where two axes differ most; about
+  // 4e-5 at worst (r95 then within about 1e-4 of itself), 1e-9 where the axes are alike.
+  for (const Mat3& cov : testCovariances(4.0, 25)) {
+    const double t = cov.trace();
+    for (double x : {0.3 * t, t, 2.5 * t}) {
+      const double ref = cartesianCdf(cov, x);
+      CHECK(probabilityInSphere(cov, std::sqrt(x)) == Approx(ref).margin(5e-5));
+    }
+  }
+  for (const Mat3& cov : testCovariances(0.5, 10))
+    for (double f : {0.3, 1.0, 2.5})
+      if (Vec3 lam = Eigen::SelfAdjointEigenSolver<Mat3>(cov).eigenvalues(); lam(2) <= 3 * lam(0))
+        CHECK(probabilityInSphere(cov, std::sqrt(f * cov.trace())) ==
+              Approx(cartesianCdf(cov, f * cov.trace())).margin(1e-8));
+}
+
+TEST_CASE("The density of the squared radius is the derivative of its distribution", "[uncertainty]") {
+  // Where the quadrature is accurate (axes within a factor 3), against central differences.
+  for (const Mat3& cov : testCovariances(0.5)) {
+    const Vec3 lam = Eigen::SelfAdjointEigenSolver<Mat3>(cov).eigenvalues();
+    if (lam(2) > 3 * lam(0)) continue;
+    const double t = cov.trace();
+    for (double x : {0.05 * t, 0.3 * t, t, 2.5 * t, 6 * t}) {
+      double c = 0, pdf = 0, c_hi = 0, c_lo = 0, unused = 0;
+      detail::squaredRadiusDistribution(cov, x, c, pdf);
+      const double h = 1e-3 * x;
+      detail::squaredRadiusDistribution(cov, x + h, c_hi, unused);
+      detail::squaredRadiusDistribution(cov, x - h, c_lo, unused);
+      const double numeric = (c_hi - c_lo) / (2 * h);
+      // The central difference is off by its truncation, (h / x)^2 relative (1e-6), and by the cdf's
+      // quadrature error (about 1e-9 absolute here) over 2h: 1e-6 / x absolute.
+      CHECK(pdf == Approx(numeric).epsilon(1e-5).margin(2e-6 / x));
+      CHECK(c == Approx(probabilityInSphere(cov, std::sqrt(x))).margin(1e-15));
+    }
+  }
+}
+
+TEST_CASE("The density of the squared radius of an isotropic error is the chi-square density",
+          "[uncertainty]") {
+  // |e|^2 / s2 ~ chi-square(3): density sqrt(y) exp(-y / 2) / sqrt(2 pi), y = x / s2.
+  for (double s2 : {1e-4, 1.0, 250.0})
+    for (double y : {0.1, 1.0, 3.0, 7.8, 15.0}) {
+      double c = 0, pdf = 0;
+      detail::squaredRadiusDistribution(s2 * Mat3::Identity(), y * s2, c, pdf);
+      const double exact = std::sqrt(y) * std::exp(-y / 2) / std::sqrt(2 * geometry::kPi) / s2;
+      CHECK(pdf == Approx(exact).epsilon(1e-8));
+    }
+}
+
+TEST_CASE("The sphere radius hits its probability on round, needle-like and flat covariances",
+          "[uncertainty]") {
+  for (const Mat3& cov : testCovariances(8.0))
+    for (double p : {0.5, 0.6827, 0.95, 0.99}) {
+      const double r = sphereRadius(cov, p);
+      REQUIRE(std::isfinite(r));
+      // The root search stops at |cdf - p| < 1e-10 or a bracket of 1e-9 relative width.
+      CHECK(probabilityInSphere(cov, r) == Approx(p).margin(1e-8));
+      CHECK(r * r <= 1.0001 * cov.trace() / (1 - p));  // Markov's inequality
+    }
 }
 
 TEST_CASE("Uncertainty at a point grows with the lever arm of the rotation", "[uncertainty]") {
