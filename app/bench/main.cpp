@@ -1,9 +1,10 @@
 // wirecal-bench: speed and accuracy figures of the calibration engine, measured on this machine.
 //   wirecal-bench [--json] [--quick] [--only PREFIX]
 // Entries: solve/paper_dual (the complete default solve of the paper's dual-robot data, reference
-// KUKA), solve/samples_N (a synthetic two-robot cell with N samples per point), accuracy/METHOD (RMS
-// error at the tool of each frame method over seeded synthetic cells, as a ratio to the Cramer-Rao
-// bound), robust/layout_* (fault detection of the point fit, see RobustBench.h), tcp/6_poses.
+// KUKA, on all cores; solve/paper_dual_1_thread the same on one, measured in turn with it), solve/samples_N
+// (a synthetic two-robot cell with N samples per point), accuracy/METHOD (RMS error at the tool of each frame
+// method over seeded synthetic cells, as a ratio to the Cramer-Rao bound), robust/layout_* (fault detection
+// of the point fit, see RobustBench.h), tcp/6_poses.
 
 #include <algorithm>
 #include <chrono>
@@ -22,6 +23,7 @@
 #include "calib/Calibration.h"
 #include "calib/Guidance.h"
 #include "calib/JointSolver.h"
+#include "calib/TaskGroup.h"
 #include "calib/TcpCalibration.h"
 #include "calib/Uncertainty.h"
 #include "session/CsvImport.h"
@@ -53,6 +55,30 @@ Entry time(const std::string& name, int runs, const std::function<void()>& fn) {
   }
   std::sort(us.begin(), us.end());
   return {name, us[us.size() / 2], runs, {}};
+}
+
+// The same for entries measured in turn, in blocks of 10 runs after a warm-up call each, so that
+// all see the same machine: before(j) prepares entry j's block.
+std::vector<Entry> timeInTurn(const std::vector<std::string>& names, int runs,
+                              const std::function<void(size_t)>& before, const std::function<void()>& fn) {
+  constexpr int kBlock = 10;
+  std::vector<std::vector<double>> us(names.size());
+  for (int done = 0; done < runs; done += kBlock)
+    for (size_t j = 0; j < names.size(); ++j) {
+      before(j);
+      fn();
+      for (int i = 0; i < kBlock; ++i) {
+        const auto t0 = Clock::now();
+        fn();
+        us[j].push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+      }
+    }
+  std::vector<Entry> out;
+  for (size_t j = 0; j < names.size(); ++j) {
+    std::sort(us[j].begin(), us[j].end());
+    out.push_back({names[j], us[j][us[j].size() / 2], static_cast<int>(us[j].size()), {}});
+  }
+  return out;
 }
 
 std::string sharedDir() {
@@ -199,10 +225,19 @@ int main(int argc, char** argv) {
     }
     const auto pb = std::get<session::Session>(imported).toProblem("KUKA").value();
     const calib::CalibrationOptions o;
-    entries.push_back(time("solve/paper_dual", quick ? 20 : 200, [&] {
-      const auto r = calib::solveCalibration(pb, o);
-      if (!r.ok()) std::abort();
-    }));
+    // On all cores (the default) and on one, run for run in turn so that both see the same machine.
+    const int threads = calib::TaskGroup::threads();
+    auto es = timeInTurn(
+        {"solve/paper_dual", "solve/paper_dual_1_thread"}, quick ? 20 : 200,
+        [&](size_t j) { calib::TaskGroup::setThreads(j == 0 ? threads : 1); },
+        [&] {
+          const auto r = calib::solveCalibration(pb, o);
+          if (!r.ok()) std::abort();
+        });
+    calib::TaskGroup::setThreads(threads);
+    es[0].extra = {{"threads", threads}};
+    es[1].extra = {{"threads", 1}};
+    entries.insert(entries.end(), es.begin(), es.end());
   }
 
   // Cost against samples per point.

@@ -172,6 +172,9 @@ double sphereRadius(const Mat3& cov, double p) {
     (f < 0 ? lo : hi) = x;
     if (std::isfinite(hi) && hi - lo <= 1e-9 * hi) break;
     double next = density > 0 ? x - f / density : std::numeric_limits<double>::quiet_NaN();
+    // Newton's error after a step is of the order of the step squared: a step below 1e-6 of x lands
+    // within about 1e-12 of the root, with no need to evaluate there.
+    if (next > lo && next < hi && std::abs(next - x) < 1e-6 * x) return std::sqrt(next);
     if (!(next > lo && next < hi)) next = std::isfinite(hi) ? 0.5 * (lo + hi) : 2 * x;
     if (!std::isfinite(hi)) next = std::min(next, 4 * x);  // no leap into the far tail
     x = next;
