@@ -402,14 +402,18 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
   // 2. Mirror solutions.
   resolveMirrors(pb, fits, res.robots, res.warnings, res.warning_messages);
 
-  // The split-half check needs the point fits alone: it runs beside the steps that follow, on its own
-  // copy of each robot's fits (the group waits for it before any return).
-  std::vector<SplitHalf> halves(options.split_half ? N : 0);
+  // The split-half check needs the point fits alone: its fits run beside the steps that follow, each
+  // a task of its own so that whichever thread is free takes the next (the group waits for them
+  // before any return).
+  std::vector<SplitHalfPlan> halves;  // reserved: the tasks hold pointers into it
+  halves.reserve(options.split_half ? N : 0);
+  for (size_t r = 0; options.split_half && r < N; ++r)
+    halves.push_back(planSplitHalf(pb.robots[r], res.robots[r], po));
   TaskGroup split_half;
-  for (size_t r = 0; r < halves.size(); ++r)
-    split_half.run([out = &halves[r], in = &pb.robots[r], full = res.robots[r], &po, paper] {
-      *out = splitHalf(*in, full, po, paper);
-    });
+  for (auto& plan : halves)
+    for (int k = 0; plan.ready && k < 3; ++k)
+      for (int h = 0; h < 2; ++h)
+        split_half.run([&plan, k, h] { plan.fit(k, h); });
 
   // 3. Tool frames.
   for (auto& rr : res.robots) {
@@ -641,7 +645,8 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
   res.checks.inter_point_distances = interPointDistances(res.robots);
   res.checks.mapped_residuals = mappedResiduals(res.robots, pb.reference);
   split_half.wait();
-  res.checks.split_half = std::move(halves);
+  for (const auto& plan : halves)
+    res.checks.split_half.push_back(finishSplitHalf(plan, paper));
 
   // Acceptance gate on the held-out samples.
   for (size_t r = 0; r < N; ++r) {

@@ -77,24 +77,25 @@ Message halfMessage(MessageCode code, int h, const Message& cause) {
 
 }  // namespace
 
-SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const MultilaterationOptions& options,
-                    bool paper_frame) {
-  SplitHalf out;
+SplitHalfPlan planSplitHalf(const RobotData& robot, const RobotResult& full,
+                            const MultilaterationOptions& options) {
+  SplitHalfPlan plan;
+  SplitHalf& out = plan.out;
   out.robot = robot.name;
-  Vec3 pts[2][3];
+  plan.options = options;
+  plan.options.robust = false;
+  plan.options.detect_stale = false;
   int lo_first = 0, hi_first = 0, lo_second = 0, hi_second = 0;
-  MultilaterationOptions half_options = options;
-  half_options.robust = false;
-  half_options.detect_stale = false;
   for (int k = 1; k <= 3; ++k) {
     const PointData* pd = robot.findPoint(k);
     const PointResult* pr = full.findPoint(k);
     if (!pd || !pr) {
       setNote(out, message(MessageCode::SplitHalfNeedsPoints));
-      return out;
+      return plan;
     }
     // The samples the full fit used: faults found there stay out of both halves.
     std::vector<Observation> usable;
+    usable.reserve(pd->samples.size());
     for (size_t j = 0; j < pd->samples.size() && j < pr->fit.samples.size(); ++j)
       if (pr->fit.samples[j].status == SampleStatus::Used) usable.push_back(pd->samples[j]);
     const size_t half = (usable.size() + 1) / 2;
@@ -102,10 +103,11 @@ SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const Multi
       Message m = pointMessage(MessageCode::SplitHalfTooFewSamples, k);
       m.ints = {static_cast<int>(usable.size())};
       setNote(out, composed(std::move(m)));
-      return out;
+      return plan;
     }
+    plan.start[k - 1] = pr->fit.position_mm;
     for (int h = 0; h < 2; ++h) {
-      PointData part;
+      PointData& part = plan.parts[k - 1][h];
       part.point = k;
       const auto mid = usable.begin() + static_cast<std::ptrdiff_t>(half);
       part.samples = h == 0 ? std::vector<Observation>(usable.begin(), mid)
@@ -114,17 +116,34 @@ SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const Multi
         (h == 0 ? lo_first : lo_second) = part.samples.front().sample;
         (h == 0 ? hi_first : hi_second) = part.samples.back().sample;
       }
+    }
+  }
+  plan.halves.code = MessageCode::SplitHalfSamples;
+  plan.halves.ints = {lo_first, hi_first, lo_second, hi_second};
+  plan.halves = composed(std::move(plan.halves));
+  plan.ready = true;
+  return plan;
+}
+
+SplitHalf finishSplitHalf(const SplitHalfPlan& plan, bool paper_frame) {
+  SplitHalf out = plan.out;
+  if (!plan.ready) return out;
+  Vec3 pts[2][3];
+  for (int k = 1; k <= 3; ++k)
+    for (int h = 0; h < 2; ++h) {
       // The halves hold only samples the full fit accepted: plain least squares is the right fit,
       // started from the full fit (the mirror through the half's teach plane is looked for as well).
-      PointFitCandidates c = fitPoint(part, half_options, &pr->fit.position_mm);
-      if (!c.candidates[0].ok) {
-        setNote(out, halfMessage(MessageCode::SplitHalfFailed, h, c.candidates[0].error_message));
+      const PointFitCandidates& c = plan.fits[k - 1][h];
+      if (c.candidates.empty() || !c.candidates[0].ok) {
+        setNote(out, halfMessage(MessageCode::SplitHalfFailed, h,
+                                 c.candidates.empty() ? Message{} : c.candidates[0].error_message));
         return out;
       }
+      const Vec3& full = plan.start[k - 1];
       size_t pick = 0;
       if (c.ambiguous()) {
-        const double d0 = (c.candidates[0].position_mm - pr->fit.position_mm).norm();
-        const double d1 = (c.candidates[1].position_mm - pr->fit.position_mm).norm();
+        const double d0 = (c.candidates[0].position_mm - full).norm();
+        const double d1 = (c.candidates[1].position_mm - full).norm();
         pick = d1 < d0 ? 1 : 0;
       }
       const PointFit& f = c.candidates[pick];
@@ -132,10 +151,7 @@ SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const Multi
         appendComposed(out.warnings, out.warning_messages, halfMessage(MessageCode::SplitHalfWarning, h, w));
       pts[h][k - 1] = f.position_mm;
     }
-  }
-  out.halves_message.code = MessageCode::SplitHalfSamples;
-  out.halves_message.ints = {lo_first, hi_first, lo_second, hi_second};
-  out.halves_message = composed(out.halves_message);
+  out.halves_message = plan.halves;
   out.halves = out.halves_message.text;
   ToolFrameResult f[2];
   for (int h = 0; h < 2; ++h) {
@@ -159,6 +175,16 @@ SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const Multi
         geometry::rotationAngleBetween(f[0].T_robot_G.block<3, 3>(0, 0), f[1].T_robot_G.block<3, 3>(0, 0)));
   out.ok = true;
   return out;
+}
+
+SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const MultilaterationOptions& options,
+                    bool paper_frame) {
+  SplitHalfPlan plan = planSplitHalf(robot, full, options);
+  if (plan.ready)
+    for (int k = 0; k < 3; ++k)
+      for (int h = 0; h < 2; ++h)
+        plan.fit(k, h);
+  return finishSplitHalf(plan, paper_frame);
 }
 
 }  // namespace wirecal::calib

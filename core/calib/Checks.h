@@ -20,4 +20,20 @@ std::vector<MappedResidual> mappedResiduals(const std::vector<RobotResult>& robo
 SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const MultilaterationOptions& options,
                     bool paper_frame);
 
+// The same check in three steps, so that its six fits can run side by side: plan (the halves and
+// their starts; `out` holds the note when the check cannot be made), the fits, finish.
+struct SplitHalfPlan {
+  SplitHalf out;
+  bool ready = false;              // the halves are set; fit them, then finish
+  Message halves;                  // which samples each half holds
+  PointData parts[3][2];           // point k + 1, half h
+  Vec3 start[3];                   // each point's full fit
+  MultilaterationOptions options;  // plain least squares
+  PointFitCandidates fits[3][2];   // fitPoint(parts[k][h], options, &start[k])
+  void fit(int k, int h) { fits[k][h] = fitPoint(parts[k][h], options, &start[k]); }
+};
+SplitHalfPlan planSplitHalf(const RobotData& robot, const RobotResult& full,
+                            const MultilaterationOptions& options);
+SplitHalf finishSplitHalf(const SplitHalfPlan& plan, bool paper_frame);
+
 }  // namespace wirecal::calib
