@@ -2,7 +2,7 @@
 JOBS ?= $(shell nproc)
 SHARED ?= $(abspath ../shared)
 
-.PHONY: all deps build-release build-dev run test asan clean format package
+.PHONY: all deps build-release build-dev run test asan tsan clean format package
 
 all: build-release
 
@@ -44,6 +44,12 @@ asan: deps
 	cmake --preset asan
 	cmake --build --preset asan -j $(JOBS)
 	ctest --preset asan -j $(JOBS)
+
+# The calibration engine's tests under ThreadSanitizer: a solve runs its independent parts on all cores.
+tsan: deps
+	cmake --preset tsan
+	cmake --build --preset tsan -j $(JOBS)
+	ctest --preset tsan -j $(JOBS)
 
 format:
 	git ls-files '*.cpp' '*.h' | xargs clang-format -i

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <math.h>  // lgamma_r
+
 namespace wirecal::calib::stats {
 
 double median(std::vector<double> values) {
@@ -65,11 +67,23 @@ double betaContinuedFraction(double a, double b, double x) {
 }
 }  // namespace
 
+namespace {
+// log Gamma(x). glibc's lgamma also writes the global signgam: a data race when solves run on several
+// threads (ThreadSanitizer reports it); its reentrant lgamma_r returns the sign instead.
+double logGamma(double x) {
+#if defined(__GLIBC__)
+  int sign = 0;
+  return ::lgamma_r(x, &sign);
+#else
+  return std::lgamma(x);
+#endif
+}
+}  // namespace
+
 double incompleteBeta(double a, double b, double x) {
   if (x <= 0.0) return 0.0;
   if (x >= 1.0) return 1.0;
-  const double log_front =
-      std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) + a * std::log(x) + b * std::log1p(-x);
+  const double log_front = logGamma(a + b) - logGamma(a) - logGamma(b) + a * std::log(x) + b * std::log1p(-x);
   const double front = std::exp(log_front);
   if (x < (a + 1.0) / (a + b + 2.0)) return front * betaContinuedFraction(a, b, x) / a;
   return 1.0 - front * betaContinuedFraction(b, a, 1.0 - x) / b;
