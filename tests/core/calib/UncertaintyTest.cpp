@@ -84,27 +84,33 @@ double cartesianCdf(const Mat3& cov, double x) {
     return out;
   }();
   const double g = 1.0 / std::sqrt(2 * geometry::kPi);
+  // Node s in [0, 1] on [0, m]: z = m sin(pi s / 2), smooth at the ellipse's edge; beyond 10 sd,
+  // where the Gaussian no longer matters, z = 10 s.
+  const auto place = [](double m, double s, double& z, double& jacobian) {
+    if (m > 10) {
+      z = 10 * s;
+      jacobian = 10;
+      return;
+    }
+    const double t = geometry::kPi / 2 * s;
+    z = m * std::sin(t);
+    jacobian = geometry::kPi / 2 * m * std::cos(t);
+  };
   // Both halves of each axis: 4 times the quarter.
-  const double m3 = std::sqrt(x / l3);
-  const bool cut3 = m3 > 10;
   double total = 0;
-  for (const auto& [s, w] : nodes) {
-    const double t3 = cut3 ? 10 * s : geometry::kPi / 2 * s;
-    const double z3 = cut3 ? t3 : m3 * std::sin(t3);
-    const double j3 = cut3 ? 10 : geometry::kPi / 2 * m3 * std::cos(t3);
+  for (const auto& [s3, w3] : nodes) {
+    double z3 = 0, j3 = 0;
+    place(std::sqrt(x / l3), s3, z3, j3);
     const double rest = x - l3 * z3 * z3;
     if (rest <= 0) continue;
-    const double m2 = std::sqrt(rest / l2);
-    const bool cut2 = m2 > 10;
     double inner = 0;
     for (const auto& [s2, w2] : nodes) {
-      const double t2 = cut2 ? 10 * s2 : geometry::kPi / 2 * s2;
-      const double z2 = cut2 ? t2 : m2 * std::sin(t2);
-      const double j2 = cut2 ? 10 : geometry::kPi / 2 * m2 * std::cos(t2);
+      double z2 = 0, j2 = 0;
+      place(std::sqrt(rest / l2), s2, z2, j2);
       const double left = std::max(0.0, rest - l2 * z2 * z2);
       inner += w2 * j2 * g * std::exp(-0.5 * z2 * z2) * std::erf(std::sqrt(left / (2 * l1)));
     }
-    total += w * j3 * g * std::exp(-0.5 * z3 * z3) * inner;
+    total += w3 * j3 * g * std::exp(-0.5 * z3 * z3) * inner;
   }
   return 4 * total;
 }
