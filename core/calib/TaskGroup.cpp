@@ -43,7 +43,9 @@ int initialThreads() {
     const long n = std::strtol(env, &end, 10);
     if (end != env && *end == '\0' && n >= 1 && n <= 256) return static_cast<int>(n);
   }
-  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // A solve has at most a dozen tasks at a time (its point fits, the split-half check's fits): more
+  // than 8 threads would only wait.
+  return static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1u, 8u));
 }
 
 // The process-wide helpers. A task's state changes under the mutex, so that a task taken from the

@@ -27,8 +27,9 @@ class TaskGroup {
   // Runs the tasks not yet started, waits for all, and rethrows the first exception a task threw.
   void wait();
 
-  // The threads a group may use, the caller's included: the machine's cores unless set (at least 1).
-  // The environment variable WIRECAL_THREADS, read at first use, sets it too (1: no helpers at all).
+  // The threads a group may use, the caller's included: the machine's cores (at most 8) unless set (at
+  // least 1). The environment variable WIRECAL_THREADS (1-256), read at first use, sets it too (1: no
+  // helpers at all).
   static int threads();
   static void setThreads(int n);
 
