@@ -621,14 +621,12 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
         continue;
       }
       if (!rr.has_uncertainty) continue;
-      const auto at = [&rr](PointUncertainty& out, const Vec3& q) {
-        out = uncertaintyAt(rr.covariance, rr.T_reference_robot, q);
-      };
-      places.run([&rr, &res, at] { at(rr.at_tool, res.tool_centre_ref_mm); });
-      places.run([&rr, at] { at(rr.at_origin, rr.T_reference_robot.block<3, 1>(0, 3)); });
+      const Mat4& T = rr.T_reference_robot;
+      places.run([&rr, &T, &res] { rr.at_tool = uncertaintyAt(rr.covariance, T, res.tool_centre_ref_mm); });
+      places.run([&rr, &T] { rr.at_origin = uncertaintyAt(rr.covariance, T, T.block<3, 1>(0, 3)); });
       if (options.point_of_use_mm)
-        places.run([&rr, &options] {
-          rr.at_point_of_use = uncertaintyAt(rr.covariance, rr.T_reference_robot, *options.point_of_use_mm);
+        places.run([&rr, &T, &options] {
+          rr.at_point_of_use = uncertaintyAt(rr.covariance, T, *options.point_of_use_mm);
         });
     }
     places.wait();
