@@ -42,6 +42,12 @@ struct Entry {
   std::vector<std::pair<std::string, double>> extra;
 };
 
+// The median of the times (reordered).
+double medianUs(std::vector<double>& us) {
+  std::sort(us.begin(), us.end());
+  return us[us.size() / 2];
+}
+
 // Median wall time of fn over `runs` calls after 3 warm-up calls, in microseconds.
 Entry time(const std::string& name, int runs, const std::function<void()>& fn) {
   for (int i = 0; i < 3; ++i)
@@ -53,8 +59,7 @@ Entry time(const std::string& name, int runs, const std::function<void()>& fn) {
     fn();
     us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
   }
-  std::sort(us.begin(), us.end());
-  return {name, us[us.size() / 2], runs, {}};
+  return {name, medianUs(us), runs, {}};
 }
 
 // The same for entries measured in turn, in blocks of 10 runs after a warm-up call each, so that
@@ -74,10 +79,8 @@ std::vector<Entry> timeInTurn(const std::vector<std::string>& names, int runs,
       }
     }
   std::vector<Entry> out;
-  for (size_t j = 0; j < names.size(); ++j) {
-    std::sort(us[j].begin(), us[j].end());
-    out.push_back({names[j], us[j][us[j].size() / 2], static_cast<int>(us[j].size()), {}});
-  }
+  for (size_t j = 0; j < names.size(); ++j)
+    out.push_back({names[j], medianUs(us[j]), static_cast<int>(us[j].size()), {}});
   return out;
 }
 
@@ -225,7 +228,7 @@ int main(int argc, char** argv) {
     }
     const auto pb = std::get<session::Session>(imported).toProblem("KUKA").value();
     const calib::CalibrationOptions o;
-    // On all cores (the default) and on one, run for run in turn so that both see the same machine.
+    // On all cores (the default) and on one, in alternating blocks so that both see the same machine.
     const int threads = calib::TaskGroup::threads();
     auto es = timeInTurn(
         {"solve/paper_dual", "solve/paper_dual_1_thread"}, quick ? 20 : 200,
