@@ -734,29 +734,45 @@ bool linearStart(const std::vector<Vec3>& tcp, const std::vector<double>& range_
   for (const auto& t : tcp)
     c += t;
   c /= static_cast<double>(n);
-  Eigen::Matrix<double, Eigen::Dynamic, 4> A(static_cast<Eigen::Index>(n), 4);
-  Eigen::VectorXd b(static_cast<Eigen::Index>(n));
+  // With t centred and d = p - c, |d - t|^2 = L^2 is linear in x = (d, |d|^2): rows (-2 t, 1) x =
+  // L^2 - |t|^2. Scaled so that the constant column does not dominate the conditioning test. The three position columns share one
+  // scale: scaled apart, a layout flat in a plane normal to an axis would have its (noise-only)
+  // column blown up to look as well determined as the others.
+  double t2 = 0;
+  for (const auto& t : tcp)
+    t2 += (t - c).squaredNorm();
+  const double pos_scale = 2.0 * std::sqrt(t2 / 3.0);  // RMS norm of the position columns
+  if (!(pos_scale > 0)) return false;
+  const Eigen::Vector4d scale(pos_scale, pos_scale, pos_scale, std::sqrt(static_cast<double>(n)));
+  // A = Q R row by row with Givens rotations: the singular values of the 4 x 4 factor R are those of
+  // A, and the least-squares solution of A x = b is that of R x = (Q^T b) restricted to its first
+  // four entries. No n x 4 matrix is formed.
+  Eigen::Matrix4d R = Eigen::Matrix4d::Zero();
+  Eigen::Vector4d z = Eigen::Vector4d::Zero();
   for (size_t i = 0; i < n; ++i) {
     const Vec3 t = tcp[i] - c;
-    A.row(static_cast<Eigen::Index>(i)) << -2 * t.x(), -2 * t.y(), -2 * t.z(), 1.0;
-    b(static_cast<Eigen::Index>(i)) = range_mm[i] * range_mm[i] - t.squaredNorm();
+    double a[4] = {-2 * t.x() / scale(0), -2 * t.y() / scale(1), -2 * t.z() / scale(2), 1.0 / scale(3)};
+    double beta = range_mm[i] * range_mm[i] - t.squaredNorm();
+    for (int j = 0; j < 4; ++j) {
+      if (a[j] == 0) continue;
+      const double rjj = R(j, j), h = std::sqrt(rjj * rjj + a[j] * a[j]);
+      const double cs = rjj / h, sn = a[j] / h;
+      R(j, j) = h;
+      for (int k = j + 1; k < 4; ++k) {
+        const double rjk = R(j, k);
+        R(j, k) = cs * rjk + sn * a[k];
+        a[k] = cs * a[k] - sn * rjk;
+      }
+      const double zj = z(j);
+      z(j) = cs * zj + sn * beta;
+      beta = cs * beta - sn * zj;
+    }
   }
-  // Scaling so that the constant column does not dominate the conditioning test. The three position
-  // columns share one scale: scaled apart, a layout flat in a plane normal to an axis would have its
-  // (noise-only) column blown up to look as well determined as the others.
-  const double pos_scale = A.leftCols<3>().norm() / std::sqrt(3.0);
-  const Eigen::Vector4d scale(pos_scale, pos_scale, pos_scale, std::sqrt(static_cast<double>(n)));
-  if (!(pos_scale > 0)) return false;
-  A = A * scale.cwiseInverse().asDiagonal();
-  // A = Q R: the singular values of the 4 x 4 factor R are those of A, and the least-squares
-  // solution of A x = b is that of R x = Q^T b. Far cheaper than the SVD of the n x 4 matrix.
-  Eigen::HouseholderQR<Eigen::Matrix<double, Eigen::Dynamic, 4>> qr(A);
-  const Eigen::Matrix4d R = qr.matrixQR().topRows<4>().triangularView<Eigen::Upper>();
-  b.applyOnTheLeft(qr.householderQ().transpose());
+  if (!R.allFinite() || !z.allFinite()) return false;
   Eigen::JacobiSVD<Eigen::Matrix4d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const auto& sv = svd.singularValues();
   if (!(sv(3) > 1e-9 * sv(0))) return false;
-  const Eigen::Vector4d xs = svd.solve(b.head<4>());
+  const Eigen::Vector4d xs = svd.solve(z);
   const Eigen::Vector4d x = xs.cwiseQuotient(scale);
   p = c + x.head<3>();
   return p.allFinite();
