@@ -5,11 +5,9 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <map>
 #include <nlopt.hpp>
 #include <random>
 #include <sstream>
-#include <tuple>
 #include <utility>
 
 #include <Eigen/Cholesky>
@@ -68,19 +66,23 @@ bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_
             const double* weights, const HalfSpace* within = nullptr);
 
 // Critical values depend only on (probability, degrees of freedom) and recur for every point and
-// candidate: computed once per thread.
+// candidate: computed once per thread. A handful of keys: a flat list searched from the newest.
 double tCritical(double p, double df) {
-  thread_local std::map<std::pair<double, double>, double> cache;
-  const auto key = std::make_pair(p, df);
-  if (auto it = cache.find(key); it != cache.end()) return it->second;
-  return cache[key] = stats::studentTQuantile(p, df);
+  thread_local std::vector<std::array<double, 3>> cache;
+  for (auto it = cache.rbegin(); it != cache.rend(); ++it)
+    if ((*it)[0] == p && (*it)[1] == df) return (*it)[2];
+  const double v = stats::studentTQuantile(p, df);
+  cache.push_back({p, df, v});
+  return v;
 }
 
 double fCritical(double p, double d1, double d2) {
-  thread_local std::map<std::tuple<double, double, double>, double> cache;
-  const auto key = std::make_tuple(p, d1, d2);
-  if (auto it = cache.find(key); it != cache.end()) return it->second;
-  return cache[key] = stats::fQuantile(p, d1, d2);
+  thread_local std::vector<std::array<double, 4>> cache;
+  for (auto it = cache.rbegin(); it != cache.rend(); ++it)
+    if ((*it)[0] == p && (*it)[1] == d1 && (*it)[2] == d2) return (*it)[3];
+  const double v = stats::fQuantile(p, d1, d2);
+  cache.push_back({p, d1, d2, v});
+  return v;
 }
 
 // Exact solution through 4 samples (the minimal case of the linear start). Subtracting sample 0's
