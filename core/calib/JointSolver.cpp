@@ -290,9 +290,11 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
       }
       if (!dx.allFinite()) break;
       // Converged: the step moves no point by a nanometre and no pose by a nanoradian, or the decrease
-      // of chi2 it promises is below the rounding of chi2 itself.
+      // of chi2 it promises is below the rounding of chi2 itself, a sum of tens to thousands of terms
+      // (the bound 1e-14 of the acceptance test below; 1e-16 was below one rounding unit, so that
+      // whether one more step was taken depended on the last bits of the start).
       const double predicted = -(2.0 * Jtr.dot(dx) + dx.dot(H * dx));
-      if (dx.lpNorm<Eigen::Infinity>() < 1e-9 || (predicted >= 0 && predicted < 1e-16 * chi2)) {
+      if (dx.lpNorm<Eigen::Infinity>() < 1e-9 || (predicted >= 0 && predicted < 1e-14 * chi2)) {
         converged = true;
         break;
       }
