@@ -737,9 +737,9 @@ bool linearStart(const std::vector<Vec3>& tcp, const std::vector<double>& range_
     c += t;
   c /= static_cast<double>(n);
   // With t centred and d = p - c, |d - t|^2 = L^2 is linear in x = (d, |d|^2): rows (-2 t, 1) x =
-  // L^2 - |t|^2. Scaled so that the constant column does not dominate the conditioning test. The three position columns share one
-  // scale: scaled apart, a layout flat in a plane normal to an axis would have its (noise-only)
-  // column blown up to look as well determined as the others.
+  // L^2 - |t|^2. Scaled so that the constant column does not dominate the conditioning test. The three
+  // position columns share one scale: scaled apart, a layout flat in a plane normal to an axis would have its
+  // (noise-only) column blown up to look as well determined as the others.
   double t2 = 0;
   for (const auto& t : tcp)
     t2 += (t - c).squaredNorm();

@@ -88,57 +88,109 @@ const Nodes& nodes() {
   return n;
 }
 
-// P(l1 z1^2 + l2 z2^2 + l3 z3^2 <= x), l1 the largest: polar coordinates in (z2, z3) and
-// rho = rho_max sin(tau) make the integrand smooth, erf(sqrt(x / (2 l1)) cos tau). The angle integrand
-// is even and pi-periodic, so a midpoint rule on a quarter turn is exponentially accurate. On the
-// full quarter turn in tau the erf factors do not depend on the angle phi: computed once.
-// With `pdf`, also the density d cdf / dx: differentiating the erf factor under the integral gives
-// exp(-a^2 cos^2 tau) / (sqrt(2 pi l1 x) cos tau), and the cos tau cancels against the Jacobian of
-// rho, so the density is the same smooth quadrature with exp(-a^2 cos^2 tau) in place of the erf
-// factor and cos tau.
+// Gauss-Hermite folded onto z >= 0: E[g(z^2)] for z ~ N(0, 1) is about sum_j w[j] g(z2[j]), exact
+// for polynomials in z^2 of degree below the number of nodes. With 10 nodes (5 folded) where the
+// variance on the axis integrated is at least 1/36 of the squared radius, with 4 (2 folded) where it
+// is below 1/400: measured in a replica against the 10-node rule, 1.3e-10 at 400 and less beyond.
+struct Hermite {
+  const double* z2;
+  const double* w;
+  int n;
+};
+constexpr double kHermite10Z2[5] = {0.23516264042355625, 2.1491240248738079, 6.1718748874350995,
+                                    12.82945946732406, 23.614378979943471};
+constexpr double kHermite10W[5] = {0.68928466986403814, 0.27096740596053553, 0.03822316100154062,
+                                   0.0015161418686244351, 8.6213052614365975e-06};
+constexpr double kHermite4Z2[2] = {0.55051025721682201, 5.4494897427831788};   // 3 -+ sqrt(6)
+constexpr double kHermite4W[2] = {0.90824829046386302, 0.091751709536136997};  // (3 +- sqrt(6)) / 6
+Hermite hermite(double ratio) {
+  return ratio >= 400.0 ? Hermite{kHermite4Z2, kHermite4W, 2} : Hermite{kHermite10Z2, kHermite10W, 5};
+}
+
+// P(l1 z1^2 + l2 z2^2 <= y), l1 >= l2, and its density: the expectation over z2 of
+// erf(sqrt((y - l2 z2^2) / (2 l1))), whose derivative is exp(-u / (2 l1)) / sqrt(2 pi l1 u) with
+// u = y - l2 z2^2. From y = 36 l2 on, u stays above a third of y over the Gauss-Hermite nodes and the
+// integrand is analytic there; below, z2 = m sin(tau) with m = sqrt(y / l2) on the Gauss-Legendre nodes
+// (u = y cos^2 tau: the edge of the interval becomes smooth). Measured against adaptive quadrature:
+// at most 1.5e-9 at the switch, 8e-11 below 25 l2 and 7e-13 above 64 l2.
+double cdf2(double l1, double l2, double y, double* pdf) {
+  if (pdf) *pdf = 0.0;
+  if (!(y > 0)) return 0.0;
+  double total = 0, density = 0;
+  if (y >= 36.0 * l2) {
+    const Hermite h = hermite(y / l2);
+    for (int j = 0; j < h.n; ++j) {
+      const double u = y - l2 * h.z2[j];
+      total += h.w[j] * std::erf(std::sqrt(u / (2 * l1)));
+      if (pdf) density += h.w[j] * std::exp(-u / (2 * l1)) / std::sqrt(2 * geometry::kPi * l1 * u);
+    }
+  } else {
+    const Nodes& nd = nodes();
+    const double m2 = y / l2, a = std::sqrt(y / (2 * l1));
+    for (int k = 0; k < 16; ++k) {
+      const double g = kWeights[k] * std::exp(-0.5 * m2 * nd.sin_tau[k] * nd.sin_tau[k]);
+      const double ac = a * nd.cos_tau[k];
+      total += g * std::erf(ac) * nd.cos_tau[k];
+      if (pdf) density += g * std::exp(-ac * ac);
+    }
+    // sqrt(2 / pi) m times the quarter turn of the tau integral.
+    const double f = std::sqrt(2 / geometry::kPi) * std::sqrt(m2) * geometry::kPi / 2;
+    total *= f;
+    density *= f / std::sqrt(2 * geometry::kPi * l1 * y);
+  }
+  if (pdf) *pdf = std::max(0.0, density);
+  return std::clamp(total, 0.0, 1.0);
+}
+
+// P(l1 z1^2 + l2 z2^2 + l3 z3^2 <= x), l1 the largest, l3 the smallest, and with `pdf` its density.
+// From x = 36 l3 on (the 95 % radius of a pose's error at a far point, whose axis along the lever arm
+// is short, and of every covariance whose axes differ by more than a factor 10), the smallest axis by
+// Gauss-Hermite over cdf2 above: l3 z3^2 stays below two thirds of x over the nodes. Below, the ellipse
+// x = l2 z2^2 + l3 z3^2 reaches less than 6 standard deviations out: polar
+// coordinates in (z2, z3) and rho = rho_max sin(tau) make the integrand smooth, erf(sqrt(x / (2 l1)) cos
+// tau); the angle integrand is even and pi-periodic, so a midpoint rule on a quarter turn is exponentially
+// accurate, and the erf factors do not depend on the angle phi: computed once. The density differentiates the
+// erf factor under the integral: exp(-a^2 cos^2 tau) / (sqrt(2 pi l1 x) cos tau), and the cos tau
+// cancels against the Jacobian of rho, so it is the same smooth quadrature with exp(-a^2 cos^2 tau)
+// in place of the erf factor and cos tau.
 double cdf(const Vec3& lam, double x, double* pdf = nullptr) {
   if (pdf) *pdf = 0.0;
   if (!(x > 0)) return 0.0;
+  if (x >= 36.0 * lam(2)) {
+    const Hermite h = hermite(x / lam(2));
+    double total = 0, density = 0;
+    for (int j = 0; j < h.n; ++j) {
+      double d = 0;
+      total += h.w[j] * cdf2(lam(0), lam(1), x - lam(2) * h.z2[j], pdf ? &d : nullptr);
+      density += h.w[j] * d;
+    }
+    if (pdf) *pdf = density;
+    return std::clamp(total, 0.0, 1.0);
+  }
   const Nodes& nd = nodes();
   const double a = std::sqrt(x / (2 * lam(0)));
   double erf_full[16], gauss_full[16];
-  bool have_full = false;
+  for (int k = 0; k < 16; ++k) {
+    const double ac = a * nd.cos_tau[k];
+    erf_full[k] = std::erf(ac);
+    gauss_full[k] = pdf ? std::exp(-ac * ac) : 0.0;
+  }
   double total = 0, density = 0;
   for (int i = 0; i < kPhi; ++i) {
     const double c = lam(1) * nd.cos_phi[i] * nd.cos_phi[i] + lam(2) * nd.sin_phi[i] * nd.sin_phi[i];
-    const double rho_max = std::sqrt(x / c);
-    // Beyond rho = 12 the Gaussian factor is below 1e-31: stop there when the ellipse is wider.
+    const double rho_max = std::sqrt(x / c);  // below 6: c >= l3
     double inner = 0, inner_pdf = 0;
-    double tau_max = geometry::kPi / 2;
-    if (rho_max > 12.0) {
-      tau_max = std::asin(12.0 / rho_max);
-      for (int k = 0; k < 16; ++k) {
-        const double tau = tau_max * kNodes[k];
-        const double rho = rho_max * std::sin(tau);
-        const double ac = a * std::cos(tau);
-        const double g = kWeights[k] * std::exp(-0.5 * rho * rho) * rho;
-        inner += g * std::cos(tau) * std::erf(ac);
-        if (pdf) inner_pdf += g * std::exp(-ac * ac);
-      }
-    } else {
-      if (!have_full) {
-        for (int k = 0; k < 16; ++k) {
-          const double ac = a * nd.cos_tau[k];
-          erf_full[k] = std::erf(ac);
-          if (pdf) gauss_full[k] = std::exp(-ac * ac);
-        }
-        have_full = true;
-      }
-      for (int k = 0; k < 16; ++k) {
-        const double rho = rho_max * nd.sin_tau[k];
-        const double g = kWeights[k] * std::exp(-0.5 * rho * rho) * rho;
-        inner += g * nd.cos_tau[k] * erf_full[k];
-        if (pdf) inner_pdf += g * gauss_full[k];
-      }
+    for (int k = 0; k < 16; ++k) {
+      const double rho = rho_max * nd.sin_tau[k];
+      const double g = kWeights[k] * std::exp(-0.5 * rho * rho) * rho;
+      inner += g * nd.cos_tau[k] * erf_full[k];
+      inner_pdf += g * gauss_full[k];
     }
-    total += inner * tau_max * rho_max;
-    density += inner_pdf * tau_max * rho_max;
+    total += inner * rho_max;
+    density += inner_pdf * rho_max;
   }
+  total *= geometry::kPi / 2;
+  density *= geometry::kPi / 2;
   if (pdf) *pdf = std::max(0.0, density / (kPhi * std::sqrt(2 * geometry::kPi * lam(0) * x)));
   return std::clamp(total / kPhi, 0.0, 1.0);
 }
@@ -172,9 +224,12 @@ double sphereRadius(const Mat3& cov, double p) {
     (f < 0 ? lo : hi) = x;
     if (std::isfinite(hi) && hi - lo <= 1e-9 * hi) break;
     double next = density > 0 ? x - f / density : std::numeric_limits<double>::quiet_NaN();
-    // Newton's error after a step is of the order of the step squared: a step below 1e-6 of x lands
-    // within about 1e-12 of the root, with no need to evaluate there.
-    if (next > lo && next < hi && std::abs(next - x) < 1e-6 * x) return std::sqrt(next);
+    // Newton's error after a step is of the order of the step squared: a step below 1e-4 of x lands
+    // within about 1e-8 of the root, with no need to evaluate there (measured on random covariances
+    // with axis ratios up to 1e4 and p from 0.5 to 0.99: r within 1.2e-8 of the fully converged root,
+    // its probability within 3e-9 of p, as close as the quadrature itself; 2.5 evaluations on average
+    // instead of 3.1 with 1e-6).
+    if (next > lo && next < hi && std::abs(next - x) < 1e-4 * x) return std::sqrt(next);
     if (!(next > lo && next < hi)) next = std::isfinite(hi) ? 0.5 * (lo + hi) : 2 * x;
     if (!std::isfinite(hi)) next = std::min(next, 4 * x);  // no leap into the far tail
     x = next;

@@ -34,9 +34,11 @@ PointUncertainty uncertaintyAt(const PoseCovariance& cov, const Mat4& T_ref_robo
 double sdIfSpread(const PoseCovariance& cov, const Mat4& T_ref_robot, const Vec3& tool_ref_mm,
                   const Vec3& q_ref_mm, double k);
 
-// P(|e| <= r) for e ~ N(0, cov) in 3-D by quadrature: within 1e-8 where the covariance's axes are
-// within a factor 3 of each other, within 5e-5 for axis ratios up to 1e4 (the 95 % radius then within
-// about 1e-4 of itself); UncertaintyTest compares it with an independent quadrature.
+// P(|e| <= r) for e ~ N(0, cov) in 3-D by quadrature. Measured against an independent quadrature
+// (UncertaintyTest) over axis ratios up to 1e4: within 2e-9 where r^2 is at least 36 times the smallest
+// variance or the axes are within a factor 3 of each other, within 3e-7 elsewhere where r^2 is at least
+// twice the largest variance (so for every 95 % radius), and within 4e-4 for r^2 below the largest
+// variance with axis ratios of hundreds.
 double probabilityInSphere(const Mat3& cov, double r);
 
 // The radius r with probabilityInSphere(cov, r) == p.

@@ -117,20 +117,39 @@ double cartesianCdf(const Mat3& cov, double x) {
 }  // namespace
 
 TEST_CASE("The sphere probability agrees with an independent quadrature", "[uncertainty]") {
-  // Axis ratios up to 1e4: the polar quadrature's error is largest where two axes differ most; about
-  // 4e-5 at worst (r95 then within about 1e-4 of itself), 1e-9 where the axes are alike.
-  for (const Mat3& cov : testCovariances(4.0, 25)) {
+  // Axis ratios up to 1e4, r^2 from 0.05 to 6 times the trace. Measured worst errors: 1.3e-9 where
+  // r^2 >= 36 times the smallest variance (Gauss-Hermite over that axis) or the axes are within a
+  // factor 3, 2.1e-7 elsewhere with r^2 >= twice the largest variance (95 % radii lie there), 3.7e-4
+  // for small r^2 with axis ratios of hundreds (the polar rule's angle integrand is sharp there).
+  int far = 0, round = 0, wide = 0;
+  auto check = [&](const Mat3& cov) {
+    const Vec3 lam = Eigen::SelfAdjointEigenSolver<Mat3>(cov).eigenvalues();
     const double t = cov.trace();
-    for (double x : {0.3 * t, t, 2.5 * t}) {
+    for (double f : {0.05, 0.3, 1.0, 2.5, 6.0}) {
+      const double x = f * t;
       const double ref = cartesianCdf(cov, x);
-      CHECK(probabilityInSphere(cov, std::sqrt(x)) == Approx(ref).margin(5e-5));
+      const double p = probabilityInSphere(cov, std::sqrt(x));
+      if (x >= 36 * lam(0) || lam(2) <= 3 * lam(0)) {
+        CHECK(p == Approx(ref).margin(5e-9));
+        ++(x >= 36 * lam(0) ? far : round);
+      } else if (x >= 2 * lam(2)) {
+        CHECK(p == Approx(ref).margin(1e-6));
+        ++wide;
+      } else {
+        CHECK(p == Approx(ref).margin(1e-3));
+      }
     }
-  }
+  };
+  for (const Mat3& cov : testCovariances(4.0, 25))
+    check(cov);
+  for (const Mat3& cov : testCovariances(1.5, 25))
+    check(cov);
   for (const Mat3& cov : testCovariances(0.5, 10))
-    for (double f : {0.3, 1.0, 2.5})
-      if (Vec3 lam = Eigen::SelfAdjointEigenSolver<Mat3>(cov).eigenvalues(); lam(2) <= 3 * lam(0))
-        CHECK(probabilityInSphere(cov, std::sqrt(f * cov.trace())) ==
-              Approx(cartesianCdf(cov, f * cov.trace())).margin(1e-8));
+    check(cov);
+  // Every regime was exercised.
+  CHECK(far > 20);
+  CHECK(round > 10);
+  CHECK(wide > 5);
 }
 
 TEST_CASE("The density of the squared radius is the derivative of its distribution", "[uncertainty]") {
