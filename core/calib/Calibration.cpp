@@ -50,7 +50,7 @@ void resolveMirrors(const Problem& pb, std::vector<std::vector<PointFitCandidate
         return fits[static_cast<size_t>(r)][static_cast<size_t>(k)]
             .candidates[static_cast<size_t>(choice[a])]
             .position_mm;
-    return fits[static_cast<size_t>(r)][static_cast<size_t>(k)].candidates[0].position_mm;
+    return robots[static_cast<size_t>(r)].points[static_cast<size_t>(k)].fit.position_mm;
   };
   // Point numbers, and for each robot the index of each point in its list (-1 when not measured).
   std::set<int> id_set;
@@ -388,15 +388,17 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
     auto& rr = res.robots[r];
     rr.name = pb.robots[r].name;
     rr.is_reference = r == ref;
-    for (const auto& fc : fits[r]) {
-      const PointFit& f = fc.candidates[0];
+    rr.points.reserve(fits[r].size());
+    for (auto& fc : fits[r]) {
+      PointFit& f = fc.candidates[0];
       if (!f.ok) {
         setMessage(res, forRobot(f.error_message, rr.name));
         return res;
       }
-      PointResult pr;
-      pr.fit = f;
-      rr.points.push_back(pr);
+      // The fit moves into the result unless the mirror resolution below still chooses between the
+      // candidates (it reads the others' positions from the results).
+      PointResult& pr = rr.points.emplace_back();
+      pr.fit = fc.ambiguous() ? f : std::move(f);
     }
   }
   // 2. Mirror solutions.
