@@ -260,7 +260,8 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
       centres[i] += inv * P;
     if (!s.points_ref_mm.empty()) centres[i] /= static_cast<double>(s.points_ref_mm.size());
   }
-  double chi2 = evaluate(pb, L, s, &JtJ, &Jtr, nullptr, &S, &centres);
+  std::vector<double> residuals_t;
+  double chi2 = evaluate(pb, L, s, &JtJ, &Jtr, &sol.residuals_mm, &S, &centres);
   double lambda = 1e-4;
   double nu = 2;  // growth of lambda after consecutive rejections
   int it = 0;
@@ -300,7 +301,7 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
       }
       const JointState t = apply(L, s, dx, &centres);
       // The trial evaluation computes the normal equations as well: most steps are accepted.
-      const double c2 = evaluate(pb, L, t, &JtJ_t, &Jtr_t, nullptr, &S_t, &centres);
+      const double c2 = evaluate(pb, L, t, &JtJ_t, &Jtr_t, &residuals_t, &S_t, &centres);
       // Near the minimum the change of chi2 is below the rounding of its sum: a step that promised a
       // decrease of that size and does not make chi2 larger than rounding can is as good as the
       // point it leaves, and ends the iteration (rel <= 0 below) instead of being retried with ever
@@ -318,6 +319,7 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
         JtJ.swap(JtJ_t);
         Jtr.swap(Jtr_t);
         S.swap(S_t);
+        sol.residuals_mm.swap(residuals_t);
         improved = true;
         converged = rel < 1e-14 || dx.norm() < 1e-11;
         break;
@@ -328,7 +330,18 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
     if (converged || !improved) break;
   }
   sol.iterations = it;
-  chi2 = evaluate(pb, L, s, &JtJ, &Jtr, &sol.residuals_mm);
+  // J^T W J at s came with the last accepted step, in the centred perturbation; the covariance is of
+  // the perturbation about each robot's origin. Rotating by phi about the centre c is rotating about
+  // the origin and translating by c x phi: rho_origin = rho_centred + [c]x phi, phi alike, so the
+  // Jacobians are J_centred = J_origin B with B = [I [c]x; 0 I] per pose, and
+  // J^T W J (origin) = B^-T (J^T W J) B^-1, B^-1 = [I -[c]x; 0 I] (instead of a seventh evaluation).
+  for (int i = 0; i < L.robots; ++i) {
+    const int ix = L.poseIndex(i);
+    if (ix < 0) continue;
+    const Mat3 K = -geometry::skew(centres[static_cast<size_t>(i)]);
+    JtJ.middleCols<3>(ix + 3) += JtJ.middleCols<3>(ix) * K;
+    JtJ.middleRows<3>(ix + 3) += K.transpose() * JtJ.middleRows<3>(ix);
+  }
   // J^T W J is symmetric and positive semi-definite: its pivoted LDL^T factorisation, with the rank
   // test of a complete-pivoting LU (pivots above n * epsilon of the largest), at a fraction of the cost.
   Eigen::LDLT<Eigen::MatrixXd> ldlt(JtJ);
