@@ -55,6 +55,24 @@ void gather(const FitSet& s, const std::vector<int>& idx, FitSet& out) {
   }
 }
 
+// The six distinct entries of a sum of s d d^T.
+struct SymSum3 {
+  double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  void add(double s, double dx, double dy, double dz) {
+    xx += s * dx * dx;
+    xy += s * dx * dy;
+    xz += s * dx * dz;
+    yy += s * dy * dy;
+    yz += s * dy * dz;
+    zz += s * dz * dz;
+  }
+  Mat3 matrix() const {
+    Mat3 m;
+    m << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+    return m;
+  }
+};
+
 // The half-space {q : normal . (q - point) < 0}.
 struct HalfSpace {
   Vec3 point, normal;
@@ -540,24 +558,27 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
         if (w[i] > 0) ++nonzero;
       }
       if (nonzero < 4) break;
-      Mat3 JtJ = Mat3::Zero();
+      SymSum3 uu;  // sum w u u^T, u = d / |d|
       Vec3 Jtr = Vec3::Zero();
       double c = 0;
       for (size_t i = 0; i < n; ++i) {
         if (w[i] <= 0) continue;
         c += w[i] * r[i] * r[i];
         if (dist[i] > 0) {
-          const Vec3 u = d[i] / dist[i];
-          JtJ += w[i] * u * u.transpose();
-          Jtr += w[i] * u * r[i];
+          uu.add(w[i] / (dist[i] * dist[i]), d[i].x(), d[i].y(), d[i].z());
+          Jtr += (w[i] * r[i] / dist[i]) * d[i];
         }
       }
+      const Mat3 JtJ = uu.matrix();
       double lambda = 1e-3, moved = -1;
       bool finite = true;
       for (int tries = 0; tries < 20; ++tries) {
         Mat3 A = JtJ;
         A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-9).matrix();
-        const Vec3 step = -ldltSolve3(A, Jtr);
+        // Damped, A is positive definite: the Cholesky solve, the pivoted LDL^T should rounding say no.
+        Vec3 step;
+        if (!choleskySolve3(A, Jtr, step)) step = ldltSolve3(A, Jtr);
+        step = -step;
         if (!step.allFinite()) {
           finite = false;
           break;
@@ -781,24 +802,6 @@ bool linearStart(const std::vector<Vec3>& tcp, const std::vector<double>& range_
 }
 
 namespace {
-
-// The six distinct entries of a sum of s d d^T.
-struct SymSum3 {
-  double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
-  void add(double s, double dx, double dy, double dz) {
-    xx += s * dx * dx;
-    xy += s * dx * dy;
-    xz += s * dx * dz;
-    yy += s * dy * dy;
-    yz += s * dy * dz;
-    zz += s * dz * dz;
-  }
-  Mat3 matrix() const {
-    Mat3 m;
-    m << xx, xy, xz, xy, yy, yz, xz, yz, zz;
-    return m;
-  }
-};
 
 bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_iterations,
             const double* weights, const HalfSpace* within) {
