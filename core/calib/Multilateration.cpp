@@ -532,7 +532,10 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
   };
   // 1. Tukey biweight IRLS with a MAD scale: finds a fit that gross faults do not pull. One damped
   // Gauss-Newton step per reweighting (the fixed point is the same as solving each weighted problem
-  // in full), on the distances kept from the step before.
+  // in full), on the distances kept from the step before. Its result serves only to sort the samples
+  // into tentative inliers (|r| <= 3.5 scale), which the confirmation below refits exactly: it stops
+  // when a step moves less than 1 % of the scale (wirecal-bench --only robust/ gives the same
+  // figures to the last digit as with 0.1 %, the rule before; with 3 % the slab layout's change).
   double scale = o.sensor_noise_mm;
   if (tukey) {
     std::vector<Vec3>& d = sc.d;
@@ -600,7 +603,7 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
         }
         lambda *= 10;
       }
-      if (!finite || moved < 1e-3 * scale) break;
+      if (!finite || moved < 1e-2 * scale) break;
     }
   }
   residuals(p);
