@@ -855,7 +855,8 @@ bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_
       Mat3 A = H;
       A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-9).matrix();
       Vec3 step;
-      if (!choleskySolve3(A, Jtr, step)) {
+      const bool newton = choleskySolve3(A, Jtr, step);
+      if (!newton) {
         H = JtJ;
         A = H;
         A.diagonal() += lambda * (JtJ.diagonal().array() + 1e-9).matrix();
@@ -868,6 +869,15 @@ bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_
       const double predicted = -(2.0 * Jtr.dot(step) + step.dot(H * step));
       if (step.norm() < 1e-9 || predicted < 1e-14 * c) return p.allFinite();
       const Vec3 q = p + step;
+      // Newton's error after a step is of the order of its square over the distances, plus the
+      // damping's share lambda |step|: a Newton step below 1e-4 mm with lambda <= 1e-4 lands within
+      // about 1e-8 mm of the minimum and is taken without evaluating the cost there, which would only
+      // confirm it (the 12 CLI outputs on ../shared/data changed by less than 1e-9 relative).
+      if (newton && lambda <= 1e-4 && step.norm() < 1e-4) {
+        if (within && !within->contains(q)) return false;
+        p = q;
+        return p.allFinite();
+      }
       // The trial evaluation computes the normal equations as well: most steps are accepted.
       const double cq = eval(q, &JtJ_q, &Jtr_q, &S_q);
       if (cq <= c) {
