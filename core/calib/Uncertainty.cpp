@@ -90,8 +90,8 @@ const Nodes& nodes() {
 
 // Gauss-Hermite folded onto z >= 0: E[g(z^2)] for z ~ N(0, 1) is about sum_j w[j] g(z2[j]), exact
 // for polynomials in z^2 of degree below the number of nodes. With 10 nodes (5 folded) where the
-// variance on the axis integrated is at least 1/36 of the squared radius, with 4 (2 folded) where it
-// is below 1/400: measured in a replica against the 10-node rule, 1.3e-10 at 400 and less beyond.
+// squared radius is at least 36 times the variance of the axis integrated, with 4 (2 folded) from
+// 400 times on: measured in a replica against the 10-node rule, 1.3e-10 at 400 and less beyond.
 struct Hermite {
   const double* z2;
   const double* w;
@@ -111,8 +111,8 @@ Hermite hermite(double ratio) {
 // erf(sqrt((y - l2 z2^2) / (2 l1))), whose derivative is exp(-u / (2 l1)) / sqrt(2 pi l1 u) with
 // u = y - l2 z2^2. From y = 36 l2 on, u stays above a third of y over the Gauss-Hermite nodes and the
 // integrand is analytic there; below, z2 = m sin(tau) with m = sqrt(y / l2) on the Gauss-Legendre nodes
-// (u = y cos^2 tau: the edge of the interval becomes smooth). Measured against adaptive quadrature:
-// at most 1.5e-9 at the switch, 8e-11 below 25 l2 and 7e-13 above 64 l2.
+// (u = y cos^2 tau: the edge of the interval becomes smooth). Measured in a replica against SciPy's
+// adaptive quadrature: at most 1.5e-9 at the switch, 8e-11 below 25 l2 and 7e-13 above 64 l2.
 double cdf2(double l1, double l2, double y, double* pdf) {
   if (pdf) *pdf = 0.0;
   if (!(y > 0)) return 0.0;
@@ -145,14 +145,15 @@ double cdf2(double l1, double l2, double y, double* pdf) {
 // P(l1 z1^2 + l2 z2^2 + l3 z3^2 <= x), l1 the largest, l3 the smallest, and with `pdf` its density.
 // From x = 36 l3 on (the 95 % radius of a pose's error at a far point, whose axis along the lever arm
 // is short, and of every covariance whose axes differ by more than a factor 10), the smallest axis by
-// Gauss-Hermite over cdf2 above: l3 z3^2 stays below two thirds of x over the nodes. Below, the ellipse
-// x = l2 z2^2 + l3 z3^2 reaches less than 6 standard deviations out: polar
-// coordinates in (z2, z3) and rho = rho_max sin(tau) make the integrand smooth, erf(sqrt(x / (2 l1)) cos
-// tau); the angle integrand is even and pi-periodic, so a midpoint rule on a quarter turn is exponentially
-// accurate, and the erf factors do not depend on the angle phi: computed once. The density differentiates the
-// erf factor under the integral: exp(-a^2 cos^2 tau) / (sqrt(2 pi l1 x) cos tau), and the cos tau
-// cancels against the Jacobian of rho, so it is the same smooth quadrature with exp(-a^2 cos^2 tau)
-// in place of the erf factor and cos tau.
+// Gauss-Hermite over cdf2 above: l3 z3^2 stays below two thirds of x over the nodes.
+// Below, the ellipse x = l2 z2^2 + l3 z3^2 reaches less than 6 standard deviations out: polar
+// coordinates in (z2, z3) and rho = rho_max sin(tau) make the integrand smooth,
+// erf(sqrt(x / (2 l1)) cos tau); the angle integrand is even and pi-periodic, so a midpoint rule on a
+// quarter turn is exponentially accurate, and the erf factors do not depend on the angle phi: computed
+// once. The density differentiates the erf factor under the integral:
+// exp(-a^2 cos^2 tau) / (sqrt(2 pi l1 x) cos tau), and the cos tau cancels against the Jacobian of
+// rho, so it is the same smooth quadrature with exp(-a^2 cos^2 tau) in place of the erf factor and
+// cos tau.
 double cdf(const Vec3& lam, double x, double* pdf = nullptr) {
   if (pdf) *pdf = 0.0;
   if (!(x > 0)) return 0.0;
