@@ -120,7 +120,8 @@ TEST_CASE("The sphere probability agrees with an independent quadrature", "[unce
   // Axis ratios up to 1e4, r^2 from 0.05 to 6 times the trace. Measured worst errors: 1.3e-9 where
   // r^2 >= 36 times the smallest variance (Gauss-Hermite over that axis) or the axes are within a
   // factor 3, 2.1e-7 elsewhere with r^2 >= twice the largest variance (95 % radii lie there), 3.7e-4
-  // for small r^2 with axis ratios of hundreds (the polar rule's angle integrand is sharp there).
+  // for r^2 of 0.05 times the trace with axis ratios of hundreds (the polar rule's angle integrand is
+  // sharp there), 5e-5 from 0.3 times on.
   int far = 0, round = 0, wide = 0;
   auto check = [&](const Mat3& cov) {
     const Vec3 lam = Eigen::SelfAdjointEigenSolver<Mat3>(cov).eigenvalues();
@@ -136,7 +137,7 @@ TEST_CASE("The sphere probability agrees with an independent quadrature", "[unce
         CHECK(p == Approx(ref).margin(1e-6));
         ++wide;
       } else {
-        CHECK(p == Approx(ref).margin(1e-3));
+        CHECK(p == Approx(ref).margin(f >= 0.3 ? 5e-5 : 1e-3));
       }
     }
   };
