@@ -70,16 +70,20 @@ double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Ei
   if (residuals) residuals->assign(pb.observations.size(), 0.0);
   const size_t robots = s.T_ref_robot.size();
   const size_t points = s.points_ref_mm.size();
-  // The calibration points in every robot's frame.
-  std::vector<Vec3> x_in(robots * points);
-  std::vector<Mat3> R(robots);
+  // The calibration points in every robot's frame. Working storage kept per thread: a solve evaluates
+  // five or six times.
+  thread_local std::vector<Vec3> x_in;
+  thread_local std::vector<Mat3> R;
+  thread_local std::vector<GroupSums> groups;
+  x_in.resize(robots * points);
+  R.resize(robots);
   for (size_t i = 0; i < robots; ++i) {
     const Iso3 inv = s.T_ref_robot[i].inverse();
     R[i] = inv.linear().transpose();
     for (size_t k = 0; k < points; ++k)
       x_in[i * points + k] = inv * s.points_ref_mm[k];
   }
-  std::vector<GroupSums> groups(JtJ ? robots * points : 0);
+  groups.assign(JtJ ? robots * points : 0, GroupSums{});
   double chi2 = 0;
   const double c = pb.estimate_offset ? s.offset_mm : pb.fixed_offset_mm;
   for (size_t o = 0; o < pb.observations.size(); ++o) {
@@ -132,14 +136,19 @@ double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Ei
         idx[a] = ip + a;
       for (int a = 0; a < 6 && ix >= 0; ++a)
         idx[3 + a] = ix + a;
-      for (int a = 0; a < rows; ++a) {
-        (*Jtr)(idx[a]) += g(a);
-        for (int b = 0; b < rows; ++b)
-          (*JtJ)(idx[a], idx[b]) += H(a, b);
-        if (ic >= 0) {
-          (*JtJ)(idx[a], ic) -= hu(a);
-          (*JtJ)(ic, idx[a]) -= hu(a);
-        }
+      // The point's rows and the pose's are contiguous: added block by block (each entry receives the
+      // same sums in the same order as entry by entry).
+      Jtr->segment<3>(ip) += g.head<3>();
+      JtJ->block<3, 3>(ip, ip) += H.block<3, 3>(0, 0);
+      if (ix >= 0) {
+        Jtr->segment<6>(ix) += g.tail<6>();
+        JtJ->block<3, 6>(ip, ix) += H.block<3, 6>(0, 3);
+        JtJ->block<6, 3>(ix, ip) += H.block<6, 3>(3, 0);
+        JtJ->block<6, 6>(ix, ix) += H.block<6, 6>(3, 3);
+      }
+      for (int a = 0; a < rows && ic >= 0; ++a) {
+        (*JtJ)(idx[a], ic) -= hu(a);
+        (*JtJ)(ic, idx[a]) -= hu(a);
       }
       if (ic >= 0) {
         (*Jtr)(ic) -= w2 * gs.r;
@@ -163,9 +172,12 @@ double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Ei
         Sl.block<3, 3>(6, 3) -= ur_x;
         Sl.block<3, 3>(3, 6) += ur_x;
       }
-      for (int a = 0; a < rows; ++a)
-        for (int b = 0; b < rows; ++b)
-          (*S)(idx[a], idx[b]) += w2 * Sl(a, b);
+      S->block<3, 3>(ip, ip) += w2 * Sl.block<3, 3>(0, 0);
+      if (ix >= 0) {
+        S->block<3, 6>(ip, ix) += w2 * Sl.block<3, 6>(0, 3);
+        S->block<6, 3>(ix, ip) += w2 * Sl.block<6, 3>(3, 0);
+        S->block<6, 6>(ix, ix) += w2 * Sl.block<6, 6>(3, 3);
+      }
     }
   }
   return chi2;
