@@ -84,23 +84,23 @@ bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_
             const double* weights, const HalfSpace* within = nullptr);
 
 // Critical values depend only on (probability, degrees of freedom) and recur for every point and
-// candidate: computed once per thread. A handful of keys: a flat list searched from the newest.
-double tCritical(double p, double df) {
-  thread_local std::vector<std::array<double, 3>> cache;
+// candidate: computed once per thread. A handful of keys: one flat list for both kinds, searched from
+// the newest.
+enum class Critical { StudentT, Fisher };
+double critical(Critical kind, double p, double d1, double d2) {
+  thread_local std::vector<std::array<double, 5>> cache;  // kind, p, d1, d2, value
+  const double k = kind == Critical::StudentT ? 0.0 : 1.0;
   for (auto it = cache.rbegin(); it != cache.rend(); ++it)
-    if ((*it)[0] == p && (*it)[1] == df) return (*it)[2];
-  const double v = stats::studentTQuantile(p, df);
-  cache.push_back({p, df, v});
+    if ((*it)[0] == k && (*it)[1] == p && (*it)[2] == d1 && (*it)[3] == d2) return (*it)[4];
+  const double v = kind == Critical::StudentT ? stats::studentTQuantile(p, d1) : stats::fQuantile(p, d1, d2);
+  cache.push_back({k, p, d1, d2, v});
   return v;
 }
-
+double tCritical(double p, double df) {
+  return critical(Critical::StudentT, p, df, 0.0);
+}
 double fCritical(double p, double d1, double d2) {
-  thread_local std::vector<std::array<double, 4>> cache;
-  for (auto it = cache.rbegin(); it != cache.rend(); ++it)
-    if ((*it)[0] == p && (*it)[1] == d1 && (*it)[2] == d2) return (*it)[3];
-  const double v = stats::fQuantile(p, d1, d2);
-  cache.push_back({p, d1, d2, v});
-  return v;
+  return critical(Critical::Fisher, p, d1, d2);
 }
 
 // Exact solution through 4 samples (the minimal case of the linear start). Subtracting sample 0's
