@@ -16,8 +16,12 @@ int intAt(const Message& m, size_t i) {
 double valueAt(const Message& m, size_t i) {
   return i < m.values.size() ? m.values[i] : 0.0;
 }
+// A cause is composed when it is made (composed(), message(), wrapping() and the like): its text is
+// used as it is; a cause built without it is composed here.
 std::string causeText(const Message& m) {
-  return m.cause.empty() ? std::string() : englishText(m.cause.front());
+  if (m.cause.empty()) return std::string();
+  const Message& c = m.cause.front();
+  return c.text.empty() ? englishText(c) : c.text;
 }
 std::string num(int v) {
   return std::to_string(v);

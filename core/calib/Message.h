@@ -109,7 +109,7 @@ struct Message {
   std::vector<double> values;
   std::vector<int> samples, stale;
   std::vector<std::string> names;
-  std::vector<Message> cause;  // at most one: the message this one explains or wraps
+  std::vector<Message> cause;  // at most one: the message this one explains or wraps (its text as composed)
   std::string text;            // English, composed by englishText()
 
   bool empty() const { return code == MessageCode::None && text.empty(); }

@@ -2,13 +2,40 @@
 // Number and list formatting for the solver's messages (C locale, fixed decimals).
 
 #include <charconv>
+#include <cmath>
 #include <string>
 #include <vector>
 
 namespace wirecal::calib::text {
 
-// std::to_chars formats as printf("%.*f") in the C locale, whatever the process locale is.
+// As printf("%.*f") in the C locale, whatever the process locale is: v rounded to `decimals` places.
+// The usual case (|v| 10^decimals below 2^40, up to 6 places) is an integer rounding: s = |v| 10^d is
+// within 2^-13 of the exact product, so unless s lies within 1e-3 of a half the nearest integer to s is
+// the exact product's, printed with the decimal point put in. Anything else is std::to_chars's exact
+// formatting (ten times the cost; messages print several numbers each).
 inline std::string fixed(double v, int decimals = 2) {
+  static constexpr double kScale[] = {1, 10, 100, 1e3, 1e4, 1e5, 1e6};
+  if (decimals >= 0 && decimals <= 6) {
+    const double s = std::abs(v) * kScale[decimals];
+    const double whole = std::floor(s), frac = s - whole;
+    if (s < 0x1p40 && std::abs(frac - 0.5) > 1e-3) {
+      auto n = static_cast<unsigned long long>(whole) + (frac > 0.5 ? 1u : 0u);
+      char digits[24];
+      int len = 0;
+      do {
+        digits[len++] = static_cast<char>('0' + n % 10);
+        n /= 10;
+      } while (n > 0 || len <= decimals);  // at least one digit before the point
+      std::string out;
+      out.reserve(static_cast<size_t>(len) + 2);
+      if (std::signbit(v)) out.push_back('-');
+      for (int i = len - 1; i >= 0; --i) {
+        out.push_back(digits[i]);
+        if (i == decimals && decimals > 0) out.push_back('.');
+      }
+      return out;
+    }
+  }
   char buf[512];
   const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
   if (res.ec != std::errc()) return std::to_string(v);

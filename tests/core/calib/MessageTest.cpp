@@ -6,6 +6,10 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
 #include <set>
 
 #include "calib/Calibration.h"
@@ -379,4 +383,35 @@ TEST_CASE("Comparing stored results: the reason as a message", "[message]") {
   CHECK(c.note_message.code == MessageCode::CompareMissingRobots);
   CHECK(c.note_message.names == std::vector<std::string>{"KUKA"});
   checkMessage(c.note_message);
+}
+
+TEST_CASE("Numbers in messages are printed as printf's %.*f", "[message]") {
+  // text::fixed rounds most numbers itself and leaves the rest (near a half, huge, non-finite) to
+  // std::to_chars; printf of the C library is the independent reference, on random magnitudes from
+  // 1e-4 to 1e11 and on values next to the halves where the rounding direction is decided.
+  auto reference = [](double v, int d) {
+    char buf[512];
+    std::snprintf(buf, sizeof buf, "%.*f", d, v);
+    return std::string(buf);
+  };
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int differ = 0, n = 0;
+  auto check = [&](double v, int d) {
+    ++n;
+    if (text::fixed(v, d) != reference(v, d) && differ++ < 5) FAIL_CHECK(v << " with " << d << " decimals");
+  };
+  for (int i = 0; i < 40000; ++i) {
+    const int d = i % 7;
+    check(u(rng) * std::pow(10.0, static_cast<int>(rng() % 16) - 4), d);
+    const double half = (std::floor(u(rng) * 1e5) + 0.5) / std::pow(10.0, d);
+    for (double v : {half, std::nextafter(half, 1e300), std::nextafter(half, -1e300)})
+      check(v, d);
+  }
+  for (double v : {0.0, -0.0, 0.005, -0.005, 0.015, 0.125, -0.125, -0.0049, 9.995, 1e12, 1099511627775.9,
+                   1e300, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()})
+    for (int d = 0; d <= 8; ++d)
+      check(v, d);
+  CHECK(differ == 0);
+  CHECK(n > 160000);
 }
