@@ -795,10 +795,13 @@ bool linearStart(const std::vector<Vec3>& tcp, const std::vector<double>& range_
     }
   }
   if (!R.allFinite() || !z.allFinite()) return false;
-  Eigen::JacobiSVD<Eigen::Matrix4d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const auto& sv = svd.singularValues();
-  if (!(sv(3) > 1e-9 * sv(0))) return false;
-  const Eigen::Vector4d xs = svd.solve(z);
+  // The conditioning test: |R|_F |R^-1|_F below 1e9 (the condition number in the Frobenius norm,
+  // between 1 and 4 times the ratio of R's extreme singular values). R is then far from singular, and
+  // R x = z is solved by back substitution.
+  const auto upper = R.triangularView<Eigen::Upper>();
+  const Eigen::Matrix4d Rinv = upper.solve(Eigen::Matrix4d::Identity());
+  if (!(R.norm() * Rinv.norm() < 1e9)) return false;
+  const Eigen::Vector4d xs = upper.solve(z);
   const Eigen::Vector4d x = xs.cwiseQuotient(scale);
   p = c + x.head<3>();
   return p.allFinite();
