@@ -289,7 +289,8 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
       H = JtJ + S;
       A = H;
       A.diagonal().array() += lambda * (JtJ.diagonal().array() + 1e-12);
-      if (!chol.compute(A)) {
+      const bool newton = chol.compute(A);
+      if (!newton) {
         H = JtJ;
         A = H;
         A.diagonal().array() += lambda * (JtJ.diagonal().array() + 1e-12);
@@ -312,14 +313,29 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
         break;
       }
       const JointState t = apply(L, s, dx, &centres);
+      // A Newton step (damping at most 1e-4) that promises less than 1e-9 of chi2 leaves the next one
+      // promising of the order of its square, below the test above: it is the last. Its evaluation
+      // needs no second-order part, and the iteration ends unless it made chi2 larger than rounding
+      // can (then it is retried with more damping, as any rejected step).
+      const bool last = newton && lambda <= 1e-4 && predicted < 1e-9 * chi2;
       // The trial evaluation computes the normal equations as well: most steps are accepted.
-      const double c2 = evaluate(pb, L, t, &JtJ_t, &Jtr_t, &residuals_t, &S_t, &centres);
+      const double c2 = evaluate(pb, L, t, &JtJ_t, &Jtr_t, &residuals_t, last ? nullptr : &S_t, &centres);
       // Near the minimum the change of chi2 is below the rounding of its sum: a step that promised a
       // decrease of that size and does not make chi2 larger than rounding can is as good as the
       // point it leaves, and ends the iteration (rel <= 0 below) instead of being retried with ever
       // larger damping.
       const bool within_rounding = predicted < 1e-13 * chi2 && c2 - chi2 <= 1e-14 * chi2;
-      if (c2 <= chi2 || within_rounding) {
+      if (last && (c2 <= chi2 || within_rounding)) {
+        s = t;
+        chi2 = c2;
+        JtJ.swap(JtJ_t);
+        Jtr.swap(Jtr_t);
+        sol.residuals_mm.swap(residuals_t);
+        improved = converged = true;
+        ++it;  // this step counts as an iteration
+        break;
+      }
+      if (!last && (c2 <= chi2 || within_rounding)) {
         const double rel = (chi2 - c2) / std::max(chi2, 1e-300);
         // Nielsen's update: lambda follows how well the quadratic model predicted the decrease, so
         // that it settles where steps succeed instead of alternating between failure and success.
@@ -354,13 +370,14 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
     JtJ.middleCols<3>(ix + 3) += JtJ.middleCols<3>(ix) * K;
     JtJ.middleRows<3>(ix + 3) += K.transpose() * JtJ.middleRows<3>(ix);
   }
-  // J^T W J is symmetric and positive semi-definite: its pivoted LDL^T factorisation, with the rank
-  // test of a complete-pivoting LU (pivots above n * epsilon of the largest), at a fraction of the cost.
-  Eigen::LDLT<Eigen::MatrixXd> ldlt(JtJ);
-  const Eigen::VectorXd D = ldlt.vectorD();
-  const double cut =
-      static_cast<double>(n) * std::numeric_limits<double>::epsilon() * D.cwiseAbs().maxCoeff();
-  if (ldlt.info() != Eigen::Success || !(D.minCoeff() > cut)) {
+  // J^T W J is symmetric and positive semi-definite: the data determine every unknown when its Cholesky
+  // factorisation exists with every pivot (D of J^T W J = L D L^T) above n * epsilon of the largest,
+  // the rank test the pivoted LDL^T made before (a dependent column leaves a pivot of rounding size
+  // either way), and the covariance is the inverse from that factor.
+  const bool factored = chol.compute(JtJ);
+  const Eigen::VectorXd D = factored ? chol.pivots() : Eigen::VectorXd();
+  if (!factored ||
+      !(D.minCoeff() > static_cast<double>(n) * std::numeric_limits<double>::epsilon() * D.maxCoeff())) {
     sol.error_message = message(MessageCode::JointUndetermined);
     sol.error = sol.error_message.text;
     return sol;
@@ -368,11 +385,7 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
   sol.chi2 = chi2;
   sol.dof = m - n;
   sol.variance_factor = std::max(1.0, chi2 / sol.dof);
-  // Positive definite by the test above: the inverse from its Cholesky factor (the LDL^T's where
-  // rounding makes the Cholesky fail).
-  sol.covariance =
-      (chol.compute(JtJ) ? chol.inverse() : Eigen::MatrixXd(ldlt.solve(Eigen::MatrixXd::Identity(n, n)))) *
-      sol.variance_factor;
+  sol.covariance = chol.inverse() * sol.variance_factor;
   sol.state = s;
   sol.ok = std::isfinite(chi2);
   if (!sol.ok) {

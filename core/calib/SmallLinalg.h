@@ -179,6 +179,9 @@ class SmallCholesky {
   }
 
   bool ok() const { return ok_; }
+  // The pivots L_jj^2 (after a successful compute): A's diagonal less what the earlier columns explain,
+  // the entries of D in A = L' D L'^T with unit L'.
+  Eigen::VectorXd pivots() const { return L_.diagonal().array().square(); }
 
  private:
   Eigen::MatrixXd L_;

@@ -83,12 +83,12 @@ TEST_CASE("The 3x3 Cholesky solve agrees with Eigen's and refuses matrices that 
 }
 
 TEST_CASE(
-    "The small Cholesky agrees with Eigen's LLT, inverts, and refuses matrices that are not positive "
-    "definite",
+    "The small Cholesky agrees with Eigen's LLT, inverts, gives the pivots, and refuses matrices that are "
+    "not positive definite",
     "[linalg]") {
   std::mt19937_64 rng(12);
   std::normal_distribution<double> g(0, 1);
-  double worst_solve = 0, worst_inverse = 0;
+  double worst_solve = 0, worst_inverse = 0, worst_pivot = 0;
   int refused_spd = 0, accepted_indefinite = 0;
   for (int t = 0; t < 600; ++t) {
     const int n = 1 + t % 30;
@@ -109,6 +109,14 @@ TEST_CASE(
       const Eigen::MatrixXd inv = chol.inverse();
       worst_inverse = std::max(worst_inverse, (A * inv - Eigen::MatrixXd::Identity(n, n)).norm() / cond);
       CHECK(inv == inv.transpose());
+      // The pivots are D of A = L D L^T: each the ratio of consecutive leading principal minors.
+      const Eigen::VectorXd D = chol.pivots();
+      double minor = 1;
+      for (int j = 0; j < n; ++j) {
+        const double next = A.topLeftCorner(j + 1, j + 1).determinant();
+        worst_pivot = std::max(worst_pivot, std::abs(D(j) - next / minor) / std::abs(next / minor) / cond);
+        minor = next;
+      }
     } else {
       Eigen::MatrixXd A = M + M.transpose();
       A(n / 2, n / 2) = -std::abs(A(n / 2, n / 2)) - 1.0;  // a negative diagonal entry: indefinite
@@ -121,6 +129,7 @@ TEST_CASE(
   // Relative error per unit of condition number: rounding only.
   CHECK(worst_solve < 1e-13);
   CHECK(worst_inverse < 1e-13);
+  CHECK(worst_pivot < 1e-12);
   calib::SmallCholesky nan;
   Eigen::MatrixXd A = Eigen::MatrixXd::Identity(3, 3);
   A(1, 1) = std::numeric_limits<double>::quiet_NaN();
