@@ -404,18 +404,16 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
   // 2. Mirror solutions.
   resolveMirrors(pb, fits, res.robots, res.warnings, res.warning_messages);
 
-  // The split-half check needs the point fits alone: its fits run beside the steps that follow, each
-  // a task of its own so that whichever thread is free takes the next (the group waits for them
-  // before any return).
+  // The split-half check needs the point fits alone: each robot's runs beside the steps that follow
+  // (its six fits side by side where helpers are free), reading only its plan and the problem, which
+  // outlive the group (it waits for them before any return).
   std::vector<SplitHalfPlan> halves;  // reserved: the tasks hold pointers into it
   halves.reserve(options.split_half ? N : 0);
   for (size_t r = 0; options.split_half && r < N; ++r)
-    halves.push_back(planSplitHalf(pb.robots[r], res.robots[r], po));
+    halves.push_back(prepareSplitHalf(pb.robots[r], res.robots[r], po, paper));
   TaskGroup split_half;
   for (auto& plan : halves)
-    for (int k = 0; plan.ready && k < 3; ++k)
-      for (int h = 0; h < 2; ++h)
-        split_half.run([&plan, k, h] { plan.fit(k, h); });
+    split_half.run([&plan] { plan.run(); });
 
   // 3. Tool frames.
   for (auto& rr : res.robots) {
@@ -645,8 +643,8 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
   res.checks.inter_point_distances = interPointDistances(res.robots);
   res.checks.mapped_residuals = mappedResiduals(res.robots, pb.reference);
   split_half.wait();
-  for (const auto& plan : halves)
-    res.checks.split_half.push_back(finishSplitHalf(plan, paper));
+  for (auto& plan : halves)
+    res.checks.split_half.push_back(std::move(plan.out));
 
   // Acceptance gate on the held-out samples.
   for (size_t r = 0; r < N; ++r) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "calib/TaskGroup.h"
 #include "calib/ToolFrame.h"
 #include "geometry/Conventions.h"
 
@@ -77,69 +78,94 @@ Message halfMessage(MessageCode code, int h, const Message& cause) {
 
 }  // namespace
 
-SplitHalfPlan planSplitHalf(const RobotData& robot, const RobotResult& full,
-                            const MultilaterationOptions& options) {
+SplitHalfPlan prepareSplitHalf(const RobotData& robot, const RobotResult& full,
+                               const MultilaterationOptions& options, bool paper_frame) {
   SplitHalfPlan plan;
-  SplitHalf& out = plan.out;
-  out.robot = robot.name;
+  plan.robot = &robot;
   plan.options = options;
   plan.options.robust = false;
   plan.options.detect_stale = false;
-  int lo_first = 0, hi_first = 0, lo_second = 0, hi_second = 0;
+  plan.paper_frame = paper_frame;
   for (int k = 1; k <= 3; ++k) {
     const PointData* pd = robot.findPoint(k);
     const PointResult* pr = full.findPoint(k);
-    if (!pd || !pr) {
-      setNote(out, message(MessageCode::SplitHalfNeedsPoints));
-      return plan;
-    }
-    // The samples the full fit used: faults found there stay out of both halves.
-    std::vector<Observation> usable;
-    usable.reserve(pd->samples.size());
-    for (size_t j = 0; j < pd->samples.size() && j < pr->fit.samples.size(); ++j)
-      if (pr->fit.samples[j].status == SampleStatus::Used) usable.push_back(pd->samples[j]);
-    const size_t half = (usable.size() + 1) / 2;
-    if (usable.size() - half < 4) {
-      Message m = pointMessage(MessageCode::SplitHalfTooFewSamples, k);
-      m.ints = {static_cast<int>(usable.size())};
-      setNote(out, composed(std::move(m)));
-      return plan;
-    }
+    if (!pd || !pr) continue;
+    plan.has_point[k - 1] = true;
     plan.start[k - 1] = pr->fit.position_mm;
-    for (int h = 0; h < 2; ++h) {
-      PointData& part = plan.parts[k - 1][h];
-      part.point = k;
-      const auto mid = usable.begin() + static_cast<std::ptrdiff_t>(half);
-      part.samples = h == 0 ? std::vector<Observation>(usable.begin(), mid)
-                            : std::vector<Observation>(mid, usable.end());
-      if (k == 1) {
-        (h == 0 ? lo_first : lo_second) = part.samples.front().sample;
-        (h == 0 ? hi_first : hi_second) = part.samples.back().sample;
-      }
-    }
+    auto& used = plan.used[k - 1];
+    used.assign(pd->samples.size(), 0);
+    for (size_t j = 0; j < pd->samples.size() && j < pr->fit.samples.size(); ++j)
+      used[j] = pr->fit.samples[j].status == SampleStatus::Used;
   }
-  plan.halves.code = MessageCode::SplitHalfSamples;
-  plan.halves.ints = {lo_first, hi_first, lo_second, hi_second};
-  plan.halves = composed(std::move(plan.halves));
-  plan.ready = true;
   return plan;
 }
 
-SplitHalf finishSplitHalf(const SplitHalfPlan& plan, bool paper_frame) {
-  SplitHalf out = plan.out;
-  if (!plan.ready) return out;
+bool SplitHalfPlan::split() {
+  out.robot = robot->name;
+  int lo_first = 0, hi_first = 0, lo_second = 0, hi_second = 0;
+  for (int k = 1; k <= 3; ++k) {
+    const PointData* pd = robot->findPoint(k);
+    if (!pd || !has_point[k - 1]) {
+      setNote(out, message(MessageCode::SplitHalfNeedsPoints));
+      return false;
+    }
+    // The samples the full fit used: faults found there stay out of both halves.
+    const auto& use = used[k - 1];
+    size_t usable = 0;
+    for (size_t j = 0; j < pd->samples.size(); ++j)
+      usable += use[j] != 0;
+    const size_t half = (usable + 1) / 2;
+    if (usable - half < 4) {
+      Message m = pointMessage(MessageCode::SplitHalfTooFewSamples, k);
+      m.ints = {static_cast<int>(usable)};
+      setNote(out, composed(std::move(m)));
+      return false;
+    }
+    for (int h = 0; h < 2; ++h) {
+      parts_[k - 1][h].point = k;
+      parts_[k - 1][h].samples.reserve(h == 0 ? half : usable - half);
+    }
+    size_t taken = 0;
+    for (size_t j = 0; j < pd->samples.size(); ++j)
+      if (use[j]) parts_[k - 1][taken++ < half ? 0 : 1].samples.push_back(pd->samples[j]);
+    if (k == 1) {
+      lo_first = parts_[0][0].samples.front().sample;
+      hi_first = parts_[0][0].samples.back().sample;
+      lo_second = parts_[0][1].samples.front().sample;
+      hi_second = parts_[0][1].samples.back().sample;
+    }
+  }
+  halves_.code = MessageCode::SplitHalfSamples;
+  halves_.ints = {lo_first, hi_first, lo_second, hi_second};
+  halves_ = composed(std::move(halves_));
+  return true;
+}
+
+void SplitHalfPlan::run() {
+  if (!split()) return;
+  {
+    TaskGroup fits;
+    for (int k = 0; k < 3; ++k)
+      for (int h = 0; h < 2; ++h)
+        fits.run([this, k, h] { fits_[k][h] = fitPoint(parts_[k][h], options, &start[k]); });
+    fits.wait();
+  }
+  finish();
+}
+
+void SplitHalfPlan::finish() {
   Vec3 pts[2][3];
   for (int k = 1; k <= 3; ++k)
     for (int h = 0; h < 2; ++h) {
       // The halves hold only samples the full fit accepted: plain least squares is the right fit,
       // started from the full fit (the mirror through the half's teach plane is looked for as well).
-      const PointFitCandidates& c = plan.fits[k - 1][h];
+      const PointFitCandidates& c = fits_[k - 1][h];
       if (c.candidates.empty() || !c.candidates[0].ok) {
         setNote(out, halfMessage(MessageCode::SplitHalfFailed, h,
                                  c.candidates.empty() ? Message{} : c.candidates[0].error_message));
-        return out;
+        return;
       }
-      const Vec3& full = plan.start[k - 1];
+      const Vec3& full = start[k - 1];
       size_t pick = 0;
       if (c.ambiguous()) {
         const double d0 = (c.candidates[0].position_mm - full).norm();
@@ -151,7 +177,7 @@ SplitHalf finishSplitHalf(const SplitHalfPlan& plan, bool paper_frame) {
         appendComposed(out.warnings, out.warning_messages, halfMessage(MessageCode::SplitHalfWarning, h, w));
       pts[h][k - 1] = f.position_mm;
     }
-  out.halves_message = plan.halves;
+  out.halves_message = std::move(halves_);
   out.halves = out.halves_message.text;
   ToolFrameResult f[2];
   for (int h = 0; h < 2; ++h) {
@@ -159,7 +185,7 @@ SplitHalf finishSplitHalf(const SplitHalfPlan& plan, bool paper_frame) {
                        : toolFrameFromPoints(pts[h][0], pts[h][1], pts[h][2]);
     if (!f[h].ok) {
       setNote(out, halfMessage(MessageCode::SplitHalfFailed, h, f[h].error_message));
-      return out;
+      return;
     }
   }
   out.delta_position_mm = (f[0].T_robot_G.block<3, 1>(0, 3) - f[1].T_robot_G.block<3, 1>(0, 3)).norm();
@@ -174,17 +200,13 @@ SplitHalf finishSplitHalf(const SplitHalfPlan& plan, bool paper_frame) {
     out.rotation_angle_deg = geometry::rad2deg(
         geometry::rotationAngleBetween(f[0].T_robot_G.block<3, 3>(0, 0), f[1].T_robot_G.block<3, 3>(0, 0)));
   out.ok = true;
-  return out;
 }
 
 SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const MultilaterationOptions& options,
                     bool paper_frame) {
-  SplitHalfPlan plan = planSplitHalf(robot, full, options);
-  if (plan.ready)
-    for (int k = 0; k < 3; ++k)
-      for (int h = 0; h < 2; ++h)
-        plan.fit(k, h);
-  return finishSplitHalf(plan, paper_frame);
+  SplitHalfPlan plan = prepareSplitHalf(robot, full, options, paper_frame);
+  plan.run();
+  return std::move(plan.out);
 }
 
 }  // namespace wirecal::calib

@@ -20,20 +20,30 @@ std::vector<MappedResidual> mappedResiduals(const std::vector<RobotResult>& robo
 SplitHalf splitHalf(const RobotData& robot, const RobotResult& full, const MultilaterationOptions& options,
                     bool paper_frame);
 
-// The same check in three steps, so that its six fits can run side by side: plan (the halves and
-// their starts; `out` holds the note when the check cannot be made), the fits, finish.
+// The same check in two steps, so that it can run beside the rest of a solve: prepareSplitHalf() on
+// the caller's thread takes from `full` what the check needs (which samples each point's fit used,
+// and its position), and run(), in a task that reads only the plan and `robot` (which must outlive
+// it), splits the samples, fits the six halves side by side where helpers are free, and compares the
+// tool frames into `out`.
 struct SplitHalfPlan {
+  const RobotData* robot = nullptr;
+  bool has_point[3] = {false, false, false};  // point k + 1 was measured and fitted
+  std::vector<char> used[3];                  // the samples of point k + 1 its full fit used
+  Vec3 start[3];                              // each point's full fit
+  MultilaterationOptions options;             // plain least squares
+  bool paper_frame = false;
+
   SplitHalf out;
-  bool ready = false;              // the halves are set; fit them, then finish
-  Message halves;                  // which samples each half holds
-  PointData parts[3][2];           // point k + 1, half h
-  Vec3 start[3];                   // each point's full fit
-  MultilaterationOptions options;  // plain least squares
-  PointFitCandidates fits[3][2];   // fitPoint(parts[k][h], options, &start[k])
-  void fit(int k, int h) { fits[k][h] = fitPoint(parts[k][h], options, &start[k]); }
+  void run();
+
+ private:
+  bool split();  // the halves; false (with the note in `out`) when the check cannot be made
+  void finish();
+  Message halves_;                 // which samples each half holds
+  PointData parts_[3][2];          // point k + 1, half h
+  PointFitCandidates fits_[3][2];  // fitPoint(parts_[k][h], options, &start[k])
 };
-SplitHalfPlan planSplitHalf(const RobotData& robot, const RobotResult& full,
-                            const MultilaterationOptions& options);
-SplitHalf finishSplitHalf(const SplitHalfPlan& plan, bool paper_frame);
+SplitHalfPlan prepareSplitHalf(const RobotData& robot, const RobotResult& full,
+                               const MultilaterationOptions& options, bool paper_frame);
 
 }  // namespace wirecal::calib

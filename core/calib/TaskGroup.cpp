@@ -101,10 +101,27 @@ class Pool {
     return nullptr;
   }
 
+  // Waits until t is done. Meanwhile the caller runs tasks of other groups that no thread has
+  // started (the earliest first, as the helpers do): a task that waits for a nested group of its
+  // own would otherwise leave that group's tasks to a single thread while the caller only watches.
   void await(const Task& t) {
-    if (spinUntil([&] { return t.state.load(std::memory_order_acquire) == 2; })) return;
-    std::unique_lock lock(m_);
-    done_.wait(lock, [&] { return t.state.load(std::memory_order_relaxed) == 2; });
+    for (;;) {
+      if (t.state.load(std::memory_order_acquire) == 2) return;
+      if (queued_.load(std::memory_order_acquire) != 0) {
+        if (Task* other = takeEarliest()) {
+          run(*other);
+          continue;
+        }
+      }
+      if (spinUntil([&] {
+            return t.state.load(std::memory_order_acquire) == 2 ||
+                   queued_.load(std::memory_order_acquire) != 0;
+          }))
+        continue;
+      std::unique_lock lock(m_);
+      done_.wait(lock, [&] { return t.state.load(std::memory_order_relaxed) == 2; });
+      return;
+    }
   }
 
   ~Pool() {
@@ -123,6 +140,29 @@ class Pool {
 
   bool active(int index) const { return index + 1 < threads(); }
 
+  // The earliest queued task of any group, marked started; nullptr when the queue is empty.
+  Task* takeEarliest() {
+    std::lock_guard lock(m_);
+    if (queue_.empty()) return nullptr;
+    Task* t = queue_.front();
+    queue_.pop_front();
+    queued_.fetch_sub(1, std::memory_order_relaxed);
+    t->state.store(1, std::memory_order_relaxed);
+    return t;
+  }
+
+  // Runs a task taken from the queue and marks it done under the lock, waking its group's caller.
+  void run(Task& t) {
+    try {
+      t.fn();
+    } catch (...) {
+      t.error = std::current_exception();
+    }
+    std::lock_guard lock(m_);
+    t.state.store(2, std::memory_order_release);
+    done_.notify_all();
+  }
+
   void helperLoop(int index) {
     std::unique_lock lock(m_);
     for (;;) {
@@ -133,14 +173,8 @@ class Pool {
         queued_.fetch_sub(1, std::memory_order_relaxed);
         t->state.store(1, std::memory_order_relaxed);
         lock.unlock();
-        try {
-          t->fn();
-        } catch (...) {
-          t->error = std::current_exception();
-        }
+        run(*t);
         lock.lock();
-        t->state.store(2, std::memory_order_release);
-        done_.notify_all();
         continue;
       }
       lock.unlock();

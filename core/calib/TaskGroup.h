@@ -2,9 +2,10 @@
 // Independent pieces of one solve run side by side on the machine's cores. Plain C++, no Qt.
 //
 // A TaskGroup hands its tasks to a small process-wide set of helper threads (one fewer than the
-// cores). wait() runs on the caller every task no helper has started yet, then waits for the rest, so
-// a group never needs a free helper: with one core, or while the helpers serve another solve, the
-// tasks simply run one after the other on the caller. Tasks must not depend on each other or on the
+// cores). wait() runs on the caller every task no helper has started yet, then waits for the rest,
+// running meanwhile any queued task of another group (a nested group's, say), so a group never needs
+// a free helper: with one core, or while the helpers serve another solve, the tasks simply run one
+// after the other on the caller. Tasks must not depend on each other or on the
 // thread that runs them; each writes only its own output. Results are therefore the same whichever
 // thread runs what.
 

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -130,6 +131,33 @@ TEST_CASE("task group: nested groups and groups on several threads finish", "[ta
   for (auto& c : callers)
     c.join();
   CHECK(total.load() == 4L * 50 * 6 * 4);
+}
+
+TEST_CASE("task group: a waiting caller runs the queued tasks of a nested group", "[taskgroup]") {
+  // One helper takes the outer task, which waits for a nested group of slow tasks: the caller, waiting
+  // for the outer task, takes nested tasks from the queue instead of leaving them all to the helper.
+  Threads t(2);
+  const auto caller = std::this_thread::get_id();
+  std::atomic<bool> started{false};
+  std::atomic<int> on_caller{0}, ran{0};
+  TaskGroup outer;
+  outer.run([&] {
+    started = true;
+    TaskGroup inner;
+    for (int j = 0; j < 6; ++j)
+      inner.run([&] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        if (std::this_thread::get_id() == caller) ++on_caller;
+        ++ran;
+      });
+    inner.wait();
+  });
+  while (!started)
+    std::this_thread::yield();
+  outer.wait();
+  CHECK(ran.load() == 6);
+  CHECK(on_caller.load() >= 1);
+  CHECK(on_caller.load() <= 5);  // the helper runs its own group's tasks too
 }
 
 TEST_CASE("task group: a solve on several threads equals the solve on one, to the last bit", "[taskgroup]") {
