@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <nlopt.hpp>
@@ -251,16 +252,22 @@ struct Robust {
 // the same samples (the mirror through the teach plane) lie millimetres to metres apart.
 constexpr double kSameStateMm = 1e-5;
 struct ConfirmState {
-  std::vector<char> in;
+  uint64_t first = 0;          // samples 0-63 of the inlier set, one bit each
+  std::vector<uint64_t> more;  // the rest, 64 to a word (none for up to 64 samples)
   Vec3 p;
 };
 using VisitedStates = std::vector<ConfirmState>;
 
 // True when (in, p) was visited before; else records it.
 bool seenBefore(VisitedStates& visited, const std::vector<char>& in, const Vec3& p) {
+  ConfirmState s;
+  s.p = p;
+  if (in.size() > 64) s.more.assign((in.size() - 1) / 64, 0);
+  for (size_t i = 0; i < in.size(); ++i)
+    if (in[i]) (i < 64 ? s.first : s.more[i / 64 - 1]) |= uint64_t{1} << (i % 64);
   for (const auto& v : visited)
-    if ((v.p - p).norm() < kSameStateMm && v.in == in) return true;
-  visited.push_back({in, p});
+    if ((v.p - p).norm() < kSameStateMm && v.first == s.first && v.more == s.more) return true;
+  visited.push_back(std::move(s));
   return false;
 }
 
@@ -325,11 +332,14 @@ bool planarStart3(const Vec3* t, const double* range, const Layout& l, Vec3 (&p)
 bool lmedsStart(const FitSet& set, const Vec3* linear, const Layout* flat, Vec3& best) {
   const size_t n = set.tcp.size();
   double best_med = std::numeric_limits<double>::infinity();
-  std::vector<double> r(n);
+  // Working storage kept per thread, as robustFit's.
+  thread_local std::vector<double> r, lo2, hi2;
+  r.resize(n);
   // |(|p - t_i|) - L_i| < m  <=>  (L_i - m)^2 < |p - t_i|^2 < (L_i + m)^2 (the lower bound only when
   // L_i > m): squared distances against bounds kept for the best median m, widened by 1e-12 so that
   // rounding can only let a candidate through, never turn one away.
-  std::vector<double> lo2(n, -1.0), hi2(n, std::numeric_limits<double>::infinity());
+  lo2.assign(n, -1.0);
+  hi2.assign(n, std::numeric_limits<double>::infinity());
   auto setBounds = [&](double m) {
     for (size_t i = 0; i < n; ++i) {
       const double lo = set.range[i] - m, hi = set.range[i] + m;
@@ -479,12 +489,10 @@ RobustScratch& robustScratch(size_t n) {
   return s;
 }
 
-Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, const MultilaterationOptions& o,
-                 bool tukey, VisitedStates& visited) {
+// `all`: the indices of every sample of the set, 0 to n - 1.
+Robust robustFit(const FitSet& set, const std::vector<int>& all, const Vec3& start, const Layout& layout,
+                 const MultilaterationOptions& o, bool tukey, VisitedStates& visited) {
   Robust out;
-  std::vector<int> all(set.tcp.size());
-  for (size_t i = 0; i < all.size(); ++i)
-    all[i] = static_cast<int>(i);
   Vec3 p = start;
   // Plain least squares from the start. The robust path starts from `start` itself so that faulty
   // samples cannot pull it first: it needs the least-squares fit only to compare with a global search.
@@ -508,10 +516,12 @@ Robust robustFit(const FitSet& set, const Vec3& start, const Layout& layout, con
   }
   if (!local_ok || !p.allFinite()) return out;
   out.p = p;
-  out.inliers = all;
   out.ok = true;
   if (!o.robust) {
-    out.repeat = seenBefore(visited, std::vector<char>(all.size(), 1), p);
+    out.inliers = all;  // (the robust path sets them below)
+    RobustScratch& sc = robustScratch(all.size());
+    sc.in.assign(all.size(), 1);
+    out.repeat = seenBefore(visited, sc.in, p);
     return out;
   }
 
@@ -998,20 +1008,22 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
   std::vector<PointFit> fits;
   fits.reserve(starts.size() + 3);  // the starts, the mirror and its own fit
   std::vector<std::pair<std::vector<int>, Layout>> layouts;
+  layouts.reserve(starts.size() + 3);
   // The fit at p on the samples `inliers` (indices into the fit set), with its covariance and layout.
   auto makeFit = [&](const Vec3& p, const std::vector<int>& inliers, bool used_global) {
     PointFit f = base;
     f.ok = true;
     f.used_global_search = used_global;
     f.position_mm = p;
-    std::vector<char> in(n, 0);
-    for (int i : inliers)
-      in[static_cast<size_t>(i)] = 1;
+    // inliers is ascending: walked beside k.
+    auto next = inliers.begin();
     double rss = 0;
     for (size_t k = 0; k < n; ++k) {
       auto& sf = f.samples[map[k]];
       sf.residual_mm = (set.tcp[k] - p).norm() - set.range[k];
-      if (in[k]) {
+      const bool in = next != inliers.end() && static_cast<size_t>(*next) == k;
+      if (in) ++next;
+      if (in) {
         rss += sf.residual_mm * sf.residual_mm;
       } else {
         sf.status = SampleStatus::Outlier;
@@ -1047,6 +1059,7 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
       cached = layouts.end() - 1;
     } else if (cached == layouts.end()) {
       std::vector<Vec3> used_tcp;
+      used_tcp.reserve(inliers.size());
       for (int i : inliers)
         used_tcp.push_back(set.tcp[static_cast<size_t>(i)]);
       layouts.emplace_back(inliers, layoutOf(used_tcp));
@@ -1064,8 +1077,12 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
   mirror_set.tcp.reserve(n);
   mirror_set.range.reserve(n);
   VisitedStates visited;
+  visited.reserve(8);
+  std::vector<int> all(n);
+  for (size_t i = 0; i < n; ++i)
+    all[i] = static_cast<int>(i);
   for (const auto& [start, tukey] : starts) {
-    Robust rf = robustFit(set, start, layout, o, tukey, visited);
+    Robust rf = robustFit(set, all, start, layout, o, tukey, visited);
     if (!rf.ok || rf.repeat) continue;  // a repeat adds nothing: its fit is in `fits` already
     fits.push_back(makeFit(rf.p, rf.inliers, rf.used_global));
   }
@@ -1096,6 +1113,7 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
   };
   auto usedIndices = [&](const PointFit& f) {
     std::vector<int> idx;
+    idx.reserve(n);
     for (size_t k = 0; k < n; ++k)
       if (f.samples[map[k]].status == SampleStatus::Used) idx.push_back(static_cast<int>(k));
     return idx;
@@ -1128,7 +1146,7 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
       PointFit m = makeFit(q, idx, b.used_global_search);
       fits.push_back(std::move(m));
       if (!lower) break;
-      Robust rf = robustFit(set, q, layout, o, false, visited);
+      Robust rf = robustFit(set, all, q, layout, o, false, visited);
       if (rf.ok && !rf.repeat) fits.push_back(makeFit(rf.p, rf.inliers, rf.used_global));
       const size_t nb = preferred();
       if (nb == bi) break;
