@@ -70,6 +70,7 @@ class Pool {
 
   // False when there are no helpers to give it to.
   bool post(Task* t) {
+    bool inactive_helpers = false;
     {
       std::lock_guard lock(m_);
       const int want = threads() - 1;
@@ -78,11 +79,17 @@ class Pool {
         const int index = static_cast<int>(helpers_.size());
         helpers_.emplace_back([this, index] { helperLoop(index); });
       }
+      inactive_helpers = static_cast<int>(helpers_.size()) > want;
       queue_.push_back(t);
       t->posted = true;
       queued_.fetch_add(1, std::memory_order_release);
     }
-    wake_.notify_one();
+    // With fewer threads set than helpers made, one woken helper may be an inactive one, which only
+    // goes back to sleep: all are woken then.
+    if (inactive_helpers)
+      wake_.notify_all();
+    else
+      wake_.notify_one();
     return true;
   }
 

@@ -136,13 +136,22 @@ TEST_CASE("task group: nested groups and groups on several threads finish", "[ta
 TEST_CASE("task group: a waiting caller runs the queued tasks of a nested group", "[taskgroup]") {
   // One helper takes the outer task, which waits for a nested group of slow tasks: the caller, waiting
   // for the outer task, takes nested tasks from the queue instead of leaving them all to the helper.
+  // First more helpers are made than stay active: a posted task must still wake an active one.
+  {
+    Threads more(4);
+    TaskGroup g;
+    std::atomic<double> sink{0};
+    for (int i = 0; i < 8; ++i)
+      g.run([&sink, i] { sink = sink + work(i); });
+    g.wait();
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));  // the helpers stop spinning and sleep
   Threads t(2);
   const auto caller = std::this_thread::get_id();
   std::atomic<bool> started{false};
   std::atomic<int> on_caller{0}, ran{0};
   TaskGroup outer;
   outer.run([&] {
-    started = true;
     TaskGroup inner;
     for (int j = 0; j < 6; ++j)
       inner.run([&] {
@@ -150,10 +159,14 @@ TEST_CASE("task group: a waiting caller runs the queued tasks of a nested group"
         if (std::this_thread::get_id() == caller) ++on_caller;
         ++ran;
       });
+    started = true;  // the nested tasks are queued
     inner.wait();
   });
-  while (!started)
+  // A helper takes it (even when an earlier test made more helpers than are active now).
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (!started && std::chrono::steady_clock::now() < give_up)
     std::this_thread::yield();
+  REQUIRE(started);
   outer.wait();
   CHECK(ran.load() == 6);
   CHECK(on_caller.load() >= 1);
