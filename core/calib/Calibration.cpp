@@ -562,7 +562,8 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
     if (options.estimate_offset) {
       res.wire_offset_mm = js.state.offset_mm;
       res.wire_offset_sd_mm =
-          std::sqrt(std::max(0.0, js.covariance(js.layout.offsetIndex(), js.layout.offsetIndex())));
+          std::sqrt(std::max(0.0, js.covariance(js.layout.covarianceRow(js.layout.offsetIndex()),
+                                                js.layout.covarianceRow(js.layout.offsetIndex()))));
     } else {
       res.wire_offset_mm = po.wire_offset_mm;
     }
@@ -587,7 +588,8 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
       Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
       A.block<3, 3>(0, 0) = R;
       A.block<3, 3>(3, 3) = R;
-      setUncertainty(rr, A * js.covariance.block<6, 6>(ix, ix) * A.transpose());
+      const int row = js.layout.covarianceRow(ix);
+      setUncertainty(rr, A * js.covariance.block<6, 6>(row, row) * A.transpose());
     }
   }
   if (paper) {

@@ -385,7 +385,7 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
   sol.chi2 = chi2;
   sol.dof = m - n;
   sol.variance_factor = std::max(1.0, chi2 / sol.dof);
-  sol.covariance = chol.inverse() * sol.variance_factor;
+  sol.covariance = chol.inverse(3 * L.points) * sol.variance_factor;
   sol.state = s;
   sol.ok = std::isfinite(chi2);
   if (!sol.ok) {

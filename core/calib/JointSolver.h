@@ -55,6 +55,7 @@ struct JointLayout {
   int pointIndex(int k) const { return 3 * k; }
   int poseIndex(int robot) const;  // -1 for the reference
   int offsetIndex() const { return offset ? 3 * points + 6 * (robots - 1) : -1; }
+  int covarianceRow(int index) const { return index - 3 * points; }  // in JointSolution::covariance
 };
 
 struct JointSolution {
@@ -62,8 +63,10 @@ struct JointSolution {
   std::string error;
   Message error_message;  // the same, structured
   JointState state;
-  Eigen::MatrixXd covariance;  // of the parameter vector, scaled by max(1, chi2/dof)
-  double chi2 = 0;             // weighted sum of squares at the solution
+  // Covariance of the unknowns after the points (the poses and the offset: parameter i is row
+  // layout.covarianceRow(i)), scaled by max(1, chi2/dof). The points' own block is not formed.
+  Eigen::MatrixXd covariance;
+  double chi2 = 0;  // weighted sum of squares at the solution
   int dof = 0;
   double variance_factor = 1;  // max(1, chi2/dof)
   int iterations = 0;

@@ -154,24 +154,27 @@ class SmallCholesky {
     }
   }
 
-  // A^-1 = L^-T L^-1 (after a successful compute): the inverse of L, then the product.
-  Eigen::MatrixXd inverse() const {
-    const Eigen::Index n = L_.rows();
-    Eigen::MatrixXd Li = Eigen::MatrixXd::Zero(n, n);  // lower triangular
-    for (Eigen::Index j = 0; j < n; ++j) {
-      Li(j, j) = 1.0 / L_(j, j);
-      for (Eigen::Index i = j + 1; i < n; ++i) {
+  // A^-1 = L^-T L^-1 (after a successful compute): the inverse of L, then the product. With `from`,
+  // only the block of rows and columns from..n-1: L^-1 is lower triangular, so that block is the
+  // product of the same block of L^-1, which is the inverse of the same block of L (the same values,
+  // to the last bit, as the block of the full inverse).
+  Eigen::MatrixXd inverse(Eigen::Index from = 0) const {
+    const Eigen::Index n = L_.rows(), m = n - from;
+    Eigen::MatrixXd Li = Eigen::MatrixXd::Zero(m, m);  // lower triangular: (L^-1)(from + i, from + j)
+    for (Eigen::Index j = 0; j < m; ++j) {
+      Li(j, j) = 1.0 / L_(from + j, from + j);
+      for (Eigen::Index i = j + 1; i < m; ++i) {
         double s = 0;
         for (Eigen::Index k = j; k < i; ++k)
-          s -= L_(i, k) * Li(k, j);
-        Li(i, j) = s / L_(i, i);
+          s -= L_(from + i, from + k) * Li(k, j);
+        Li(i, j) = s / L_(from + i, from + i);
       }
     }
-    Eigen::MatrixXd inv(n, n);
-    for (Eigen::Index j = 0; j < n; ++j)
-      for (Eigen::Index i = j; i < n; ++i) {
+    Eigen::MatrixXd inv(m, m);
+    for (Eigen::Index j = 0; j < m; ++j)
+      for (Eigen::Index i = j; i < m; ++i) {
         double s = 0;
-        for (Eigen::Index k = i; k < n; ++k)
+        for (Eigen::Index k = i; k < m; ++k)
           s += Li(k, i) * Li(k, j);
         inv(i, j) = inv(j, i) = s;
       }

@@ -109,6 +109,9 @@ TEST_CASE(
       const Eigen::MatrixXd inv = chol.inverse();
       worst_inverse = std::max(worst_inverse, (A * inv - Eigen::MatrixXd::Identity(n, n)).norm() / cond);
       CHECK(inv == inv.transpose());
+      // A trailing block alone: the full inverse's, to the last bit.
+      const int from = t % n;
+      CHECK(chol.inverse(from) == inv.bottomRightCorner(n - from, n - from));
       // The pivots are D of A = L D L^T: each the ratio of consecutive leading principal minors.
       const Eigen::VectorXd D = chol.pivots();
       double minor = 1;
