@@ -86,29 +86,57 @@ double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Ei
   groups.assign(JtJ ? robots * points : 0, GroupSums{});
   double chi2 = 0;
   const double c = pb.estimate_offset ? s.offset_mm : pb.fixed_offset_mm;
+  // The observations come in runs of one group (a solve lists them robot by robot, point by point):
+  // a run's sums are kept in locals, the six distinct entries of each symmetric one, and added to its
+  // group when the run ends.
+  size_t run = std::numeric_limits<size_t>::max();
+  double run_w = 0;
+  SymSum3 uu, rduu;
+  Vec3 su = Vec3::Zero(), sur = Vec3::Zero();
+  double sr = 0, srd = 0;
+  int count = 0;
+  auto flush = [&] {
+    if (!JtJ || count == 0) return;
+    GroupSums& gs = groups[run];
+    gs.uu += uu.matrix();
+    gs.u += su;
+    gs.ur += sur;
+    gs.r += sr;
+    gs.count += count;
+    gs.rd += srd;
+    gs.rduu += rduu.matrix();
+    uu = rduu = SymSum3{};
+    su = sur = Vec3::Zero();
+    sr = srd = 0;
+    count = 0;
+  };
   for (size_t o = 0; o < pb.observations.size(); ++o) {
     const auto& ob = pb.observations[o];
-    const size_t g = static_cast<size_t>(ob.robot) * points + static_cast<size_t>(ob.point);
-    const Vec3 d = x_in[g] - ob.tcp_mm;
+    const size_t og = static_cast<size_t>(ob.robot) * points + static_cast<size_t>(ob.point);
+    if (og != run) {
+      flush();
+      run = og;
+      run_w = 1.0 / pb.robot_sigma_mm[static_cast<size_t>(ob.robot)];
+    }
+    const Vec3 d = x_in[run] - ob.tcp_mm;
     const double dn = d.norm();
     const double r = dn - (ob.wire_length_mm + c);
-    const double w = 1.0 / pb.robot_sigma_mm[static_cast<size_t>(ob.robot)];
     if (residuals) (*residuals)[o] = r;
-    chi2 += (w * r) * (w * r);
+    chi2 += (run_w * r) * (run_w * r);
     if (!JtJ || dn <= 0) continue;
     const Vec3 u = d / dn;
-    GroupSums& gs = groups[g];
-    gs.uu += u * u.transpose();
-    gs.u += u;
-    gs.ur += u * r;
-    gs.r += r;
-    ++gs.count;
+    uu.add(1.0, u.x(), u.y(), u.z());
+    su += u;
+    sur += u * r;
+    sr += r;
+    ++count;
     if (S) {
       const double rd = r / dn;
-      gs.rd += rd;
-      gs.rduu += rd * u * u.transpose();
+      srd += rd;
+      rduu.add(rd, u.x(), u.y(), u.z());
     }
   }
+  flush();
   if (!JtJ) return chi2;
   const int ic = L.offsetIndex();
   for (size_t i = 0; i < robots; ++i) {

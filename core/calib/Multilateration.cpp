@@ -56,24 +56,6 @@ void gather(const FitSet& s, const std::vector<int>& idx, FitSet& out) {
   }
 }
 
-// The six distinct entries of a sum of s d d^T.
-struct SymSum3 {
-  double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
-  void add(double s, double dx, double dy, double dz) {
-    xx += s * dx * dx;
-    xy += s * dx * dy;
-    xz += s * dx * dz;
-    yy += s * dy * dy;
-    yz += s * dy * dz;
-    zz += s * dz * dz;
-  }
-  Mat3 matrix() const {
-    Mat3 m;
-    m << xx, xy, xz, xy, yy, yz, xz, yz, zz;
-    return m;
-  }
-};
-
 // The half-space {q : normal . (q - point) < 0}.
 struct HalfSpace {
   Vec3 point, normal;

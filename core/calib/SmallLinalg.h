@@ -15,6 +15,24 @@
 
 namespace wirecal::calib {
 
+// The six distinct entries of a sum of s d d^T.
+struct SymSum3 {
+  double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+  void add(double s, double dx, double dy, double dz) {
+    xx += s * dx * dx;
+    xy += s * dx * dy;
+    xz += s * dx * dz;
+    yy += s * dy * dy;
+    yz += s * dy * dz;
+    zz += s * dz * dz;
+  }
+  geometry::Mat3 matrix() const {
+    geometry::Mat3 m;
+    m << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+    return m;
+  }
+};
+
 // x = A^-1 b by the pivoted LDL^T factorisation of the symmetric A (its lower triangle is read):
 // exactly what Eigen::LDLT<Mat3>(A).solve(b) computes (diagonal pivoting on the largest remaining
 // diagonal entry, pseudo-inverse of D below the smallest normal number), which keeps the step well
