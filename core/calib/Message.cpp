@@ -57,16 +57,41 @@ std::string coplanar(const Message& m, bool mirror) {
   return s;
 }
 
+// The advice and the rotation's share, each built in one string (three of them in every solve).
 std::string advice(const Message& m, const std::string& where) {
-  return "At the calibration tool the pose of " + m.robot + " is known to " + fixed(valueAt(m, 0)) +
-         " mm (1 sigma, r95 " + fixed(valueAt(m, 1)) + " mm); at " + where + ", " + fixed(valueAt(m, 2), 0) +
-         " mm from the tool, to " + fixed(valueAt(m, 3)) + " mm (r95 " + fixed(valueAt(m, 4)) + " mm).";
+  std::string s;
+  s.reserve(where.size() + m.robot.size() + 140);
+  s.append("At the calibration tool the pose of ")
+      .append(m.robot)
+      .append(" is known to ")
+      .append(fixed(valueAt(m, 0)))
+      .append(" mm (1 sigma, r95 ")
+      .append(fixed(valueAt(m, 1)))
+      .append(" mm); at ")
+      .append(where)
+      .append(", ")
+      .append(fixed(valueAt(m, 2), 0))
+      .append(" mm from the tool, to ")
+      .append(fixed(valueAt(m, 3)))
+      .append(" mm (r95 ")
+      .append(fixed(valueAt(m, 4)))
+      .append(" mm).");
+  return s;
 }
 
 std::string rotationDominates(const Message& m, const std::string& where) {
-  return "The rotation uncertainty (" + fixed(valueAt(m, 0), 3) + " deg) times the lever arm of " +
-         fixed(valueAt(m, 1), 0) + " mm from the tool to " + where +
-         " dominates: the calibration points span only " + fixed(valueAt(m, 2), 0) + " mm.";
+  std::string s;
+  s.reserve(where.size() + 150);
+  s.append("The rotation uncertainty (")
+      .append(fixed(valueAt(m, 0), 3))
+      .append(" deg) times the lever arm of ")
+      .append(fixed(valueAt(m, 1), 0))
+      .append(" mm from the tool to ")
+      .append(where)
+      .append(" dominates: the calibration points span only ")
+      .append(fixed(valueAt(m, 2), 0))
+      .append(" mm.");
+  return s;
 }
 
 }  // namespace
@@ -281,17 +306,31 @@ std::string englishText(const Message& m) {
              fixed(valueAt(m, 1)) + " mm (allowed " + fixed(valueAt(m, 2)) +
              " mm): do not export; re-check the tool and re-teach that point";
     case MessageCode::RejectedSamples: {
-      std::string w = m.robot + " point " + num(m.point) + ": rejected sample" +
-                      (m.samples.size() > 1 ? "s " : " ") + joinInts(m.samples);
-      if (!m.stale.empty()) w += " (stale reading, repeats the previous value: " + joinInts(m.stale) + ")";
-      return w + "; check them, re-teach or re-enable them if they are right";
+      std::string w;
+      w.reserve(m.robot.size() + 140);
+      w.append(m.robot)
+          .append(" point ")
+          .append(num(m.point))
+          .append(": rejected sample")
+          .append(m.samples.size() > 1 ? "s " : " ")
+          .append(joinInts(m.samples));
+      if (!m.stale.empty())
+        w.append(" (stale reading, repeats the previous value: ").append(joinInts(m.stale)).append(")");
+      return w.append("; check them, re-teach or re-enable them if they are right");
     }
     case MessageCode::RobotNoToolFrame:
       return m.robot + ": " + causeText(m);
-    case MessageCode::DistanceSpread:
-      return "distance between points " + num(intAt(m, 0)) + " and " + num(intAt(m, 1)) + " differs by " +
-             fixed(valueAt(m, 0)) +
-             " mm between robots: a point is measured badly; check its residuals and re-teach it";
+    case MessageCode::DistanceSpread: {
+      std::string s;
+      s.reserve(130);
+      return s.append("distance between points ")
+          .append(num(intAt(m, 0)))
+          .append(" and ")
+          .append(num(intAt(m, 1)))
+          .append(" differs by ")
+          .append(fixed(valueAt(m, 0)))
+          .append(" mm between robots: a point is measured badly; check its residuals and re-teach it");
+    }
 
     case MessageCode::AdviceAtBase:
       return advice(m, m.robot + "'s base origin");
@@ -301,10 +340,17 @@ std::string englishText(const Message& m) {
       return rotationDominates(m, m.robot + "'s base origin");
     case MessageCode::RotationDominatesPointOfUse:
       return rotationDominates(m, "the point of use");
-    case MessageCode::AdviceSpread:
-      return "Spreading the calibration points twice as far apart (" + fixed(valueAt(m, 0), 0) +
-             " mm) would bring it to about " + fixed(valueAt(m, 1)) +
-             " mm; teaching twice as many poses to about " + fixed(valueAt(m, 2)) + " mm.";
+    case MessageCode::AdviceSpread: {
+      std::string s;
+      s.reserve(130);
+      return s.append("Spreading the calibration points twice as far apart (")
+          .append(fixed(valueAt(m, 0), 0))
+          .append(" mm) would bring it to about ")
+          .append(fixed(valueAt(m, 1)))
+          .append(" mm; teaching twice as many poses to about ")
+          .append(fixed(valueAt(m, 2)))
+          .append(" mm.");
+    }
 
     case MessageCode::SplitHalfNeedsPoints:
       return "needs calibration points 1, 2 and 3";
@@ -313,8 +359,12 @@ std::string englishText(const Message& m) {
              " usable samples; each half needs at least 4";
     case MessageCode::SplitHalfFailed:
       return "half " + num(intAt(m, 0)) + ": " + causeText(m);
-    case MessageCode::SplitHalfWarning:
-      return "split-half " + num(intAt(m, 0)) + ", " + causeText(m);
+    case MessageCode::SplitHalfWarning: {
+      const std::string cause = causeText(m);
+      std::string s;
+      s.reserve(cause.size() + 16);
+      return s.append("split-half ").append(num(intAt(m, 0))).append(", ").append(cause);
+    }
     case MessageCode::SplitHalfSamples:
       return "samples " + num(intAt(m, 0)) + "-" + num(intAt(m, 1)) + " vs " + num(intAt(m, 2)) + "-" +
              num(intAt(m, 3));

@@ -45,8 +45,11 @@ inline std::string fixed(double v, int decimals = 2) {
 // "1, 2, 5"
 inline std::string joinInts(const std::vector<int>& v) {
   std::string s;
-  for (size_t i = 0; i < v.size(); ++i)
-    s += (i ? ", " : "") + std::to_string(v[i]);
+  s.reserve(6 * v.size());
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (i) s.append(", ");
+    s.append(std::to_string(v[i]));
+  }
   return s;
 }
 
