@@ -137,17 +137,20 @@ class SmallCholesky {
   bool compute(const Eigen::MatrixXd& A) {
     const Eigen::Index n = A.rows();
     L_.resize(n, n);
+    // L is stored by rows: the sums run along two rows of it, contiguous in memory.
     for (Eigen::Index j = 0; j < n; ++j) {
+      const double* Lj = L_.data() + j * n;
       double d = A(j, j);
       for (Eigen::Index k = 0; k < j; ++k)
-        d -= L_(j, k) * L_(j, k);
+        d -= Lj[k] * Lj[k];
       if (!(d > 0) || !std::isfinite(d)) return ok_ = false;
       d = std::sqrt(d);
       L_(j, j) = d;
       for (Eigen::Index i = j + 1; i < n; ++i) {
+        const double* Li = L_.data() + i * n;
         double s = A(i, j);
         for (Eigen::Index k = 0; k < j; ++k)
-          s -= L_(i, k) * L_(j, k);
+          s -= Li[k] * Lj[k];
         L_(i, j) = s / d;
       }
     }
@@ -205,7 +208,7 @@ class SmallCholesky {
   Eigen::VectorXd pivots() const { return L_.diagonal().array().square(); }
 
  private:
-  Eigen::MatrixXd L_;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> L_;
   bool ok_ = false;
 };
 
