@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -213,9 +214,10 @@ double evaluate(const JointProblem& pb, const Layout& L, const JointState& s, Ei
 
 // The update: points += dx; T_ref_i = T_ref_i * C_i * [Exp(phi), rho] * C_i^-1 with C_i the translation
 // to robot i's centre (none: its origin), a rotation about the centre; offset += dc.
-JointState apply(const Layout& L, const JointState& s, const Eigen::VectorXd& dx,
-                 const std::vector<Vec3>* centres = nullptr) {
-  JointState t = s;
+// Into t, whose storage is reused (the solve applies a step to every trial).
+void apply(const Layout& L, const JointState& s, const Eigen::VectorXd& dx, JointState& t,
+           const std::vector<Vec3>* centres = nullptr) {
+  t = s;
   for (int k = 0; k < L.points; ++k)
     t.points_ref_mm[static_cast<size_t>(k)] += dx.segment<3>(3 * k);
   for (int i = 0; i < L.robots; ++i) {
@@ -231,7 +233,15 @@ JointState apply(const Layout& L, const JointState& s, const Eigen::VectorXd& dx
         s.T_ref_robot[static_cast<size_t>(i)] * geometry::makeTransform(Rphi, rho + shift);
   }
   if (L.offset) t.offset_mm += dx(L.offsetIndex());
-  return t;
+}
+
+// x^T M x, column by column (M * x without a temporary vector: the joint solve evaluates it for every
+// step).
+double quadraticForm(const Eigen::MatrixXd& M, const Eigen::VectorXd& x) {
+  double q = 0;
+  for (Eigen::Index j = 0; j < M.cols(); ++j)
+    q += x(j) * M.col(j).dot(x);
+  return q;
 }
 
 }  // namespace
@@ -262,7 +272,9 @@ Eigen::MatrixXd jointHessian(const JointProblem& pb, const JointState& s) {
 }
 
 JointState jointRetract(const JointProblem& pb, const JointState& s, const Eigen::VectorXd& dx) {
-  return apply(Layout{pb.points, pb.robots, pb.reference, pb.estimate_offset}, s, dx);
+  JointState t;
+  apply(Layout{pb.points, pb.robots, pb.reference, pb.estimate_offset}, s, dx, t);
+  return t;
 }
 
 JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
@@ -286,7 +298,7 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
     sol.error = sol.error_message.text;
     return sol;
   }
-  JointState s = start;
+  JointState s = start, t;  // t: the trial state
   Eigen::MatrixXd JtJ, JtJ_t, S, S_t, H, A;
   Eigen::VectorXd Jtr, Jtr_t, dx;
   SmallCholesky chol;
@@ -335,12 +347,12 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
       // of chi2 it promises is below the rounding of chi2 itself, a sum of tens to thousands of terms
       // (the bound 1e-14 of the acceptance test below; 1e-16 was below one rounding unit, so that
       // whether one more step was taken depended on the last bits of the start).
-      const double predicted = -(2.0 * Jtr.dot(dx) + dx.dot(H * dx));
+      const double predicted = -(2.0 * Jtr.dot(dx) + quadraticForm(H, dx));
       if (dx.lpNorm<Eigen::Infinity>() < 1e-9 || (predicted >= 0 && predicted < 1e-14 * chi2)) {
         converged = true;
         break;
       }
-      const JointState t = apply(L, s, dx, &centres);
+      apply(L, s, dx, t, &centres);
       // A Newton step (damping at most 1e-4) that promises less than 1e-9 of chi2 leaves the next one
       // promising of the order of its square, below the test above: it is the last. Its evaluation
       // needs no second-order part, and the iteration ends unless it made chi2 larger than rounding
@@ -354,7 +366,7 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
       // larger damping.
       const bool within_rounding = predicted < 1e-13 * chi2 && c2 - chi2 <= 1e-14 * chi2;
       if (last && (c2 <= chi2 || within_rounding)) {
-        s = t;
+        std::swap(s, t);
         chi2 = c2;
         JtJ.swap(JtJ_t);
         Jtr.swap(Jtr_t);
@@ -370,7 +382,7 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
         const double rho = predicted > 0 ? (chi2 - c2) / predicted : 1.0;
         lambda = std::max(lambda * std::max(1.0 / 3.0, 1.0 - std::pow(2.0 * rho - 1.0, 3)), 1e-12);
         nu = 2;
-        s = t;
+        std::swap(s, t);
         chi2 = c2;
         JtJ.swap(JtJ_t);
         Jtr.swap(Jtr_t);
