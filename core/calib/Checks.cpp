@@ -151,6 +151,14 @@ void SplitHalfPlan::run() {
     fits.wait();
   }
   finish();
+  // The halves and their fits are not needed any more: freed here, on the thread that ran the check,
+  // instead of by the caller when it drops the plan.
+  for (auto& point : parts_)
+    for (auto& half : point)
+      half = PointData{};
+  for (auto& point : fits_)
+    for (auto& half : point)
+      half = PointFitCandidates{};
 }
 
 void SplitHalfPlan::finish() {
