@@ -147,15 +147,19 @@ class Pool {
 
   bool active(int index) const { return index + 1 < threads(); }
 
-  // The earliest queued task of any group, marked started; nullptr when the queue is empty.
-  Task* takeEarliest() {
-    std::lock_guard lock(m_);
+  // The earliest queued task of any group, marked started; nullptr when the queue is empty. The
+  // caller holds the lock.
+  Task* popEarliest() {
     if (queue_.empty()) return nullptr;
     Task* t = queue_.front();
     queue_.pop_front();
     queued_.fetch_sub(1, std::memory_order_relaxed);
     t->state.store(1, std::memory_order_relaxed);
     return t;
+  }
+  Task* takeEarliest() {
+    std::lock_guard lock(m_);
+    return popEarliest();
   }
 
   // Runs a task taken from the queue and marks it done under the lock, waking its group's caller.
@@ -175,10 +179,7 @@ class Pool {
     for (;;) {
       if (stop_) return;
       if (!queue_.empty() && active(index)) {
-        Task* t = queue_.front();
-        queue_.pop_front();
-        queued_.fetch_sub(1, std::memory_order_relaxed);
-        t->state.store(1, std::memory_order_relaxed);
+        Task* t = popEarliest();
         lock.unlock();
         run(*t);
         lock.lock();
