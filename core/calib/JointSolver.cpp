@@ -365,17 +365,7 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
       // point it leaves, and ends the iteration (rel <= 0 below) instead of being retried with ever
       // larger damping.
       const bool within_rounding = predicted < 1e-13 * chi2 && c2 - chi2 <= 1e-14 * chi2;
-      if (last && (c2 <= chi2 || within_rounding)) {
-        std::swap(s, t);
-        chi2 = c2;
-        JtJ.swap(JtJ_t);
-        Jtr.swap(Jtr_t);
-        sol.residuals_mm.swap(residuals_t);
-        improved = converged = true;
-        ++it;  // this step counts as an iteration
-        break;
-      }
-      if (!last && (c2 <= chi2 || within_rounding)) {
+      if (c2 <= chi2 || within_rounding) {
         const double rel = (chi2 - c2) / std::max(chi2, 1e-300);
         // Nielsen's update: lambda follows how well the quadratic model predicted the decrease, so
         // that it settles where steps succeed instead of alternating between failure and success.
@@ -386,10 +376,11 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
         chi2 = c2;
         JtJ.swap(JtJ_t);
         Jtr.swap(Jtr_t);
-        S.swap(S_t);
+        if (!last) S.swap(S_t);  // the last step's evaluation has none
         sol.residuals_mm.swap(residuals_t);
         improved = true;
-        converged = rel < 1e-14 || dx.norm() < 1e-11;
+        converged = last || rel < 1e-14 || dx.norm() < 1e-11;
+        if (last) ++it;  // counted as an iteration, as when the next one found it converged
         break;
       }
       lambda *= nu;
