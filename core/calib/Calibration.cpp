@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include <Eigen/LU>
 
@@ -257,6 +258,40 @@ std::vector<Message> uncertaintyAdvice(const RobotResult& rr, const Vec3& tool, 
   return out;
 }
 
+// The warnings that need a robot's point fits alone, composed: each point's own, then its rejected
+// samples.
+std::vector<Message> pointWarnings(const RobotResult& rr) {
+  std::vector<Message> out;
+  for (const auto& p : rr.points) {
+    for (const auto& w : p.fit.warning_messages)
+      out.push_back(forRobot(w, rr.name));
+    if (const auto rej = p.fit.rejected(); !rej.empty()) {
+      Message w;
+      w.code = MessageCode::RejectedSamples;
+      w.robot = rr.name;
+      w.point = p.fit.point;
+      w.samples = rej;
+      w.stale = p.fit.stale();
+      out.push_back(composed(std::move(w)));
+    }
+  }
+  return out;
+}
+
+// A warning for each distance between two points that differs by more than 1 mm between robots.
+std::vector<Message> spreadWarnings(const std::vector<InterPointDistance>& distances) {
+  std::vector<Message> out;
+  for (const auto& d : distances)
+    if (d.per_robot_mm.size() > 1 && d.spread_mm > 1.0) {
+      Message w;
+      w.code = MessageCode::DistanceSpread;
+      w.ints = {d.point_a, d.point_b};
+      w.values = {d.spread_mm};
+      out.push_back(composed(std::move(w)));
+    }
+  return out;
+}
+
 // The result's message and its text.
 void setMessage(CalibrationResult& res, Message m) {
   res.status_message = std::move(m);
@@ -414,6 +449,19 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
   TaskGroup split_half;
   for (auto& plan : halves)
     split_half.run([&plan] { plan.run(); });
+  // The checks and warnings that need the point fits alone are composed beside the steps that follow
+  // too (into these locals, which outlive the group; the steps below change no robot's points or
+  // name, the only parts of the results read).
+  std::vector<std::vector<Message>> point_warnings(N);
+  std::vector<InterPointDistance> distances;
+  std::vector<Message> spread_warnings;
+  TaskGroup reports;
+  reports.run([&robots = std::as_const(res.robots), &point_warnings, &distances, &spread_warnings] {
+    for (size_t r = 0; r < robots.size(); ++r)
+      point_warnings[r] = pointWarnings(robots[r]);
+    distances = interPointDistances(robots);
+    spread_warnings = spreadWarnings(distances);
+  });
 
   // 3. Tool frames.
   for (auto& rr : res.robots) {
@@ -642,7 +690,6 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
   }
 
   // 7. Checks and warnings.
-  res.checks.inter_point_distances = interPointDistances(res.robots);
   res.checks.mapped_residuals = mappedResiduals(res.robots, pb.reference);
   split_half.wait();
   for (auto& plan : halves)
@@ -684,35 +731,20 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
       append(res.warnings, res.warning_messages, std::move(w));
     }
 
+  reports.wait();
+  res.checks.inter_point_distances = std::move(distances);
   for (size_t r = 0; r < N; ++r) {
     const auto& rr = res.robots[r];
-    for (const auto& p : rr.points) {
-      for (const auto& w : p.fit.warning_messages)
-        appendComposed(res.warnings, res.warning_messages, forRobot(w, rr.name));
-      if (const auto rej = p.fit.rejected(); !rej.empty()) {
-        Message w;
-        w.code = MessageCode::RejectedSamples;
-        w.robot = rr.name;
-        w.point = p.fit.point;
-        w.samples = rej;
-        w.stale = p.fit.stale();
-        append(res.warnings, res.warning_messages, std::move(w));
-      }
-    }
+    for (auto& w : point_warnings[r])
+      appendComposed(res.warnings, res.warning_messages, std::move(w));
     if (!rr.has_tool_frame && !rr.tool_frame_note.empty()) {
       Message w = wrapping(MessageCode::RobotNoToolFrame, rr.tool_frame_message);
       w.robot = rr.name;
       append(res.warnings, res.warning_messages, std::move(w));
     }
   }
-  for (const auto& d : res.checks.inter_point_distances)
-    if (d.per_robot_mm.size() > 1 && d.spread_mm > 1.0) {
-      Message w;
-      w.code = MessageCode::DistanceSpread;
-      w.ints = {d.point_a, d.point_b};
-      w.values = {d.spread_mm};
-      append(res.warnings, res.warning_messages, std::move(w));
-    }
+  for (auto& w : spread_warnings)
+    appendComposed(res.warnings, res.warning_messages, std::move(w));
   res.status = Status::Success;
   Message solved;
   solved.code = MessageCode::Solved;
