@@ -912,7 +912,27 @@ bool refinePoint(const std::vector<Vec3>& tcp, const std::vector<double>& range_
                 weights ? weights->data() : nullptr);
 }
 
+namespace {
+
+// Working storage of fitPoint, kept per thread as robustFit's: it runs for every point, every half of
+// the split-half check and every Monte Carlo trial, and nothing in it runs fitPoint again.
+struct FitScratch {
+  FitSet set, mirror_set;
+  std::vector<size_t> map;  // fit-set index -> sample index
+  std::vector<std::pair<Vec3, bool>> starts;
+  VisitedStates visited;
+  std::vector<int> all, used;
+  std::vector<Vec3> used_tcp;
+  // The layouts of the inlier sets met so far; only the first `layout_count` are this call's (the rest
+  // keep their storage for the next).
+  std::vector<std::pair<std::vector<int>, Layout>> layouts;
+  size_t layout_count = 0;
+};
+
+}  // namespace
+
 PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions& o, const Vec3* given_start) {
+  thread_local FitScratch sc;
   PointFit base;
   base.point = data.point;
   base.samples.reserve(data.samples.size());
@@ -932,11 +952,11 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     }
     base.samples.push_back(f);
   }
-  FitSet set;
-  std::vector<size_t> map;  // fit-set index -> sample index
-  set.tcp.reserve(data.samples.size());
-  set.range.reserve(data.samples.size());
-  map.reserve(data.samples.size());
+  FitSet& set = sc.set;
+  std::vector<size_t>& map = sc.map;
+  set.tcp.clear();
+  set.range.clear();
+  map.clear();
   for (size_t i = 0; i < data.samples.size(); ++i) {
     if (base.samples[i].status != SampleStatus::Used) continue;
     set.tcp.push_back(data.samples[i].tcp_mm);
@@ -959,7 +979,8 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
   // Starts: the linear solution and, when robust, the least-median one. The least-squares path is
   // tried from the linear (and planar) starts, the Tukey path from the robust one. The mirror through
   // the teach plane is looked for once, from the preferred fit (below).
-  std::vector<std::pair<Vec3, bool>> starts;
+  std::vector<std::pair<Vec3, bool>>& starts = sc.starts;
+  starts.clear();
   const bool flat = layout.extent > 0 && layout.thickness < o.coplanar_ratio * layout.extent;
   if (given_start) {
     starts.emplace_back(*given_start, false);
@@ -989,8 +1010,7 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
 
   std::vector<PointFit> fits;
   fits.reserve(starts.size() + 3);  // the starts, the mirror and its own fit
-  std::vector<std::pair<std::vector<int>, Layout>> layouts;
-  layouts.reserve(starts.size() + 3);
+  sc.layout_count = 0;
   // The fit at p on the samples `inliers` (indices into the fit set), with its covariance and layout.
   auto makeFit = [&](const Vec3& p, const std::vector<int>& inliers, bool used_global) {
     PointFit f = base;
@@ -1034,18 +1054,21 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     }
     f.covariance_mm2 = f.sigma_mm * f.sigma_mm * N.inverse();
     // Layout of the used teach points; the starts mostly end on the same inlier sets.
+    const auto layouts_end = sc.layouts.begin() + static_cast<std::ptrdiff_t>(sc.layout_count);
     auto cached =
-        std::find_if(layouts.begin(), layouts.end(), [&](const auto& e) { return e.first == inliers; });
-    if (cached == layouts.end() && inliers.size() == n) {
-      layouts.emplace_back(inliers, layout);  // every sample: the layout of the fit set
-      cached = layouts.end() - 1;
-    } else if (cached == layouts.end()) {
-      std::vector<Vec3> used_tcp;
-      used_tcp.reserve(inliers.size());
-      for (int i : inliers)
-        used_tcp.push_back(set.tcp[static_cast<size_t>(i)]);
-      layouts.emplace_back(inliers, layoutOf(used_tcp));
-      cached = layouts.end() - 1;
+        std::find_if(sc.layouts.begin(), layouts_end, [&](const auto& e) { return e.first == inliers; });
+    if (cached == layouts_end) {
+      if (sc.layout_count == sc.layouts.size()) sc.layouts.emplace_back();
+      cached = sc.layouts.begin() + static_cast<std::ptrdiff_t>(sc.layout_count++);
+      cached->first.assign(inliers.begin(), inliers.end());
+      if (inliers.size() == n) {
+        cached->second = layout;  // every sample: the layout of the fit set
+      } else {
+        sc.used_tcp.clear();
+        for (int i : inliers)
+          sc.used_tcp.push_back(set.tcp[static_cast<size_t>(i)]);
+        cached->second = layoutOf(sc.used_tcp);
+      }
     }
     const Layout& ul = cached->second;
     f.plane_normal = ul.normal;
@@ -1055,12 +1078,11 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     f.nearly_coplanar = ul.extent > 0 && ul.thickness < o.coplanar_ratio * ul.extent;
     return f;
   };
-  FitSet mirror_set;
-  mirror_set.tcp.reserve(n);
-  mirror_set.range.reserve(n);
-  VisitedStates visited;
-  visited.reserve(8);
-  std::vector<int> all(n);
+  FitSet& mirror_set = sc.mirror_set;
+  VisitedStates& visited = sc.visited;
+  visited.clear();
+  std::vector<int>& all = sc.all;
+  all.resize(n);
   for (size_t i = 0; i < n; ++i)
     all[i] = static_cast<int>(i);
   for (const auto& [start, tukey] : starts) {
@@ -1093,12 +1115,12 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
       if (better(fits[i], fits[bi])) bi = i;
     return bi;
   };
-  auto usedIndices = [&](const PointFit& f) {
-    std::vector<int> idx;
-    idx.reserve(n);
+  // The fit-set indices of the samples f used, into the scratch list (valid until the next call).
+  auto usedIndices = [&](const PointFit& f) -> const std::vector<int>& {
+    sc.used.clear();
     for (size_t k = 0; k < n; ++k)
-      if (f.samples[map[k]].status == SampleStatus::Used) idx.push_back(static_cast<int>(k));
-    return idx;
+      if (f.samples[map[k]].status == SampleStatus::Used) sc.used.push_back(static_cast<int>(k));
+    return sc.used;
   };
   size_t bi = preferred();
   if (fits[bi].ok) {
@@ -1108,7 +1130,7 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     // preferred fit starts a fit of its own (the samples it rejects may differ).
     for (int pass = 0; pass < 2; ++pass) {
       const PointFit& b = fits[bi];
-      const std::vector<int> idx = usedIndices(b);
+      const std::vector<int>& idx = usedIndices(b);
       Vec3 centre = Vec3::Zero();
       for (int i : idx)
         centre += set.tcp[static_cast<size_t>(i)];
@@ -1139,7 +1161,7 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
   int mirror = -1;
   if (best.ok) {
     // A mirror: another fit far from the best that explains the best's samples almost as well.
-    const std::vector<int> idx = usedIndices(best);
+    const std::vector<int>& idx = usedIndices(best);
     const double c_best = cost(set, best.position_mm, idx);
     double best_delta = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < fits.size(); ++i) {
