@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "calib/TaskGroup.h"
 #include "calib/ToolFrame.h"
@@ -10,18 +11,24 @@
 namespace wirecal::calib {
 
 std::vector<InterPointDistance> interPointDistances(const std::vector<RobotResult>& robots) {
+  size_t fitted = 0;
+  for (const auto& r : robots)
+    fitted += r.points.size();
   std::vector<int> ids;
+  ids.reserve(fitted);
   for (const auto& r : robots)
     for (const auto& p : r.points)
       ids.push_back(p.fit.point);
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
   std::vector<InterPointDistance> out;
+  out.reserve(ids.size() * (ids.size() - (ids.empty() ? 0 : 1)) / 2);
   for (size_t a = 0; a < ids.size(); ++a)
     for (size_t b = a + 1; b < ids.size(); ++b) {
       InterPointDistance d;
       d.point_a = ids[a];
       d.point_b = ids[b];
+      d.per_robot_mm.reserve(robots.size());
       double lo = 1e300, hi = -1e300;
       for (const auto& r : robots) {
         const auto* pa = r.findPoint(ids[a]);
@@ -34,7 +41,7 @@ std::vector<InterPointDistance> interPointDistances(const std::vector<RobotResul
       }
       if (d.per_robot_mm.empty()) continue;
       d.spread_mm = hi - lo;
-      out.push_back(d);
+      out.push_back(std::move(d));
     }
   return out;
 }
