@@ -218,6 +218,7 @@ double sphereRadius(const Mat3& cov, double p) {
   const double h = 2.0 / (9.0 * nu);
   double x = scale * nu * std::pow(std::max(1e-3, 1 - h + q * std::sqrt(h)), 3);
   double lo = 0, hi = std::numeric_limits<double>::infinity();
+  double prev_x = std::numeric_limits<double>::quiet_NaN(), prev_density = 0;
   for (int i = 0; i < 200; ++i) {
     double density = 0;
     const double f = cdf(lam, x, &density) - p;
@@ -231,6 +232,19 @@ double sphereRadius(const Mat3& cov, double p) {
     // its probability within 3e-9 of p, as close as the quadrature itself; 2.5 evaluations on average
     // instead of 3.1 with 1e-6).
     if (next > lo && next < hi && std::abs(next - x) < 1e-4 * x) return std::sqrt(next);
+    // A step below 5e-4 of x after an evaluation within 3 % of x: Halley's step, with the density's
+    // slope from the two evaluations, removes Newton's step-squared term; what remains is of the order
+    // of the step cubed and of the step squared times the distance between the evaluations (measured
+    // on 24 000 random covariances, axis ratios up to 1e4, p from 0.5 to 0.99: the same largest
+    // errors as above, 2.39 evaluations on average instead of 2.72; with 1e-3 and 5 %, 2.17 but r
+    // within 5.6e-8).
+    if (next > lo && next < hi && std::abs(next - x) < 5e-4 * x && std::abs(x - prev_x) < 0.03 * x) {
+      const double slope = (density - prev_density) / (x - prev_x);
+      const double halley = x - (f / density) / (1 - f * slope / (2 * density * density));
+      if (halley > lo && halley < hi) return std::sqrt(halley);
+    }
+    prev_x = x;
+    prev_density = density;
     if (!(next > lo && next < hi)) next = std::isfinite(hi) ? 0.5 * (lo + hi) : 2 * x;
     if (!std::isfinite(hi)) next = std::min(next, 4 * x);  // no leap into the far tail
     x = next;
