@@ -15,6 +15,18 @@ double median(std::vector<double> values) {
 double medianInPlace(double* values, size_t n) {
   if (n == 0) return std::numeric_limits<double>::quiet_NaN();
   const auto mid = n / 2;
+  // A point's samples, a dozen or so: sorted by insertion, about half the work of the selection
+  // (the same two middle values either way).
+  if (n <= 16) {
+    for (size_t i = 1; i < n; ++i) {
+      const double v = values[i];
+      size_t j = i;
+      for (; j > 0 && v < values[j - 1]; --j)
+        values[j] = values[j - 1];
+      values[j] = v;
+    }
+    return n % 2 == 1 ? values[mid] : 0.5 * (values[mid - 1] + values[mid]);
+  }
   std::nth_element(values, values + mid, values + n);
   const double upper = values[mid];
   if (n % 2 == 1) return upper;

@@ -139,16 +139,23 @@ TEST_CASE(
   CHECK_FALSE(nan.compute(A));
 }
 
-TEST_CASE("The in-place median equals the copying one", "[stats]") {
+TEST_CASE("The in-place median is the middle of the sorted values, by insertion and by selection",
+          "[stats]") {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-5, 5);
-  for (int n = 1; n < 40; ++n) {
-    std::vector<double> v(static_cast<size_t>(n));
-    for (auto& x : v)
-      x = u(rng);
-    const double expected = calib::stats::median(v);
-    CHECK(calib::stats::medianInPlace(v.data(), v.size()) == expected);
-  }
+  // Sizes on both sides of the switch from insertion sort to selection (16), with ties.
+  for (int n = 1; n < 40; ++n)
+    for (int ties = 0; ties < 2; ++ties) {
+      std::vector<double> v(static_cast<size_t>(n));
+      for (auto& x : v)
+        x = ties ? std::round(u(rng)) : u(rng);
+      std::vector<double> sorted = v;
+      std::sort(sorted.begin(), sorted.end());
+      const size_t m = sorted.size() / 2;
+      const double expected = n % 2 == 1 ? sorted[m] : 0.5 * (sorted[m - 1] + sorted[m]);
+      CHECK(calib::stats::medianInPlace(v.data(), v.size()) == expected);
+      CHECK(calib::stats::median(v) == expected);
+    }
 }
 
 // The least-median search skips the selection when the count says the median cannot be below the best.
