@@ -801,39 +801,50 @@ bool linearStart(const std::vector<Vec3>& tcp, const std::vector<double>& range_
 
 namespace {
 
+// Cost at q of refine() below and, with JtJ, its normal equations and the second-order part S of the
+// Hessian. The Jacobian row of ||q - t|| is u = d / |d| and its Hessian (I - u u^T) / |d|, so the sums
+// are w d d^T / |d|^2 (its six distinct entries), w r d / |d|, and S = sum w r (I - u u^T) / |d|.
+// Without weights (every fit but a caller's weighted one) w = 1 and the loop has no test for it.
+template <bool Weighted>
+double refineSums(const Vec3* tcp, const double* range_mm, const double* weights, size_t n, const Vec3& q,
+                  Mat3* JtJ, Vec3* Jtr, Mat3* S) {
+  double c = 0, g0 = 0, g1 = 0, g2 = 0, sr = 0;
+  SymSum3 uu, ruu;  // sums of w d d^T / |d|^2 and of w r d d^T / |d|^3
+  for (size_t i = 0; i < n; ++i) {
+    double w = 1.0;
+    if constexpr (Weighted) {
+      w = weights[i];
+      if (w <= 0) continue;
+    }
+    const double dx = q.x() - tcp[i].x(), dy = q.y() - tcp[i].y(), dz = q.z() - tcp[i].z();
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    const double dn = std::sqrt(d2);
+    const double r = dn - range_mm[i];
+    c += w * r * r;
+    if (JtJ && dn > 0) {
+      const double g = w * r / dn;
+      uu.add(w / d2, dx, dy, dz);
+      g0 += g * dx;
+      g1 += g * dy;
+      g2 += g * dz;
+      sr += g;
+      ruu.add(g / d2, dx, dy, dz);
+    }
+  }
+  if (JtJ) {
+    *JtJ = uu.matrix();
+    *Jtr = Vec3(g0, g1, g2);
+    *S = sr * Mat3::Identity() - ruu.matrix();
+  }
+  return c;
+}
+
 bool refine(const Vec3* tcp, const double* range_mm, size_t n, Vec3& p, int max_iterations,
             const double* weights, const HalfSpace* within) {
   if (n < 3 || !p.allFinite()) return false;
-  // Cost, normal equations and the second-order part of the Hessian at q. The Jacobian row of
-  // ||q - t|| is u = d / |d| and its Hessian (I - u u^T) / |d|, so the sums are w d d^T / |d|^2 (its
-  // six distinct entries), w r d / |d|, and S = sum w r (I - u u^T) / |d|.
   auto eval = [&](const Vec3& q, Mat3* JtJ, Vec3* Jtr, Mat3* S) {
-    double c = 0, g0 = 0, g1 = 0, g2 = 0, sr = 0;
-    SymSum3 uu, ruu;  // sums of w d d^T / |d|^2 and of w r d d^T / |d|^3
-    for (size_t i = 0; i < n; ++i) {
-      const double w = weights ? weights[i] : 1.0;
-      if (w <= 0) continue;
-      const double dx = q.x() - tcp[i].x(), dy = q.y() - tcp[i].y(), dz = q.z() - tcp[i].z();
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      const double dn = std::sqrt(d2);
-      const double r = dn - range_mm[i];
-      c += w * r * r;
-      if (JtJ && dn > 0) {
-        const double g = w * r / dn;
-        uu.add(w / d2, dx, dy, dz);
-        g0 += g * dx;
-        g1 += g * dy;
-        g2 += g * dz;
-        sr += g;
-        ruu.add(g / d2, dx, dy, dz);
-      }
-    }
-    if (JtJ) {
-      *JtJ = uu.matrix();
-      *Jtr = Vec3(g0, g1, g2);
-      *S = sr * Mat3::Identity() - ruu.matrix();
-    }
-    return c;
+    return weights ? refineSums<true>(tcp, range_mm, weights, n, q, JtJ, Jtr, S)
+                   : refineSums<false>(tcp, range_mm, weights, n, q, JtJ, Jtr, S);
   };
   double lambda = 1e-3;
   Mat3 JtJ, JtJ_q, S, S_q;
