@@ -37,6 +37,22 @@ bool spinUntil(Done&& done) {
   }
 }
 
+// Takes m, trying for a while before blocking: what runs under it is a few dozen instructions, and a
+// thread that blocks on a taken mutex sleeps in the kernel, and wakes, for microseconds (the one that
+// releases it then pays for the wake-up too).
+void lockSpinning(std::unique_lock<std::mutex>& lock) {
+  for (int i = 0; i < 512; ++i) {
+    if (lock.try_lock()) return;
+    cpuRelax();
+  }
+  lock.lock();
+}
+std::unique_lock<std::mutex> spinningLock(std::mutex& m) {
+  std::unique_lock<std::mutex> lock(m, std::defer_lock);
+  lockSpinning(lock);
+  return lock;
+}
+
 int initialThreads() {
   if (const char* env = std::getenv("WIRECAL_THREADS")) {
     char* end = nullptr;
@@ -72,7 +88,7 @@ class Pool {
   bool post(Task* t) {
     bool inactive_helpers = false;
     {
-      std::lock_guard lock(m_);
+      const auto lock = spinningLock(m_);
       const int want = threads() - 1;
       if (want <= 0) return false;
       while (static_cast<int>(helpers_.size()) < want) {
@@ -96,7 +112,7 @@ class Pool {
   // One of g's tasks that no helper has started, marked started; the latest posted first (the
   // helpers take the earliest), so the caller and the helpers meet in the middle.
   Task* reclaim(const TaskGroup* g) {
-    std::lock_guard lock(m_);
+    const auto lock = spinningLock(m_);
     for (auto it = queue_.rbegin(); it != queue_.rend(); ++it)
       if ((*it)->group == g) {
         Task* t = *it;
@@ -158,7 +174,7 @@ class Pool {
     return t;
   }
   Task* takeEarliest() {
-    std::lock_guard lock(m_);
+    const auto lock = spinningLock(m_);
     return popEarliest();
   }
 
@@ -169,25 +185,25 @@ class Pool {
     } catch (...) {
       t.error = std::current_exception();
     }
-    std::lock_guard lock(m_);
+    const auto lock = spinningLock(m_);
     t.state.store(2, std::memory_order_release);
     done_.notify_all();
   }
 
   void helperLoop(int index) {
-    std::unique_lock lock(m_);
+    auto lock = spinningLock(m_);
     for (;;) {
       if (stop_) return;
       if (!queue_.empty() && active(index)) {
         Task* t = popEarliest();
         lock.unlock();
         run(*t);
-        lock.lock();
+        lockSpinning(lock);
         continue;
       }
       lock.unlock();
       spinUntil([&] { return queued_.load(std::memory_order_acquire) != 0; });
-      lock.lock();
+      lockSpinning(lock);
       wake_.wait(lock, [&] { return stop_ || (!queue_.empty() && active(index)); });
     }
   }
