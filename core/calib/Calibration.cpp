@@ -548,13 +548,22 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
   // 5. Joint maximum likelihood.
   std::vector<Vec3> joint_points_ref;
   if (options.frame_method == FrameMethod::Joint) {
+    size_t fitted = 0, used = 0;  // point fits; the samples they used, the joint solve's observations
+    for (const auto& rr : res.robots)
+      for (const auto& p : rr.points) {
+        ++fitted;
+        used += static_cast<size_t>(p.fit.used);
+      }
     std::vector<int> ids;
+    ids.reserve(fitted);
     for (const auto& rr : res.robots)
       for (const auto& p : rr.points)
         ids.push_back(p.fit.point);
     std::sort(ids.begin(), ids.end());
     ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
     JointProblem jp;
+    jp.observations.reserve(used);
+    jp.robot_sigma_mm.reserve(N);
     jp.robots = static_cast<int>(N);
     jp.reference = pb.reference;
     jp.points = static_cast<int>(ids.size());
@@ -564,6 +573,7 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
     start.points_ref_mm.assign(ids.size(), Vec3::Zero());
     start.offset_mm = po.wire_offset_mm;
     std::vector<int> seen(ids.size(), 0);
+    start.T_ref_robot.reserve(N);
     for (size_t r = 0; r < N; ++r) {
       start.T_ref_robot.push_back(geometry::toIsometry(res.robots[r].T_reference_robot));
       double rss = 0;
