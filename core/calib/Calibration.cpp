@@ -407,35 +407,40 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
   const size_t N = pb.robots.size();
   const size_t ref = static_cast<size_t>(pb.reference);
 
-  // 1. Per-point fits, independent of each other: side by side on the machine's cores.
+  // 1. Per-point fits, independent of each other: side by side on the machine's cores. Each task
+  // puts its fit into the result itself, so that the thread that made it moves it (the fit moves
+  // unless the mirror resolution below still chooses between the candidates: it reads the others'
+  // positions from the results).
   std::vector<std::vector<PointFitCandidates>> fits(N);
+  res.robots.resize(N);
   {
     TaskGroup group;
     for (size_t r = 0; r < N; ++r) {
+      auto& rr = res.robots[r];
+      rr.name = pb.robots[r].name;
+      rr.is_reference = r == ref;
       fits[r].resize(pb.robots[r].points.size());
+      rr.points.resize(fits[r].size());
       for (size_t k = 0; k < fits[r].size(); ++k)
-        group.run([out = &fits[r][k], in = &pb.robots[r].points[k], &po] { *out = fitPoint(*in, po); });
+        group.run([fc = &fits[r][k], pr = &rr.points[k], in = &pb.robots[r].points[k], &po] {
+          *fc = fitPoint(*in, po);
+          PointFit& f = fc->candidates[0];
+          pr->fit = fc->ambiguous() ? f : std::move(f);
+        });
     }
     group.wait();
   }
-  res.robots.resize(N);
-  for (size_t r = 0; r < N; ++r) {
-    auto& rr = res.robots[r];
-    rr.name = pb.robots[r].name;
-    rr.is_reference = r == ref;
-    rr.points.reserve(fits[r].size());
-    for (auto& fc : fits[r]) {
-      PointFit& f = fc.candidates[0];
-      if (!f.ok) {
-        setMessage(res, forRobot(f.error_message, rr.name));
-        return res;
-      }
-      // The fit moves into the result unless the mirror resolution below still chooses between the
-      // candidates (it reads the others' positions from the results).
-      PointResult& pr = rr.points.emplace_back();
-      pr.fit = fc.ambiguous() ? f : std::move(f);
+  for (size_t r = 0; r < N; ++r)
+    for (size_t k = 0; k < res.robots[r].points.size(); ++k) {
+      if (res.robots[r].points[k].fit.ok) continue;
+      // The result holds the robots and points before the first that failed, as they were fitted.
+      Message m = forRobot(res.robots[r].points[k].fit.error_message, res.robots[r].name);
+      res.robots[r].points.resize(k);
+      for (size_t later = r + 1; later < N; ++later)
+        res.robots[later] = RobotResult{};
+      setMessage(res, std::move(m));
+      return res;
     }
-  }
   // 2. Mirror solutions.
   resolveMirrors(pb, fits, res.robots, res.warnings, res.warning_messages);
 

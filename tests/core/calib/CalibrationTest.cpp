@@ -2,6 +2,7 @@
 
 #include "calib/Calibration.h"
 #include "calib/Multilateration.h"
+#include "calib/TaskGroup.h"
 #include "support/SyntheticCell.h"
 
 using namespace wirecal;
@@ -184,6 +185,31 @@ TEST_CASE("Collinear calibration points fail with a reason", "[calibration]") {
     CHECK_FALSE(res.ok());
     CHECK_THAT(res.message, Catch::Contains("collinear"));
   }
+}
+
+TEST_CASE("A point whose fit fails stops the solve with the robot and point named", "[calibration]") {
+  Cell cell = testing::makeCell(CellSpec{});
+  // Every pose of robot 1's point 2 at one TCP position: the wire lengths cannot place the point.
+  auto& samples = cell.problem.robots[1].points[1].samples;
+  for (auto& s : samples)
+    s.tcp_mm = samples.front().tcp_mm;
+  REQUIRE(validateProblem(cell.problem).empty());
+  const int before = TaskGroup::threads();
+  for (int threads : {1, 4}) {
+    TaskGroup::setThreads(threads);
+    const auto res = solve(cell);
+    CHECK_FALSE(res.ok());
+    CHECK_THAT(res.message, Catch::Contains(cell.problem.robots[1].name) && Catch::Contains("point 2"));
+    // The result keeps what was fitted before the failure: all of robot 0's points, robot 1's first.
+    REQUIRE(res.robots.size() == cell.problem.robots.size());
+    CHECK(res.robots[0].points.size() == cell.problem.robots[0].points.size());
+    for (const auto& p : res.robots[0].points)
+      CHECK(p.fit.ok);
+    REQUIRE(res.robots[1].points.size() == 1);
+    CHECK(res.robots[1].points[0].fit.ok);
+    CHECK(res.robots[1].points[0].fit.point == 1);
+  }
+  TaskGroup::setThreads(before);
 }
 
 TEST_CASE("Invalid input and options are refused before solving", "[calibration]") {
