@@ -277,30 +277,44 @@ const std::vector<std::array<size_t, 4>>& randomSubsets(size_t n) {
   return cache.back().second;
 }
 
-// The two mirror solutions through 3 samples of a flat layout (in-plane coordinates from the two
-// differenced range equations, the distance from the plane from the first range); false when the three
-// are (nearly) collinear in the plane.
-bool planarStart3(const Vec3* t, const double* range, const Layout& l, Vec3 (&p)[2]) {
-  double a[3], b[3];
-  for (int k = 0; k < 3; ++k) {
-    const Vec3 d = t[k] - l.centroid;
-    a[k] = d.dot(l.e1);
-    b[k] = d.dot(l.e2);
+// The in-plane coordinates of a flat layout's samples and the squares planarStart3 needs, computed
+// once for all of its triples.
+struct PlanarCoordinates {
+  std::vector<double> a, b, ab2, range2;  // (t - centroid).e1, .e2; a^2 + b^2; L^2
+  void compute(const FitSet& s, const Layout& l) {
+    const size_t n = s.tcp.size();
+    a.resize(n);
+    b.resize(n);
+    ab2.resize(n);
+    range2.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      const Vec3 d = s.tcp[i] - l.centroid;
+      a[i] = d.dot(l.e1);
+      b[i] = d.dot(l.e2);
+      ab2[i] = a[i] * a[i] + b[i] * b[i];
+      range2[i] = s.range[i] * s.range[i];
+    }
   }
+};
+
+// The two mirror solutions through samples i[0..2] of a flat layout (in-plane coordinates from the
+// two differenced range equations, the distance from the plane from the first range); false when the
+// three are (nearly) collinear in the plane.
+bool planarStart3(const PlanarCoordinates& c, const size_t (&i)[3], const Layout& l, Vec3 (&p)[2]) {
   // 2 (a_k - a_0) x + 2 (b_k - b_0) y = (L_0^2 - L_k^2) + (a_k^2 + b_k^2) - (a_0^2 + b_0^2)
   double m[2][2], rhs[2];
   for (int k = 1; k < 3; ++k) {
-    m[k - 1][0] = 2 * (a[k] - a[0]);
-    m[k - 1][1] = 2 * (b[k] - b[0]);
-    rhs[k - 1] = (range[0] * range[0] - range[k] * range[k]) + (a[k] * a[k] + b[k] * b[k]) -
-                 (a[0] * a[0] + b[0] * b[0]);
+    m[k - 1][0] = 2 * (c.a[i[k]] - c.a[i[0]]);
+    m[k - 1][1] = 2 * (c.b[i[k]] - c.b[i[0]]);
+    rhs[k - 1] = (c.range2[i[0]] - c.range2[i[k]]) + c.ab2[i[k]] - c.ab2[i[0]];
   }
   const double det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
   const double size = std::abs(m[0][0] * m[1][1]) + std::abs(m[0][1] * m[1][0]);
   if (!(std::abs(det) > 1e-6 * size)) return false;
   const double x = (rhs[0] * m[1][1] - rhs[1] * m[0][1]) / det;
   const double y = (m[0][0] * rhs[1] - m[1][0] * rhs[0]) / det;
-  const double h2 = range[0] * range[0] - (x - a[0]) * (x - a[0]) - (y - b[0]) * (y - b[0]);
+  const double a0 = c.a[i[0]], b0 = c.b[i[0]];
+  const double h2 = c.range2[i[0]] - (x - a0) * (x - a0) - (y - b0) * (y - b0);
   const double h = h2 > 0 ? std::sqrt(h2) : 0.0;
   const Vec3 base = l.centroid + x * l.e1 + y * l.e2;
   p[0] = base + h * l.normal;
@@ -373,14 +387,12 @@ bool lmedsStart(const FitSet& set, const Vec3* linear, const Layout* flat, Vec3&
   // A flat layout: its 4-subsets determine the distance from the plane by their tiny spread about
   // it; 3-subsets with the planar solution (both sides of the plane) do not depend on that spread.
   if (flat) {
+    thread_local PlanarCoordinates coordinates;
+    coordinates.compute(set, *flat);
     auto tryPlanar = [&](size_t a, size_t b, size_t c) {
       const size_t idx[3] = {a, b, c};
-      for (int k = 0; k < 3; ++k) {
-        t[k] = set.tcp[idx[k]];
-        l[k] = set.range[idx[k]];
-      }
       Vec3 q[2];
-      if (planarStart3(t, l, *flat, q)) {
+      if (planarStart3(coordinates, idx, *flat, q)) {
         score(q[0]);
         score(q[1]);
       }
