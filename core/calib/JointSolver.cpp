@@ -313,7 +313,11 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
     if (!s.points_ref_mm.empty()) centres[i] /= static_cast<double>(s.points_ref_mm.size());
   }
   std::vector<double> residuals_t;
-  double chi2 = evaluate(pb, L, s, &JtJ, &Jtr, &sol.residuals_mm, &S, &centres);
+  // The first step is Gauss-Newton's: the start (the poses registering each robot's point fits onto
+  // the reference robot's) is too far from the minimum for the exact Hessian to be of use there (on
+  // the paper's dual data it is not positive definite with KUKA as reference, and with ABB its Newton
+  // steps took two iterations more), so the start's evaluation needs no second-order part.
+  double chi2 = evaluate(pb, L, s, &JtJ, &Jtr, &sol.residuals_mm, nullptr, &centres);
   double lambda = 1e-4;
   double nu = 2;  // growth of lambda after consecutive rejections
   int it = 0;
@@ -321,15 +325,18 @@ JointSolution solveJoint(const JointProblem& pb, const JointState& start) {
     bool improved = false;
     bool converged = false;
     for (int tries = 0; tries < 25; ++tries) {
-      // Newton's step on the exact Hessian J^T W J + S, damped: the range's curvature makes plain
-      // Gauss-Newton crawl along the weakly determined directions (14 iterations on the paper's dual
-      // data against 5). Where the damped Hessian is not positive definite (far from the minimum),
-      // the Gauss-Newton matrix, which is whenever the problem is determined; the pivoted LDL^T for
-      // the rest.
-      H = JtJ + S;
-      A = H;
-      A.diagonal().array() += lambda * (JtJ.diagonal().array() + 1e-12);
-      const bool newton = chol.compute(A);
+      // After the first step, Newton's step on the exact Hessian J^T W J + S, damped: the range's
+      // curvature makes plain Gauss-Newton crawl along the weakly determined directions (14
+      // iterations on the paper's dual data against 5). Where the damped Hessian is not positive
+      // definite (far from the minimum), and for the first step, the Gauss-Newton matrix, which is
+      // whenever the problem is determined; the pivoted LDL^T for the rest.
+      bool newton = false;
+      if (it > 0) {
+        H = JtJ + S;
+        A = H;
+        A.diagonal().array() += lambda * (JtJ.diagonal().array() + 1e-12);
+        newton = chol.compute(A);
+      }
       if (!newton) {
         H = JtJ;
         A = H;
