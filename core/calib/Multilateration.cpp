@@ -173,19 +173,38 @@ Layout layoutOf(const std::vector<Vec3>& pts) {
   return l;
 }
 
+// The coordinates of the samples in the plane of a (nearly) flat layout and their squares, for the
+// planar starts below: computed once per point.
+struct PlanarCoordinates {
+  std::vector<double> a, b, ab2, range2;  // (t - centroid).e1, .e2; a^2 + b^2; L^2
+  void compute(const FitSet& s, const Layout& l) {
+    const size_t n = s.tcp.size();
+    a.resize(n);
+    b.resize(n);
+    ab2.resize(n);
+    range2.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      const Vec3 d = s.tcp[i] - l.centroid;
+      a[i] = d.dot(l.e1);
+      b[i] = d.dot(l.e2);
+      ab2[i] = a[i] * a[i] + b[i] * b[i];
+      range2[i] = s.range[i] * s.range[i];
+    }
+  }
+};
+
 // Start for an (almost) planar layout: in-plane position from the differenced equations, distance
 // from the plane from the mean squared range; both signs returned.
-std::vector<Vec3> planarStarts(const FitSet& s, const Layout& l) {
+std::vector<Vec3> planarStarts(const FitSet& s, const PlanarCoordinates& c, const Layout& l) {
   const size_t n = s.tcp.size();
   std::vector<Eigen::Vector2d> a(n);
   Eigen::Vector2d abar = Eigen::Vector2d::Zero();
   double l2bar = 0, a2bar = 0;
   for (size_t i = 0; i < n; ++i) {
-    const Vec3 d = s.tcp[i] - l.centroid;
-    a[i] = Eigen::Vector2d(d.dot(l.e1), d.dot(l.e2));
+    a[i] = Eigen::Vector2d(c.a[i], c.b[i]);
     abar += a[i];
-    l2bar += s.range[i] * s.range[i];
-    a2bar += a[i].squaredNorm();
+    l2bar += c.range2[i];
+    a2bar += c.ab2[i];
   }
   abar /= static_cast<double>(n);
   l2bar /= static_cast<double>(n);
@@ -194,12 +213,12 @@ std::vector<Vec3> planarStarts(const FitSet& s, const Layout& l) {
   Eigen::VectorXd b(static_cast<Eigen::Index>(n));
   for (size_t i = 0; i < n; ++i) {
     M.row(static_cast<Eigen::Index>(i)) = (-2.0 * (a[i] - abar)).transpose();
-    b(static_cast<Eigen::Index>(i)) = (s.range[i] * s.range[i] - l2bar) - (a[i].squaredNorm() - a2bar);
+    b(static_cast<Eigen::Index>(i)) = (c.range2[i] - l2bar) - (c.ab2[i] - a2bar);
   }
   const Eigen::Vector2d q = M.colPivHouseholderQr().solve(b);
   double h2 = 0;
   for (size_t i = 0; i < n; ++i)
-    h2 += s.range[i] * s.range[i] - (a[i] - q).squaredNorm();
+    h2 += c.range2[i] - (a[i] - q).squaredNorm();
   h2 /= static_cast<double>(n);
   const double h = h2 > 0 ? std::sqrt(h2) : 0.0;
   const Vec3 base = l.centroid + q(0) * l.e1 + q(1) * l.e2;
@@ -277,26 +296,6 @@ const std::vector<std::array<size_t, 4>>& randomSubsets(size_t n) {
   return cache.back().second;
 }
 
-// The in-plane coordinates of a flat layout's samples and the squares planarStart3 needs, computed
-// once for all of its triples.
-struct PlanarCoordinates {
-  std::vector<double> a, b, ab2, range2;  // (t - centroid).e1, .e2; a^2 + b^2; L^2
-  void compute(const FitSet& s, const Layout& l) {
-    const size_t n = s.tcp.size();
-    a.resize(n);
-    b.resize(n);
-    ab2.resize(n);
-    range2.resize(n);
-    for (size_t i = 0; i < n; ++i) {
-      const Vec3 d = s.tcp[i] - l.centroid;
-      a[i] = d.dot(l.e1);
-      b[i] = d.dot(l.e2);
-      ab2[i] = a[i] * a[i] + b[i] * b[i];
-      range2[i] = s.range[i] * s.range[i];
-    }
-  }
-};
-
 // The two mirror solutions through samples i[0..2] of a flat layout (in-plane coordinates from the
 // two differenced range equations, the distance from the plane from the first range); false when the
 // three are (nearly) collinear in the plane.
@@ -324,8 +323,10 @@ bool planarStart3(const PlanarCoordinates& c, const size_t (&i)[3], const Layout
 
 // Least median of squares over 4-sample subsets (all of them for small sets, a fixed-seed random
 // selection for large ones): a start that up to half the samples being faulty cannot pull.
-// `linear` is the linear start of the whole set (nullptr when it does not exist).
-bool lmedsStart(const FitSet& set, const Vec3* linear, const Layout* flat, Vec3& best) {
+// `linear` is the linear start of the whole set (nullptr when it does not exist); `flat` and `planar`
+// the layout and its samples' planar coordinates when the layout is flat (else nullptr).
+bool lmedsStart(const FitSet& set, const Vec3* linear, const Layout* flat, const PlanarCoordinates* planar,
+                Vec3& best) {
   const size_t n = set.tcp.size();
   double best_med = std::numeric_limits<double>::infinity();
   // Working storage kept per thread, as robustFit's.
@@ -387,12 +388,10 @@ bool lmedsStart(const FitSet& set, const Vec3* linear, const Layout* flat, Vec3&
   // A flat layout: its 4-subsets determine the distance from the plane by their tiny spread about
   // it; 3-subsets with the planar solution (both sides of the plane) do not depend on that spread.
   if (flat) {
-    thread_local PlanarCoordinates coordinates;
-    coordinates.compute(set, *flat);
     auto tryPlanar = [&](size_t a, size_t b, size_t c) {
       const size_t idx[3] = {a, b, c};
       Vec3 q[2];
-      if (planarStart3(coordinates, idx, *flat, q)) {
+      if (planarStart3(*planar, idx, *flat, q)) {
         score(q[0]);
         score(q[1]);
       }
@@ -946,6 +945,7 @@ struct FitScratch {
   VisitedStates visited;
   std::vector<int> all, used;
   std::vector<Vec3> used_tcp;
+  PlanarCoordinates planar;
   // The layouts of the inlier sets met so far; only the first `layout_count` are this call's (the rest
   // keep their storage for the next).
   std::vector<std::pair<std::vector<int>, Layout>> layouts;
@@ -1015,11 +1015,15 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
   // Teach points close to one plane determine the linear start's distance from that plane by their
   // small spread about it, which noise swamps: the planar starts (both sides) take that distance from
   // the wire lengths instead. Both compete when the layout is nearly flat.
-  if (!given_start && (!have_lin || flat))
-    for (const Vec3& q : planarStarts(set, layout))
+  PlanarCoordinates& planar = sc.planar;  // for the planar starts and the planar least-median triples
+  if (!given_start && (!have_lin || flat)) {
+    planar.compute(set, layout);
+    for (const Vec3& q : planarStarts(set, planar, layout))
       starts.emplace_back(q, false);
+  }
   Vec3 rob;
-  if (!given_start && o.robust && lmedsStart(set, have_lin ? &lin : nullptr, flat ? &layout : nullptr, rob)) {
+  if (!given_start && o.robust &&
+      lmedsStart(set, have_lin ? &lin : nullptr, flat ? &layout : nullptr, flat ? &planar : nullptr, rob)) {
     // Plain least squares from the robust start ended where it ended from the linear start on every
     // point of wirecal-bench's robust/ layouts and of the paper's and RobotCali's data: it is tried
     // only when there is no linear start.
