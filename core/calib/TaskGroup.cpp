@@ -78,7 +78,7 @@ class Pool {
 
   void setThreads(int n) {
     {
-      std::lock_guard lock(m_);
+      const auto lock = spinningLock(m_);
       threads_.store(std::max(1, n), std::memory_order_relaxed);
     }
     wake_.notify_all();
@@ -141,7 +141,7 @@ class Pool {
                    queued_.load(std::memory_order_acquire) != 0;
           }))
         continue;
-      std::unique_lock lock(m_);
+      auto lock = spinningLock(m_);
       done_.wait(lock, [&] { return t.state.load(std::memory_order_relaxed) == 2; });
       return;
     }
@@ -149,7 +149,7 @@ class Pool {
 
   ~Pool() {
     {
-      std::lock_guard lock(m_);
+      const auto lock = spinningLock(m_);
       stop_ = true;
       queued_.fetch_add(1, std::memory_order_release);
     }
