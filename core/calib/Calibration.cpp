@@ -553,19 +553,11 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
   // 5. Joint maximum likelihood.
   std::vector<Vec3> joint_points_ref;
   if (options.frame_method == FrameMethod::Joint) {
-    size_t fitted = 0, used = 0;  // point fits; the samples they used, the joint solve's observations
-    for (const auto& rr : res.robots)
-      for (const auto& p : rr.points) {
-        ++fitted;
-        used += static_cast<size_t>(p.fit.used);
-      }
-    std::vector<int> ids;
-    ids.reserve(fitted);
+    const std::vector<int> ids = fittedPointNumbers(res.robots);
+    size_t used = 0;  // the samples the point fits used: the joint solve's observations
     for (const auto& rr : res.robots)
       for (const auto& p : rr.points)
-        ids.push_back(p.fit.point);
-    std::sort(ids.begin(), ids.end());
-    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+        used += static_cast<size_t>(p.fit.used);
     JointProblem jp;
     jp.observations.reserve(used);
     jp.robot_sigma_mm.reserve(N);

@@ -10,7 +10,7 @@
 
 namespace wirecal::calib {
 
-std::vector<InterPointDistance> interPointDistances(const std::vector<RobotResult>& robots) {
+std::vector<int> fittedPointNumbers(const std::vector<RobotResult>& robots) {
   size_t fitted = 0;
   for (const auto& r : robots)
     fitted += r.points.size();
@@ -21,6 +21,11 @@ std::vector<InterPointDistance> interPointDistances(const std::vector<RobotResul
       ids.push_back(p.fit.point);
   std::sort(ids.begin(), ids.end());
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  return ids;
+}
+
+std::vector<InterPointDistance> interPointDistances(const std::vector<RobotResult>& robots) {
+  const std::vector<int> ids = fittedPointNumbers(robots);
   std::vector<InterPointDistance> out;
   out.reserve(ids.size() * (ids.size() - (ids.empty() ? 0 : 1)) / 2);
   for (size_t a = 0; a < ids.size(); ++a)

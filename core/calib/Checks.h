@@ -7,6 +7,9 @@
 
 namespace wirecal::calib {
 
+// The numbers of the calibration points any robot has a fit of, ascending, each once.
+std::vector<int> fittedPointNumbers(const std::vector<RobotResult>& robots);
+
 // |p_k - p_l| in every robot's own frame, for every pair of points measured by more than one robot
 // (or by the single robot).
 std::vector<InterPointDistance> interPointDistances(const std::vector<RobotResult>& robots);
