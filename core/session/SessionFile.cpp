@@ -7,6 +7,7 @@
 #include <QJsonObject>
 #include <QRandomGenerator>
 #include <QStringDecoder>
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <tuple>
@@ -186,6 +187,14 @@ std::optional<Session> sessionFromJson(const std::string& json, std::string* err
     const QJsonObject notes = o[k("notes")].toObject();
     for (auto it = notes.begin(); it != notes.end(); ++it)
       x.notes.emplace_back(it.key().toStdString(), it.value().toString().toStdString());
+    // The notes in the order of their names as read. Qt orders an object's keys by the text it
+    // stored, which is not always the name read back: a leading U+FEFF is dropped, a lone surrogate
+    // escape (\ud800-\udfff) becomes '?'. Written again, such notes came back in another order, and
+    // two names that read alike cannot both be written: such a file is refused.
+    std::sort(x.notes.begin(), x.notes.end());
+    for (std::size_t i = 1; i < x.notes.size(); ++i)
+      if (x.notes[i].first == x.notes[i - 1].first)
+        return fail(where + ": two notes are named '" + x.notes[i].first + "'");
     if (!numbers.insert({x.robot, x.point, x.sample}).second)
       return fail(where + ": the sample number is used twice");
     ss.samples.push_back(x);

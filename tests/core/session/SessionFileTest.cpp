@@ -193,6 +193,42 @@ TEST_CASE("Pasted TCP text longer than a pendant line is refused, not a stack ov
   CHECK(parseTcpText(padded) == Vec3(1, 2, 3));
 }
 
+TEST_CASE("Notes whose names do not read back as written keep their order, or are refused", "[session]") {
+  // fuzz_session_file: Qt orders a JSON object's keys by the text it stored, but a name starting with a
+  // raw U+FEFF is read without it and a lone surrogate escape is read as '?', so such notes came back
+  // from the written file in another order.
+  Session s = sample();
+  s.samples.front().notes = {{"comment", "a"}, {"zeta", "b"}};
+  const std::string json = sessionToJson(s);
+  const std::string zeta = "\"zeta\"";
+  REQUIRE(json.find(zeta) != std::string::npos);
+  for (const std::string& name : {std::string("\xEF\xBB\xBF"
+                                              "aaa"),
+                                  std::string("\\ud800aaa")}) {
+    std::string odd = json;
+    odd.replace(odd.find(zeta), zeta.size(), "\"" + name + "\"");
+    std::string error;
+    const auto loaded = sessionFromJson(odd, &error);
+    REQUIRE(loaded);
+    const auto& notes = loaded->samples.front().notes;
+    REQUIRE(notes.size() == 2);
+    CHECK(notes[0].first < notes[1].first);
+    const std::string written = sessionToJson(*loaded);
+    const auto back = sessionFromJson(written, &error);
+    REQUIRE(back);
+    CHECK(back->samples.front().notes == notes);
+    CHECK(sessionToJson(*back) == written);
+  }
+  // "\ufeffcomment" read as "comment" beside "comment": both cannot be written, the file is refused.
+  std::string clash = json;
+  clash.replace(clash.find(zeta), zeta.size(),
+                "\"\xEF\xBB\xBF"
+                "comment\"");
+  std::string error;
+  CHECK_FALSE(sessionFromJson(clash, &error));
+  CHECK_THAT(error, Catch::Contains("sample 1") && Catch::Contains("two notes are named 'comment'"));
+}
+
 TEST_CASE("Text that starts with U+FEFF survives the session file", "[session]") {
   // fuzz_measurement_csv, fuzz_session_file: Qt's UTF-8 decoding drops a leading byte order mark, so
   // robot "\ufeffABB" came back as "ABB" (and clashed with a robot of that name).
