@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <string_view>
 #include <tuple>
 
 #include "session/AtomicFile.h"
@@ -28,10 +29,14 @@ QString q(const std::string& s) {
   QStringDecoder utf8(QStringDecoder::Utf8, QStringDecoder::Flag::ConvertInitialBom);
   return utf8(QByteArrayView(s.data(), static_cast<qsizetype>(s.size())));
 }
+// Qt's JSON parser drops a raw U+FEFF at the start of a string (a key keeps its place in the object's
+// order as if it were there), but keeps the escape \ufeff: JSON text is parsed and written with the
+// escape. U+FEFF occurs only inside strings in JSON.
+QByteArray bomsEscaped(QByteArray json) {
+  return json.replace("\xEF\xBB\xBF", "\\ufeff");
+}
 std::string text(const QJsonDocument& d, QJsonDocument::JsonFormat format) {
-  QByteArray out = d.toJson(format);
-  out.replace("\xEF\xBB\xBF", "\\ufeff");  // U+FEFF occurs only inside strings
-  return out.toStdString();
+  return bomsEscaped(d.toJson(format)).toStdString();
 }
 std::string s(const QJsonValue& v) {
   return v.toString().toStdString();
@@ -66,8 +71,7 @@ std::string sessionToJson(const Session& ss) {
   root[k("reference")] = q(ss.reference);
   root[k("status")] = q(ss.status);
   if (!ss.sensor.empty()) {
-    const QJsonDocument d =
-        QJsonDocument::fromJson(QByteArray::fromStdString(ss.sensor).replace("\xEF\xBB\xBF", "\\ufeff"));
+    const QJsonDocument d = QJsonDocument::fromJson(bomsEscaped(QByteArray::fromStdString(ss.sensor)));
     if (d.isObject()) root[k("sensor")] = d.object();
   }
   QJsonArray robots;
@@ -108,8 +112,13 @@ std::optional<Session> sessionFromJson(const std::string& json, std::string* err
     if (error) *error = m;
     return std::nullopt;
   };
+  // A byte order mark opening the file is no text; any other U+FEFF is parsed as its escape (the
+  // offset of a parse error counts the escapes' bytes then).
+  std::string_view body = json;
+  if (body.substr(0, 3) == "\xEF\xBB\xBF") body.remove_prefix(3);
   QJsonParseError pe;
-  const QJsonDocument doc = QJsonDocument::fromJson(QByteArray::fromStdString(json), &pe);
+  const QJsonDocument doc =
+      QJsonDocument::fromJson(bomsEscaped(QByteArray(body.data(), static_cast<qsizetype>(body.size()))), &pe);
   if (doc.isNull())
     return fail("not a session file: " + pe.errorString().toStdString() + " at byte " +
                 std::to_string(pe.offset));
@@ -188,9 +197,9 @@ std::optional<Session> sessionFromJson(const std::string& json, std::string* err
     for (auto it = notes.begin(); it != notes.end(); ++it)
       x.notes.emplace_back(it.key().toStdString(), it.value().toString().toStdString());
     // The notes in the order of their names as read. Qt orders an object's keys by the text it
-    // stored, which is not always the name read back: a leading U+FEFF is dropped, a lone surrogate
-    // escape (\ud800-\udfff) becomes '?'. Written again, such notes came back in another order, and
-    // two names that read alike cannot both be written: such a file is refused.
+    // stored, which is not always the name read back: a lone surrogate escape (\ud800-\udfff)
+    // becomes '?'. Written again, such notes came back in another order, and two names that read
+    // alike cannot both be written: such a file is refused.
     std::sort(x.notes.begin(), x.notes.end());
     for (std::size_t i = 1; i < x.notes.size(); ++i)
       if (x.notes[i].first == x.notes[i - 1].first)

@@ -193,18 +193,17 @@ TEST_CASE("Pasted TCP text longer than a pendant line is refused, not a stack ov
   CHECK(parseTcpText(padded) == Vec3(1, 2, 3));
 }
 
-TEST_CASE("Notes whose names do not read back as written keep their order, or are refused", "[session]") {
-  // fuzz_session_file: Qt orders a JSON object's keys by the text it stored, but a name starting with a
-  // raw U+FEFF is read without it and a lone surrogate escape is read as '?', so such notes came back
-  // from the written file in another order.
+TEST_CASE("A raw U+FEFF in a session file is kept; notes keep their order or are refused", "[session]") {
+  // fuzz_session_file: Qt's parser drops a raw U+FEFF at the start of a string, and orders an object's
+  // keys by the text it stored, as it reads a lone surrogate escape as '?': notes (and the sensor's
+  // keys) named so came back from the written file in another order.
+  const std::string bom = "\xEF\xBB\xBF";
   Session s = sample();
   s.samples.front().notes = {{"comment", "a"}, {"zeta", "b"}};
   const std::string json = sessionToJson(s);
   const std::string zeta = "\"zeta\"";
   REQUIRE(json.find(zeta) != std::string::npos);
-  for (const std::string& name : {std::string("\xEF\xBB\xBF"
-                                              "aaa"),
-                                  std::string("\\ud800aaa")}) {
+  for (const std::string& name : {bom + "aaa", std::string("\\ud800aaa")}) {
     std::string odd = json;
     odd.replace(odd.find(zeta), zeta.size(), "\"" + name + "\"");
     std::string error;
@@ -213,20 +212,26 @@ TEST_CASE("Notes whose names do not read back as written keep their order, or ar
     const auto& notes = loaded->samples.front().notes;
     REQUIRE(notes.size() == 2);
     CHECK(notes[0].first < notes[1].first);
+    CHECK((notes[0].first == bom + "aaa" || notes[1].first == bom + "aaa" || notes[0].first == "?aaa"));
     const std::string written = sessionToJson(*loaded);
     const auto back = sessionFromJson(written, &error);
     REQUIRE(back);
     CHECK(back->samples.front().notes == notes);
     CHECK(sessionToJson(*back) == written);
   }
-  // "\ufeffcomment" read as "comment" beside "comment": both cannot be written, the file is refused.
-  std::string clash = json;
-  clash.replace(clash.find(zeta), zeta.size(),
-                "\"\xEF\xBB\xBF"
-                "comment\"");
+  // A raw U+FEFF opening a string value and a sensor key is kept too; one opening the file is no text.
+  std::string raw = json;
+  raw.replace(raw.find("\"a\""), 3, "\"" + bom + "a\"");
   std::string error;
+  const auto kept = sessionFromJson(bom + raw, &error);
+  REQUIRE(kept);
+  CHECK(kept->samples.front().notes[0].second == bom + "a");
+  // "\ud800comment" reads as "?comment" beside "?comment": both cannot be written, the file is refused.
+  std::string clash = json;
+  clash.replace(clash.find(zeta), zeta.size(), "\"\\ud800comment\"");
+  clash.replace(clash.find("\"comment\""), 9, "\"?comment\"");
   CHECK_FALSE(sessionFromJson(clash, &error));
-  CHECK_THAT(error, Catch::Contains("sample 1") && Catch::Contains("two notes are named 'comment'"));
+  CHECK_THAT(error, Catch::Contains("sample 1") && Catch::Contains("two notes are named '?comment'"));
 }
 
 TEST_CASE("Text that starts with U+FEFF survives the session file", "[session]") {
