@@ -193,7 +193,7 @@ TEST_CASE("Pasted TCP text longer than a pendant line is refused, not a stack ov
   CHECK(parseTcpText(padded) == Vec3(1, 2, 3));
 }
 
-TEST_CASE("A raw U+FEFF in a session file is kept; notes keep their order or are refused", "[session]") {
+TEST_CASE("A raw U+FEFF in a session file is kept, and notes keep their order or are refused", "[session]") {
   // fuzz_session_file: Qt's parser drops a raw U+FEFF at the start of a string, and orders an object's
   // keys by the text it stored, as it reads a lone surrogate escape as '?': notes (and the sensor's
   // keys) named so came back from the written file in another order.
