@@ -1,5 +1,6 @@
 #include "report/Report.h"
 
+#include <QFont>
 #include <QGuiApplication>
 #include <QImage>
 #include <QJsonDocument>
@@ -511,6 +512,11 @@ ReportOutcome writeReport(const ReportInput& in, const std::string& path) {
            .arg(esc(software), esc(session::nowIso8601()));
 
   QTextDocument doc;
+  // No ligatures: text copied out of the PDF (ids, hashes, names) must be the characters written,
+  // not U+FB00 for "ff". Scripts that need shaping keep it.
+  QFont font = doc.defaultFont();
+  font.setStyleStrategy(QFont::PreferNoShaping);
+  doc.setDefaultFont(font);
   doc.setDefaultStyleSheet(QLatin1String(kStyle));
   doc.addResource(QTextDocument::ImageResource, QUrl(QStringLiteral("wirecal:residuals")),
                   residualChart(res));

@@ -51,7 +51,8 @@ struct Stored {
   calib::CalibrationResult result;  // solved here, as the wizard did when it recorded the result
 };
 
-Stored storedSession() {
+// `id` replaces the generated session id when given.
+Stored storedSession(const std::string& id = {}) {
   Stored st;
   st.dir = freshDir();
   std::string error;
@@ -62,7 +63,7 @@ Stored storedSession() {
   spec.samples_per_point = 11;
   const auto cell = testing::makeCell(spec);
   st.session = testing::sessionFromCell(cell, spec, {"abb", "kuka"});
-  st.session.id = session::newSessionId();
+  st.session.id = id.empty() ? session::newSessionId() : id;
   st.session.name = "Weekly check, cell 7";
   st.session.cell = "Cell 7 west";
   st.session.operator_name = "Jo Example";
@@ -161,6 +162,27 @@ TEST_CASE("The report of a stored session carries its key numbers", "[report]") 
   const auto images = testing::runCommand("pdfimages -list '" + pdf.string() + "' | tail -n +3 | wc -l");
   REQUIRE(images.code == 0);
   CHECK(std::stoi(images.out) >= 2);
+}
+
+// What a reader copies out of the PDF (a session id, a hash to compare, a name to search for) must be
+// the characters written: a font's ligatures would turn "ff" into U+FB00, and so on.
+TEST_CASE("The report's text reads back as written, without ligatures", "[report]") {
+  auto st = storedSession("20261218-101500-ffaf");
+  std::string error;
+  st.session.name = "Offline fixture: flange fit, efficient baffle";
+  st.session.cell = "Cell fifteen, office floor";
+  REQUIRE(st.store->saveSession(st.session, &error));
+  const auto input = report::inputFromStore(*st.store, st.session.id, &error);
+  REQUIRE(input);
+  const fs::path pdf = st.dir / "report.pdf";
+  REQUIRE(report::writeReport(*input, pdf.string()).ok);
+  const std::string text = pdfText(pdf);
+  for (const std::string& s :
+       {st.session.id, st.session.name, st.session.cell, session::inputHash(*st.session.toProblem("ABB")),
+        std::string("robust per-point fits")})
+    contains(text, s);
+  // U+FB00-U+FB3F (the Latin ligatures among them) all begin with these two bytes in UTF-8.
+  CHECK(text.find("\xEF\xAC") == std::string::npos);
 }
 
 TEST_CASE("The report says when the stored result came from other samples", "[report]") {
