@@ -13,6 +13,7 @@
 #include "geometry/Conventions.h"
 #include "support/Process.h"
 #include "support/SyntheticCell.h"
+#include "support/TempDir.h"
 
 namespace {
 using Run = wirecal::testing::CommandResult;
@@ -26,8 +27,7 @@ std::string shared(const std::string& rel) {
 }
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "wirecal-cli-test";
-  std::filesystem::create_directories(dir);
+  static const auto dir = wirecal::testing::freshTempDir("wirecal-cli-test");
   const auto path = dir / name;
   std::ofstream(path) << text;
   return path.string();

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "support/Process.h"
+#include "support/TempDir.h"
 
 using wirecal::testing::runCommand;
 namespace fs = std::filesystem;
@@ -25,9 +26,7 @@ const std::string kDecoder = std::string(WIRECAL_TEST_SOURCE_DIR) + "/../tools/d
 const std::string kDual = std::string(WIRECAL_SHARED_DIR) + "/data/mao2023/dual_robot.csv";
 
 fs::path tempDir() {
-  const auto d = fs::temp_directory_path() / "wirecal-export-test";
-  fs::create_directories(d);
-  return d;
+  return wirecal::testing::freshTempDir("wirecal-export-test");
 }
 
 std::string readFile(const fs::path& p) {

@@ -19,6 +19,7 @@
 #include <thread>
 
 #include "support/Process.h"
+#include "support/TempDir.h"
 
 using wirecal::testing::ChildProcess;
 using wirecal::testing::CommandResult;
@@ -224,8 +225,7 @@ TEST_CASE("RTU through socat: the simulator answers mbpoll and wirecal-cli", "[s
 
 TEST_CASE("The simulator's scene mode: mbpoll sets robot, point and TCP, the reader gets the wire length",
           "[sensor-tools]") {
-  const fs::path dir = fs::temp_directory_path() / "wirecal-scene-test";
-  fs::create_directories(dir);
+  const fs::path dir = wirecal::testing::freshTempDir("wirecal-scene-test");
   const std::string scene = (dir / "scene.json").string();
   {
     std::ofstream out(scene);

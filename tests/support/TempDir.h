@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace wirecal::testing {
@@ -16,5 +17,26 @@ inline std::filesystem::path freshTempDir(const std::string& prefix) {
   std::filesystem::create_directories(d);
   return d;
 }
+
+// A file of the given content, named `name`, in a fresh folder of its own; both removed at the end.
+class TempFile {
+ public:
+  TempFile(const std::string& name, const std::string& content)
+      : dir_(freshTempDir("wirecal-test-file")), path_(dir_ / name) {
+    std::ofstream out(path_, std::ios::binary);
+    out << content;
+  }
+  ~TempFile() {
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+  }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  std::string path() const { return path_.string(); }
+  std::string fileName() const { return path_.filename().string(); }
+
+ private:
+  std::filesystem::path dir_, path_;
+};
 
 }  // namespace wirecal::testing

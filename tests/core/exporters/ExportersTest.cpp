@@ -13,6 +13,7 @@
 
 #include "exporters/Exporters.h"
 #include "session/AtomicFile.h"
+#include "support/TempDir.h"
 
 using namespace wirecal::exporters;
 using wirecal::geometry::Mat3;
@@ -357,9 +358,7 @@ TEST_CASE("Frames pasted from pendants and controller files parse", "[exporters]
 }
 
 TEST_CASE("Files are written atomically: a failed write leaves the old file untouched", "[exporters]") {
-  const auto dir = std::filesystem::temp_directory_path() / "wirecal-atomic-test";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const auto dir = wirecal::testing::freshTempDir("wirecal-atomic-test");
   const std::string path = (dir / "frame.dat").string();
   std::string error;
   REQUIRE(wirecal::session::writeFileAtomic(path, "first\n", &error));

@@ -10,8 +10,12 @@
 
 #include "geometry/Conventions.h"
 #include "geometry/Transform.h"
+#include "support/RandomGeometry.h"
 
 using namespace wirecal::geometry;
+using wirecal::testing::maxAbsDiff;
+using wirecal::testing::randomRotation;
+using wirecal::testing::randomUnitVector;
 
 namespace {
 
@@ -24,23 +28,6 @@ Mat3 Ry(double deg) {
 }
 Mat3 Rz(double deg) {
   return Eigen::AngleAxisd(deg2rad(deg), Vec3::UnitZ()).toRotationMatrix();
-}
-
-Mat3 randomRotation(std::mt19937& rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
-  q.normalize();
-  return q.toRotationMatrix();
-}
-
-Vec3 randomUnitVector(std::mt19937& rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  Vec3 v(n(rng), n(rng), n(rng));
-  return v.normalized();
-}
-
-double maxAbsDiff(const Mat3& A, const Mat3& B) {
-  return (A - B).cwiseAbs().maxCoeff();
 }
 
 // One Euler convention: encoder, decoder and an independent reference built from AngleAxisd.

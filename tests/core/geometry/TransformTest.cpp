@@ -5,28 +5,14 @@
 #include <vector>
 
 #include "geometry/Transform.h"
+#include "support/RandomGeometry.h"
 
 using namespace wirecal::geometry;
+using wirecal::testing::maxAbsDiff;
+using wirecal::testing::randomRotation;
+using wirecal::testing::randomUnitVector;
 
 namespace {
-
-// Uniformly distributed random rotation (normalised Gaussian quaternion), built with Eigen only.
-Mat3 randomRotation(std::mt19937& rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
-  q.normalize();
-  return q.toRotationMatrix();
-}
-
-Vec3 randomUnitVector(std::mt19937& rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  Vec3 v(n(rng), n(rng), n(rng));
-  return v.normalized();
-}
-
-double maxAbsDiff(const Mat3& A, const Mat3& B) {
-  return (A - B).cwiseAbs().maxCoeff();
-}
 
 Mat3 angleAxis(double angle_rad, const Vec3& axis) {
   return Eigen::AngleAxisd(angle_rad, axis).toRotationMatrix();

@@ -13,6 +13,7 @@
 
 #include "session/CsvExport.h"
 #include "session/CsvImport.h"
+#include "support/TempDir.h"
 
 using wirecal::session::ImportError;
 using wirecal::session::importMeasurementCsv;
@@ -21,6 +22,7 @@ using wirecal::session::ImportResult;
 using wirecal::session::Session;
 using wirecal::session::sessionToCsv;
 using wirecal::session::Vec3;
+using wirecal::testing::TempFile;
 
 namespace {
 
@@ -123,27 +125,6 @@ void checkSameSession(const Session& a, const Session& b) {
     CHECK(x.notes == y.notes);
   }
 }
-
-// A file in the temporary folder, removed at the end of the test.
-class TempFile {
- public:
-  TempFile(const std::string& name, const std::string& content)
-      : path_(std::filesystem::temp_directory_path() / ("wirecal_csvimport_test_" + name)) {
-    std::ofstream out(path_, std::ios::binary);
-    out << content;
-  }
-  ~TempFile() {
-    std::error_code ec;
-    std::filesystem::remove(path_, ec);
-  }
-  TempFile(const TempFile&) = delete;
-  TempFile& operator=(const TempFile&) = delete;
-  std::string path() const { return path_.string(); }
-  std::string fileName() const { return path_.filename().string(); }
-
- private:
-  std::filesystem::path path_;
-};
 
 }  // namespace
 
@@ -670,7 +651,7 @@ TEST_CASE("file import: file name, source of errors, unreadable paths", "[csv][f
         "Cell 7 base check.v2.csv",
         "\xEF\xBB\xBF# c\r\nrobot,point,sample,wire_length_mm,x_mm,y_mm,z_mm\r\nA,1,1,500,1,2,3\r\n");
     const Session s = expectSession(importMeasurementCsvFile(f.path()));
-    CHECK(s.name == "wirecal_csvimport_test_Cell 7 base check.v2");
+    CHECK(s.name == "Cell 7 base check.v2");
     CHECK(s.samples.size() == 1);
   }
   SECTION("errors name the file") {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "session/PoseCsvImport.h"
+#include "support/TempDir.h"
 
 using wirecal::geometry::Brand;
 using wirecal::geometry::brandName;
@@ -25,6 +26,7 @@ using wirecal::session::ImportError;
 using wirecal::session::importFlangePosesCsv;
 using wirecal::session::importFlangePosesCsvFile;
 using wirecal::session::PoseImportResult;
+using wirecal::testing::TempFile;
 
 namespace {
 
@@ -194,27 +196,6 @@ void checkPoses(const std::vector<FlangePoseRow>& rows, const std::vector<Case>&
 }
 
 const std::string kKukaHeader = "pose,x_mm,y_mm,z_mm,a_deg,b_deg,c_deg\n";
-
-// A file in the temporary folder, removed at the end of the test.
-class TempFile {
- public:
-  TempFile(const std::string& name, const std::string& content)
-      : path_(std::filesystem::temp_directory_path() / ("wirecal_posecsv_test_" + name)) {
-    std::ofstream out(path_, std::ios::binary);
-    out << content;
-  }
-  ~TempFile() {
-    std::error_code ec;
-    std::filesystem::remove(path_, ec);
-  }
-  TempFile(const TempFile&) = delete;
-  TempFile& operator=(const TempFile&) = delete;
-  std::string path() const { return path_.string(); }
-  std::string fileName() const { return path_.filename().string(); }
-
- private:
-  std::filesystem::path path_;
-};
 
 }  // namespace
 

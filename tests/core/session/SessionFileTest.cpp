@@ -9,6 +9,7 @@
 #include "session/SceneModel.h"
 #include "session/SessionFile.h"
 #include "session/TcpText.h"
+#include "support/TempDir.h"
 
 using namespace wirecal;
 using namespace wirecal::session;
@@ -115,8 +116,7 @@ TEST_CASE("Bad session files say what is wrong", "[session]") {
       &error));
   CHECK_THAT(error,
              Catch::Contains("sample 2 (robot 'A', point 1, sample 1)") && Catch::Contains("used twice"));
-  const auto dir = std::filesystem::temp_directory_path() / "wirecal-session-file-test";
-  std::filesystem::create_directories(dir);
+  const auto dir = wirecal::testing::freshTempDir("wirecal-session-file-test");
   const std::string path = (dir / "s.wirecal.json").string();
   REQUIRE(writeSessionFile(path, sample(), &error));
   REQUIRE(readSessionFile(path, &error));
