@@ -108,23 +108,13 @@ int sessionCommand(const std::string& verb, const std::vector<std::string>& argv
     if (!args) return bad("session import: " + error);
     if (!args->values.count("--input")) return bad("session import: --input FILE is required");
     const std::string input = args->values["--input"];
-    session::Session s;
-    if (std::filesystem::path(input).extension() == ".csv") {
-      auto imported = session::importMeasurementCsvFile(input);
-      if (auto* e = std::get_if<session::ImportError>(&imported)) {
-        std::cerr << "wirecal-cli: " << e->toString() << "\n";
-        return kBadInput;
-      }
-      s = std::get<session::Session>(imported);
-      if (s.name.empty()) s.name = std::filesystem::path(input).stem().string();
-    } else {
-      auto f = session::readSessionFile(input, &error);
-      if (!f) {
-        std::cerr << "wirecal-cli: " << error << "\n";
-        return kBadInput;
-      }
-      s = *f;
+    auto imported = session::importInputFile(input);
+    if (auto* e = std::get_if<session::ImportError>(&imported)) {
+      std::cerr << "wirecal-cli: " << e->toString() << "\n";
+      return kBadInput;
     }
+    session::Session s = std::move(std::get<session::Session>(imported));
+    if (s.name.empty()) s.name = std::filesystem::path(input).stem().string();
     if (args->values.count("--name")) s.name = args->values["--name"];
     if (s.id.empty()) s.id = session::newSessionId();
     if (s.created.empty()) s.created = session::nowIso8601();
@@ -163,8 +153,9 @@ int sessionCommand(const std::string& verb, const std::vector<std::string>& argv
     }
     if (verb == "export") {
       const std::string out = args->values["--output"];
-      const std::string text = std::filesystem::path(out).extension() == ".csv" ? session::sessionToCsv(*s)
-                                                                                : session::sessionToJson(*s);
+      const bool csv = QString::fromStdString(std::filesystem::path(out).extension().string())
+                           .compare(QLatin1String(".csv"), Qt::CaseInsensitive) == 0;  // also .CSV
+      const std::string text = csv ? session::sessionToCsv(*s) : session::sessionToJson(*s);
       if (!session::writeFileAtomic(out, text, &error)) {
         std::cerr << "wirecal-cli: " << error << "\n";
         return kFailed;

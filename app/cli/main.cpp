@@ -29,6 +29,7 @@
 #include "session/CsvImport.h"
 #include "session/PoseCsvImport.h"
 #include "session/ResultJson.h"
+#include "session/SessionFile.h"
 
 namespace {
 
@@ -48,7 +49,9 @@ const char* kUsage =
     "  wirecal-cli export --transform FILE.json --format FORMAT [--name NAME] [--output FILE]\n"
     "  wirecal-cli export --input FILE --reference ROBOT --robot ROBOT --what pose|tool-frame|robot:OTHER\n"
     "                     --format FORMAT [--frame-method M] [--name NAME] [--output FILE]\n"
-    "      FORMAT: abb-rapid abb-moc kuka fanuc ur staubli yaskawa json csv matrix\n";
+    "      FORMAT: abb-rapid abb-moc kuka fanuc ur staubli yaskawa json csv matrix\n"
+    "      FILE: a measurement CSV or a session file; without --reference, the session's reference\n"
+    "            robot, else the first robot in the file\n";
 
 std::string usageText() {
   return std::string(kUsage) + wirecal::cli::kSensorUsage + wirecal::cli::kSessionUsage;
@@ -77,16 +80,18 @@ std::optional<wirecal::geometry::Vec3> parseXyz(const std::string& text) {
   return v;
 }
 
-// Imports a measurement file and builds the solver's input; on failure prints why and sets the exit code.
-std::optional<wirecal::calib::Problem> loadProblem(const std::string& input, const std::string& reference,
+// Imports a measurement CSV or a session file and builds the solver's input; on failure prints why and
+// sets the exit code. Without --reference: a session file's own reference robot, else the first robot.
+std::optional<wirecal::calib::Problem> loadProblem(const std::string& input, std::string reference,
                                                    int& code) {
-  auto imported = wirecal::session::importMeasurementCsvFile(input);
+  auto imported = wirecal::session::importInputFile(input);
   if (auto* e = std::get_if<wirecal::session::ImportError>(&imported)) {
     std::cerr << "wirecal-cli: " << e->toString() << "\n";
     code = kBadInput;
     return std::nullopt;
   }
   const auto& session = std::get<wirecal::session::Session>(imported);
+  if (reference.empty()) reference = session.reference;
   auto problem = session.toProblem(reference);
   if (!problem) {
     std::string names;

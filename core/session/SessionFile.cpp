@@ -9,6 +9,7 @@
 #include <QStringDecoder>
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <set>
 #include <string_view>
 #include <tuple>
@@ -221,6 +222,23 @@ std::optional<Session> readSessionFile(const std::string& path, std::string* err
   auto ss = sessionFromJson(f.readAll().toStdString(), &e);
   if (!ss && error) *error = path + ": " + e;
   return ss;
+}
+
+ImportResult importInputFile(const std::string& path) {
+  bool json = false;
+  if (std::ifstream in(path, std::ios::binary); in) {
+    char head[256];
+    in.read(head, sizeof head);
+    std::string_view h(head, static_cast<size_t>(in.gcount()));
+    if (h.substr(0, 3) == "\xEF\xBB\xBF") h.remove_prefix(3);
+    const size_t first = h.find_first_not_of(" \t\r\n");
+    json = first != std::string_view::npos && h[first] == '{';
+  }
+  if (!json) return importMeasurementCsvFile(path);
+  std::string error;
+  auto s = readSessionFile(path, &error);
+  if (!s) return ImportError{"", 0, "", error};
+  return *s;
 }
 
 bool writeSessionFile(const std::string& path, const Session& session, std::string* error) {

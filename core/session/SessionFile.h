@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "session/CsvImport.h"
 #include "session/Session.h"
 
 namespace wirecal::session {
@@ -16,6 +17,10 @@ std::optional<Session> sessionFromJson(const std::string& json, std::string* err
 
 // Reads a file; nullopt with `error` (naming the file) when it cannot be read or parsed.
 std::optional<Session> readSessionFile(const std::string& path, std::string* error);
+// A measurement CSV or a session file, told apart by what the file holds (not its name): a session
+// file is a JSON object, its first character after a byte order mark and white space '{', which no
+// measurement CSV begins with. Errors as importMeasurementCsvFile's and readSessionFile's.
+ImportResult importInputFile(const std::string& path);
 // Atomic: the old file stays intact if anything fails.
 bool writeSessionFile(const std::string& path, const Session& session, std::string* error);
 

@@ -11,6 +11,7 @@
 
 #include "store/Store.h"
 #include "support/Process.h"
+#include "support/TempDir.h"
 
 using wirecal::testing::runCommand;
 namespace fs = std::filesystem;
@@ -20,10 +21,7 @@ const std::string kCli = WIRECAL_CLI_PATH;
 const std::string kDual = std::string(WIRECAL_SHARED_DIR) + "/data/mao2023/dual_robot.csv";
 
 fs::path freshDir(const std::string& name) {
-  const auto d = fs::temp_directory_path() / ("wirecal-session-cli-" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return wirecal::testing::freshTempDir("wirecal-session-cli-" + name);
 }
 
 std::string lastLine(const std::string& out) {
@@ -32,6 +30,13 @@ std::string lastLine(const std::string& out) {
   while (std::getline(in, line))
     if (!line.empty() && line.rfind("imported", 0) != 0) last = line;
   return last;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 QJsonObject json(const std::string& out) {
@@ -79,6 +84,50 @@ TEST_CASE("session import, list, show and export round trip without loss", "[ses
   const auto s2 = runCommand(kCli + " solve --input " + csv + " --reference KUKA --json");
   REQUIRE(s2.code == 0);
   CHECK(json(s1.out)[QStringLiteral("robots")] == json(s2.out)[QStringLiteral("robots")]);
+
+  // A session file is an --input as good as the CSV, whatever its name ends with: solve, plan, export.
+  const std::string odd = (dir / "cell7.session").string();
+  REQUIRE(runCommand(kCli + " session export --db " + db + " --id " + id + " --output " + file).code == 0);
+  fs::copy_file(file, odd);
+  for (const std::string& in : {file, odd}) {
+    INFO(in);
+    const auto s3 = runCommand(kCli + " solve --input " + in + " --reference KUKA --json");
+    REQUIRE(s3.code == 0);
+    CHECK(json(s1.out)[QStringLiteral("robots")] == json(s3.out)[QStringLiteral("robots")]);
+    const auto p1 = runCommand(kCli + " plan --input " + kDual + " --reference KUKA --json");
+    const auto p2 = runCommand(kCli + " plan --input " + in + " --reference KUKA --json");
+    REQUIRE(p2.code == 0);
+    CHECK(p1.out == p2.out);
+    const std::string ex = " --reference KUKA --robot ABB --what pose --format kuka";
+    const auto e1 = runCommand(kCli + " export --input " + kDual + ex);
+    const auto e2 = runCommand(kCli + " export --input " + in + ex);
+    REQUIRE(e2.code == 0);
+    // The same frame; the header's comments name the source and the time.
+    const auto body = [](const std::string& t) { return t.substr(t.find("DECL FRAME")); };
+    REQUIRE(e1.out.find("DECL FRAME") != std::string::npos);
+    REQUIRE(e2.out.find("DECL FRAME") != std::string::npos);
+    CHECK(body(e1.out) == body(e2.out));
+  }
+  // Without --reference: the first robot, or the session's own reference robot when it names one.
+  auto s4 = runCommand(kCli + " solve --input " + odd + " --json");
+  REQUIRE(s4.code == 0);
+  CHECK(json(s4.out)[QStringLiteral("reference")].toString() == QStringLiteral("ABB"));
+  {
+    std::string text = slurp(odd);
+    const std::string from = "\"reference\": \"\"";
+    REQUIRE(text.find(from) != std::string::npos);
+    text.replace(text.find(from), from.size(), "\"reference\": \"KUKA\"");
+    std::ofstream(odd, std::ios::trunc) << text;
+  }
+  s4 = runCommand(kCli + " solve --input " + odd + " --json");
+  REQUIRE(s4.code == 0);
+  CHECK(json(s4.out)[QStringLiteral("reference")].toString() == QStringLiteral("KUKA"));
+  CHECK(json(s1.out)[QStringLiteral("robots")] == json(s4.out)[QStringLiteral("robots")]);
+  // A damaged session file is named in the error.
+  std::ofstream(odd, std::ios::trunc) << "{\"schema\": \"wirecal.session/1\", \"robots\": [";
+  const auto s5 = runCommand(kCli + " solve --input " + odd);
+  CHECK(s5.code == 2);
+  CHECK_THAT(s5.out, Catch::Contains("cell7.session"));
 }
 
 TEST_CASE("session import is all or nothing, and bad databases and ids get clear messages", "[session-cli]") {
