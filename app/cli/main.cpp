@@ -1,9 +1,12 @@
 // wirecal-cli: the headless command line (interchange contract). Exit codes: 0 success, 2 bad usage
 // or bad input (message on stderr), 1 the computation ran but failed.
 
+#include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -358,44 +361,61 @@ int exportCommand(const std::vector<std::string>& argv) {
   return kOk;
 }
 
-int main(int argc, char** argv) {
-  try {
-    std::vector<std::string> args(argv + 1, argv + argc);
-    if (args.empty()) return usageError("no command given");
-    const std::string cmd = args[0];
+static int run(std::vector<std::string> args) {
+  if (args.empty()) return usageError("no command given");
+  const std::string cmd = args[0];
+  args.erase(args.begin());
+  if (cmd == "--version" || cmd == "version") {
+    std::cout << "wirecal-cli " << WIRECAL_VERSION << "\n";
+    return kOk;
+  }
+  // --help anywhere (wirecal-cli solve --help) prints the usage.
+  if (cmd == "--help" || cmd == "-h" || cmd == "help" ||
+      std::find_if(args.begin(), args.end(),
+                   [](const std::string& a) { return a == "--help" || a == "-h"; }) != args.end()) {
+    std::cout << usageText();
+    return kOk;
+  }
+  if (cmd == "solve") return solve(args);
+  if (cmd == "tcp") return tcp(args);
+  if (cmd == "export") return exportCommand(args);
+  // "sessions list" as in the contract; "session list" as one would also type it.
+  if (cmd == "sessions" || (cmd == "session" && !args.empty() && args.front() == "list")) {
+    if (args.empty() || args.front() != "list") return usageError("sessions: the command is 'sessions list'");
     args.erase(args.begin());
-    if (cmd == "--version" || cmd == "version") {
-      std::cout << "wirecal-cli " << WIRECAL_VERSION << "\n";
-      return kOk;
-    }
-    if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-      std::cout << usageText();
-      return kOk;
-    }
-    if (cmd == "solve") return solve(args);
-    if (cmd == "tcp") return tcp(args);
-    if (cmd == "export") return exportCommand(args);
-    if (cmd == "sessions") {
-      if (args.empty() || args.front() != "list")
-        return usageError("sessions: the command is 'sessions list'");
-      args.erase(args.begin());
-      return wirecal::cli::sessionsList(args);
-    }
-    if (cmd == "session") {
-      if (args.empty()) return usageError("session: give import, show, export, report or compare");
-      const std::string verb = args.front();
-      args.erase(args.begin());
-      return wirecal::cli::sessionCommand(verb, args);
-    }
-    if (cmd == "sensor") {
-      if (args.empty() || args.front() != "read") return usageError("sensor: the command is 'sensor read'");
-      args.erase(args.begin());
-      return wirecal::cli::sensorRead(args);
-    }
-    if (cmd == "plan") return plan(args);
-    return usageError("unknown command '" + cmd + "'");
+    return wirecal::cli::sessionsList(args);
+  }
+  if (cmd == "session") {
+    if (args.empty()) return usageError("session: give import, show, export, report or compare");
+    const std::string verb = args.front();
+    args.erase(args.begin());
+    return wirecal::cli::sessionCommand(verb, args);
+  }
+  if (cmd == "sensor") {
+    if (args.empty() || args.front() != "read") return usageError("sensor: the command is 'sensor read'");
+    args.erase(args.begin());
+    return wirecal::cli::sensorRead(args);
+  }
+  if (cmd == "plan") return plan(args);
+  return usageError("unknown command '" + cmd + "'");
+}
+
+int main(int argc, char** argv) {
+  int code = kFailed;
+  try {
+    code = run(std::vector<std::string>(argv + 1, argv + argc));
   } catch (const std::exception& e) {
     std::cerr << "wirecal-cli: internal error: " << e.what() << "\n";
-    return kFailed;
+    code = kFailed;
   }
+  // Output that did not reach its file (a full disk, a closed pipe) is a failure, never a silent 0.
+  std::cout.flush();
+  errno = 0;
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout.good()) {
+    const int e = errno;
+    std::cerr << "wirecal-cli: the output could not be written ("
+              << (e ? std::strerror(e) : "a full disk or a closed pipe?") << ")\n";
+    if (code == kOk) code = kFailed;
+  }
+  return code;
 }

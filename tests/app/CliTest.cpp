@@ -42,6 +42,32 @@ TEST_CASE("The version flag prints the version", "[cli]") {
   CHECK_THAT(r.out, Catch::StartsWith("wirecal-cli " WIRECAL_VERSION));
 }
 
+TEST_CASE("Output that cannot be written is a failure with a message, never a silent 0", "[cli]") {
+  if (!std::filesystem::exists("/dev/full")) {
+    WARN("no /dev/full on this machine: not tested");
+    return;
+  }
+  // Every write to /dev/full fails with ENOSPC, as on a full disk.
+  for (const std::string& args :
+       {"solve --input " + shared("mao2023/dual_robot.csv"),
+        "solve --json --input " + shared("mao2023/dual_robot.csv"), std::string("--help")}) {
+    INFO(args);
+    const auto r =
+        wirecal::testing::runCommand("(" + std::string(WIRECAL_CLI_PATH) + " " + args + " > /dev/full)");
+    CHECK(r.code == 1);
+    CHECK_THAT(r.out, Catch::Contains("the output could not be written"));
+  }
+}
+
+TEST_CASE("--help after a command prints the usage", "[cli]") {
+  for (const char* args : {"solve --help", "export -h", "session import --help"}) {
+    INFO(args);
+    const auto r = run(args);
+    CHECK(r.code == 0);
+    CHECK_THAT(r.out, Catch::Contains("usage:") && Catch::Contains("wirecal-cli solve --input FILE"));
+  }
+}
+
 TEST_CASE("solve prints the ABB pose in the KUKA frame with rejected samples and warnings", "[cli]") {
   const auto r = run("solve --input " + shared("mao2023/dual_robot.csv") + " --reference KUKA");
   CHECK(r.code == 0);

@@ -63,6 +63,7 @@ TEST_CASE("session import, list, show and export round trip without loss", "[ses
   CHECK(s[QStringLiteral("robots")].toArray().size() == 2);
   CHECK(s[QStringLiteral("result")].isNull());
   CHECK_FALSE(s[QStringLiteral("created")].toString().isEmpty());
+  CHECK(runCommand(kCli + " session list --db " + db + " --json").out == r.out);  // as one would type it
 
   r = runCommand(kCli + " session show --db " + db + " --id " + id);
   REQUIRE(r.code == 0);
