@@ -433,11 +433,16 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
   for (size_t r = 0; r < N; ++r)
     for (size_t k = 0; k < res.robots[r].points.size(); ++k) {
       if (res.robots[r].points[k].fit.ok) continue;
-      // The result holds the robots and points before the first that failed, as they were fitted.
+      // The result holds every robot's name and role, and the points before the first that failed, as
+      // they were fitted.
       Message m = forRobot(res.robots[r].points[k].fit.error_message, res.robots[r].name);
       res.robots[r].points.resize(k);
-      for (size_t later = r + 1; later < N; ++later)
-        res.robots[later] = RobotResult{};
+      for (size_t later = r + 1; later < N; ++later) {
+        RobotResult kept;
+        kept.name = std::move(res.robots[later].name);
+        kept.is_reference = res.robots[later].is_reference;
+        res.robots[later] = std::move(kept);
+      }
       setMessage(res, std::move(m));
       return res;
     }

@@ -219,6 +219,11 @@ std::string englishText(const Message& m) {
     case MessageCode::None:
       return m.text;
     case MessageCode::PointTooFewSamples:
+      if (intAt(m, 1) > 0)  // what took the others matters more than teaching more of the same
+        return pointText(
+            m, "usable samples " + num(intAt(m, 0)) + ", at least 4 are needed; rejected as stale readings " +
+                   num(intAt(m, 1)) +
+                   " (check that the sensor's value changes as the wire moves, then teach again)");
       return pointText(m, num(intAt(m, 0)) + " usable samples, at least 4 are needed (teach more poses)");
     case MessageCode::PointUndetermined:
       return pointText(m, "the teach points do not determine the position");

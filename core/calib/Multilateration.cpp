@@ -993,6 +993,11 @@ PointFitCandidates fitPoint(const PointData& data, const MultilaterationOptions&
     e.code = MessageCode::PointTooFewSamples;
     e.point = data.point;
     e.ints = {static_cast<int>(n)};
+    // Stale readings: the sensor or its connection, not too few poses, is the likely cause.
+    if (const auto stale = std::count_if(base.samples.begin(), base.samples.end(),
+                                         [](const SampleFit& f) { return f.status == SampleStatus::Stale; });
+        stale > 0)
+      e.ints.push_back(static_cast<int>(stale));
     base.error_message = composed(std::move(e));
     base.error = base.error_message.text;
     out.candidates.push_back(base);

@@ -162,7 +162,9 @@ std::string resultToJson(const calib::CalibrationResult& res, const calib::Probl
                            {QStringLiteral("threshold_mm"), v.threshold_mm},
                            {QStringLiteral("pass"), v.pass}});
   checks[QStringLiteral("validation")] =
-      QJsonObject{{QStringLiteral("samples"), val}, {QStringLiteral("passed"), res.checks.validation.passed}};
+      QJsonObject{{QStringLiteral("samples"), val},
+                  {QStringLiteral("passed"),  // null: a failed solve checked nothing
+                   res.ok() ? QJsonValue(res.checks.validation.passed) : QJsonValue()}};
   root[QStringLiteral("checks")] = checks;
   if (res.frame_method == calib::FrameMethod::Joint && res.ok())
     root[QStringLiteral("solver")] = QJsonObject{{QStringLiteral("iterations"), res.iterations},

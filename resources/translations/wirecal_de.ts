@@ -27,6 +27,10 @@
         <translation>Punkt %1: %2 verwendbare Messwerte, mindestens 4 sind nötig (teachen Sie weitere Posen)</translation>
     </message>
     <message>
+        <source>point %1: usable samples %2, at least 4 are needed; rejected as stale readings %3 (check that the sensor&apos;s value changes as the wire moves, then teach again)</source>
+        <translation>Punkt %1: verwendbare Messwerte %2, mindestens 4 sind nötig; als veraltete Messwerte verworfen %3 (prüfen Sie, ob sich der Sensorwert ändert, wenn sich das Seil bewegt, und teachen Sie erneut)</translation>
+    </message>
+    <message>
         <source>point %1: the teach points do not determine the position</source>
         <translation>Punkt %1: Die Teach-Punkte bestimmen die Position nicht</translation>
     </message>

@@ -27,6 +27,10 @@
         <translation>标定点 %1：仅有 %2 个可用样本，至少需要 4 个（请示教更多位姿）</translation>
     </message>
     <message>
+        <source>point %1: usable samples %2, at least 4 are needed; rejected as stale readings %3 (check that the sensor&apos;s value changes as the wire moves, then teach again)</source>
+        <translation>标定点 %1：可用样本 %2 个，至少需要 4 个；因过期读数被剔除 %3 个（请检查拉线移动时传感器读数是否变化，然后重新示教）</translation>
+    </message>
+    <message>
         <source>point %1: the teach points do not determine the position</source>
         <translation>标定点 %1：示教点无法确定其位置</translation>
     </message>

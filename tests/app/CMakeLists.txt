@@ -1,6 +1,6 @@
 wirecal_add_test(test_cli app.cli
   SOURCES CliTest.cpp
-  LIBS WireCal::test_support WireCal::calib)
+  LIBS WireCal::test_support WireCal::calib Qt6::Core)
 add_dependencies(test_cli wirecal-cli)
 
 wirecal_add_test(test_sensor_tools app.sensor

@@ -2,6 +2,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -167,6 +171,33 @@ TEST_CASE("Collinear calibration points exit 1: the computation ran but failed",
   const auto r = run("solve --input " + csv);
   CHECK(r.code == 1);
   CHECK_THAT(r.out, Catch::Contains("collinear"));
+}
+
+TEST_CASE("A solve that fails on stale readings says so, and its JSON still names every robot", "[cli]") {
+  // The paper's dual file with one raw sensor word on every sample: a sensor stuck on one value.
+  std::ifstream in(shared("mao2023/dual_robot.csv"));
+  std::string line, text;
+  while (std::getline(in, line))
+    text += line + (line.empty() || line[0] == '#' ? "" : line[0] == 'r' ? ",raw" : ",0x4416 0x1234") + "\n";
+  const auto csv = writeTemp("stuck.csv", text);
+  const auto r = run("solve --json --input " + csv);
+  CHECK(r.code == 1);
+  CHECK_THAT(r.out, Catch::Contains("ABB point 1: usable samples 1, at least 4") &&
+                        Catch::Contains("rejected as stale readings 9"));
+  const size_t open = r.out.find('{'), close = r.out.rfind('}');  // stderr's message follows
+  REQUIRE(close != std::string::npos);
+  const auto doc =
+      QJsonDocument::fromJson(QByteArray::fromStdString(r.out.substr(open, close - open + 1))).object();
+  CHECK(doc[QStringLiteral("status")].toString() == QStringLiteral("failed"));
+  const auto robots = doc[QStringLiteral("robots")].toArray();
+  REQUIRE(robots.size() == 2);
+  CHECK(robots[0].toObject()[QStringLiteral("name")].toString() == QStringLiteral("ABB"));
+  CHECK(robots[1].toObject()[QStringLiteral("name")].toString() == QStringLiteral("KUKA"));
+  // Nothing was checked: the acceptance gate is neither passed nor failed.
+  CHECK(doc[QStringLiteral("checks")]
+            .toObject()[QStringLiteral("validation")]
+            .toObject()[QStringLiteral("passed")]
+            .isNull());
 }
 
 TEST_CASE("A one-point file solves and says why there is no tool frame", "[cli]") {

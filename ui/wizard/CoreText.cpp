@@ -121,9 +121,18 @@ QString messageText(const calib::Message& m) {
     case MessageCode::None:
       return q(m.text);
     case MessageCode::PointTooFewSamples:
-      point_text = QCoreApplication::translate(
-                       "CoreMessage", "point %1: %2 usable samples, at least 4 are needed (teach more poses)")
-                       .arg(point, integer(0));
+      if (m.ints.size() > 1 && m.ints[1] > 0)
+        point_text =
+            QCoreApplication::translate(
+                "CoreMessage",
+                "point %1: %2 usable samples, at least 4 are needed; %3 were rejected as stale readings "
+                "(check that the sensor's value changes as the wire moves, then teach again)")
+                .arg(point, integer(0), integer(1));
+      else
+        point_text =
+            QCoreApplication::translate(
+                "CoreMessage", "point %1: %2 usable samples, at least 4 are needed (teach more poses)")
+                .arg(point, integer(0));
       break;
     case MessageCode::PointUndetermined:
       point_text = QCoreApplication::translate("CoreMessage",

@@ -188,7 +188,7 @@ TEST_CASE("Collinear calibration points fail with a reason", "[calibration]") {
 }
 
 TEST_CASE("A point whose fit fails stops the solve with the robot and point named", "[calibration]") {
-  Cell cell = testing::makeCell(CellSpec{});
+  Cell cell = testing::makeCell(CellSpec::threeRobots());
   // Every pose of robot 1's point 2 at one TCP position: the wire lengths cannot place the point.
   auto& samples = cell.problem.robots[1].points[1].samples;
   for (auto& s : samples)
@@ -200,8 +200,15 @@ TEST_CASE("A point whose fit fails stops the solve with the robot and point name
     const auto res = solve(cell);
     CHECK_FALSE(res.ok());
     CHECK_THAT(res.message, Catch::Contains(cell.problem.robots[1].name) && Catch::Contains("point 2"));
-    // The result keeps what was fitted before the failure: all of robot 0's points, robot 1's first.
+    // The result keeps every robot's name and role, and what was fitted before the failure: all of
+    // robot 0's points, robot 1's first, none of the robots after it.
     REQUIRE(res.robots.size() == cell.problem.robots.size());
+    for (size_t r = 0; r < res.robots.size(); ++r) {
+      CHECK(res.robots[r].name == cell.problem.robots[r].name);
+      CHECK(res.robots[r].is_reference == (static_cast<int>(r) == cell.problem.reference));
+      if (r > 1) CHECK(res.robots[r].points.empty());
+    }
+    REQUIRE(res.robots.size() == 3);
     CHECK(res.robots[0].points.size() == cell.problem.robots[0].points.size());
     for (const auto& p : res.robots[0].points)
       CHECK(p.fit.ok);

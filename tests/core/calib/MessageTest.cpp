@@ -354,6 +354,26 @@ TEST_CASE("A point that cannot be fitted says which robot and point, and how man
   const Message named = forRobot(f.error_message, "KUKA");
   CHECK(named.text == "KUKA " + f.error);
   checkMessage(named);
+
+  SECTION("when stale readings took the others, the message says so") {
+    // Seven poses far apart; the wire reading of the last four repeats the third's bit for bit.
+    pd.samples.clear();
+    for (int j = 1; j <= 7; ++j) {
+      Observation o;
+      o.sample = j;
+      o.tcp_mm = Vec3(1000.0 + 100 * j, 50.0 * (j % 3), 30.0 * (j % 2));
+      o.wire_length_mm = j <= 3 ? 500.0 + j : 503.0;
+      pd.samples.push_back(o);
+    }
+    const auto g = fitPoint(pd, MultilaterationOptions{});
+    const PointFit& h = g.candidates.at(0);
+    REQUIRE_FALSE(h.ok);
+    CHECK(h.error_message.code == MessageCode::PointTooFewSamples);
+    CHECK(h.error_message.ints == std::vector<int>{3, 4});
+    CHECK_THAT(h.error, Catch::Contains("usable samples 3, at least 4") &&
+                            Catch::Contains("rejected as stale readings 4"));
+    checkMessage(h.error_message);
+  }
 }
 
 TEST_CASE("Comparing stored results: the reason as a message", "[message]") {
