@@ -125,7 +125,7 @@ QString messageText(const calib::Message& m) {
         point_text =
             QCoreApplication::translate(
                 "CoreMessage",
-                "point %1: %2 usable samples, at least 4 are needed; %3 were rejected as stale readings "
+                "point %1: usable samples %2, at least 4 are needed; rejected as stale readings %3 "
                 "(check that the sensor's value changes as the wire moves, then teach again)")
                 .arg(point, integer(0), integer(1));
       else
