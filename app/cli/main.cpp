@@ -259,6 +259,12 @@ int exportCommand(const std::vector<std::string>& argv) {
                     {}, error);
   if (!args) return usageError("export: " + error);
   auto& v = args->values;
+  if (v.count("--output")) {
+    if (const auto why = wirecal::session::notReplaceableReason(v["--output"]); !why.empty()) {
+      std::cerr << "wirecal-cli: export: cannot write " << v["--output"] << ": " << why << "\n";
+      return kBadInput;
+    }
+  }
   if (!v.count("--format")) return usageError("export: --format is required");
   const auto format = ex::formatFromString(v["--format"]);
   if (!format) {

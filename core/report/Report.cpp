@@ -17,6 +17,7 @@
 
 #include "exporters/Exporters.h"
 #include "exporters/Targets.h"
+#include "session/AtomicFile.h"
 #include "session/CsvExport.h"
 #include "session/ResultJson.h"
 #include "session/SceneModel.h"
@@ -528,6 +529,10 @@ ReportOutcome writeReport(const ReportInput& in, const std::string& path) {
   doc.addResource(QTextDocument::ImageResource, QUrl(QStringLiteral("wirecal:scene")), scene);
   doc.setHtml(h);
 
+  if (const std::string why = session::notReplaceableReason(path); !why.empty()) {
+    out.error = "cannot write " + path + ": " + why;
+    return out;
+  }
   QSaveFile file(qs(path));
   if (!file.open(QIODevice::WriteOnly)) {
     out.error = "cannot write " + path + ": " + file.errorString().toStdString();

@@ -1,8 +1,31 @@
 #include "session/AtomicFile.h"
 
 #include <QSaveFile>
+#include <filesystem>
 
 namespace wirecal::session {
+
+std::string notReplaceableReason(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);  // follows links
+  switch (st.type()) {
+    case fs::file_type::not_found:
+    case fs::file_type::regular:
+      return {};
+    case fs::file_type::directory:
+      return "it is a folder, not a file";
+    case fs::file_type::fifo:
+      return "it is a named pipe, not a file";
+    case fs::file_type::block:
+    case fs::file_type::character:
+      return "it is a device, not a file";
+    case fs::file_type::socket:
+      return "it is a socket, not a file";
+    default:
+      return ec ? ec.message() : "it is not a regular file";
+  }
+}
 
 bool writeFileAtomic(const std::string& path, const std::string& content, std::string* error) {
   QSaveFile f(QString::fromStdString(path));
@@ -11,6 +34,10 @@ bool writeFileAtomic(const std::string& path, const std::string& content, std::s
     f.cancelWriting();
     return false;
   };
+  if (const std::string why = notReplaceableReason(path); !why.empty()) {
+    if (error) *error = "cannot write " + path + ": " + why;
+    return false;
+  }
   if (!f.open(QIODevice::WriteOnly)) return fail(f.errorString());
   const QByteArray bytes = QByteArray::fromStdString(content);
   if (f.write(bytes) != bytes.size()) return fail(f.errorString());

@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
 #include <Eigen/Geometry>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -175,6 +177,17 @@ TEST_CASE("export: errors say what is wrong, and a failed export leaves the targ
                  (dir / "no" / "such" / "dir.dat").string());
   CHECK(r.code == 1);
   CHECK_THAT(r.out, Catch::Contains("cannot write"));
+
+  // A named pipe, or a folder, as --output: refused before anything is computed, and left as it is.
+  const fs::path fifo = dir / "pipe";
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  for (const fs::path& special : {fifo, dir}) {
+    r = runCommand(kCli + " export --input " + kDual + " --robot ABB --what pose --format kuka --output " +
+                   special.string());
+    CHECK(r.code == 2);
+    CHECK_THAT(r.out, Catch::Contains("cannot write " + special.string()) && Catch::Contains("not a file"));
+  }
+  CHECK(fs::is_fifo(fifo));
 
   r = runCommand(kCli + " export --input " + kDual + " --robot ABB --what pose --format kawasaki");
   CHECK(r.code == 2);

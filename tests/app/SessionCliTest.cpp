@@ -201,6 +201,12 @@ TEST_CASE("session report writes the calibration report as PDF", "[session-cli]"
   CHECK(r.code == 2);
   CHECK_THAT(r.out, Catch::Contains("no session with id 'nope'"));
   CHECK_FALSE(fs::exists(dir / "x.pdf"));
+  r = runCommand(kCli + " session report --db " + db + " --id " + id + " --output " + dir.string());
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains("it is a folder, not a file"));
+  r = runCommand(kCli + " session export --db " + db + " --id " + id + " --output " + dir.string());
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains("it is a folder, not a file"));
   r = runCommand(kCli + " session report --db " + db + " --id " + id);
   CHECK(r.code == 2);
   CHECK_THAT(r.out, Catch::Contains("--output"));

@@ -47,6 +47,7 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "session/AtomicFile.h"
 #include "ui/scene/VtkWidget.h"
 
 namespace wirecal::ui {
@@ -773,6 +774,8 @@ bool SceneView::savePng(const QString& path, QString* error) {
   if (!available()) return fail(tr("Cannot save %1: the 3D view is unavailable on this PC.").arg(path));
   const QImage img = renderedImage();
   if (img.isNull()) return fail(tr("Cannot save %1: the 3D view has not been shown yet.").arg(path));
+  if (const std::string why = session::notReplaceableReason(path.toStdString()); !why.empty())
+    return fail(tr("Cannot write %1: %2").arg(path, QString::fromStdString(why)));
   QSaveFile file(path);
   if (!file.open(QIODevice::WriteOnly)) return fail(tr("Cannot write %1: %2").arg(path, file.errorString()));
   QImageWriter writer(&file, "png");

@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/stat.h>
+
 #include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
@@ -375,6 +377,36 @@ TEST_CASE("Files are written atomically: a failed write leaves the old file unto
   for (const auto& e : std::filesystem::directory_iterator(dir))
     files += e.is_regular_file();
   CHECK(files == 1);
+}
+
+TEST_CASE("A pipe, a device or a folder as the target is refused and left as it is", "[exporters]") {
+  namespace fs = std::filesystem;
+  const auto dir = wirecal::testing::freshTempDir("wirecal-special-target-test");
+  const fs::path fifo = dir / "pipe";
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  std::string error;
+  CHECK_FALSE(wirecal::session::writeFileAtomic(fifo.string(), "x", &error));
+  CHECK_THAT(error, Catch::Contains(fifo.string()) && Catch::Contains("named pipe"));
+  CHECK(fs::is_fifo(fifo));
+  CHECK_FALSE(wirecal::session::writeFileAtomic(dir.string(), "x", &error));
+  CHECK_THAT(error, Catch::Contains("folder"));
+  CHECK(fs::is_directory(dir));
+  if (fs::exists("/dev/null")) {  // never rename over it, even with the rights to
+    CHECK_FALSE(wirecal::session::writeFileAtomic("/dev/null", "x", &error));
+    CHECK_THAT(error, Catch::Contains("device"));
+    CHECK(fs::is_character_file("/dev/null"));
+  }
+  // A link to a regular file is written through: the link stays, the file gets the text.
+  const fs::path file = dir / "frame.dat", link = dir / "latest.dat";
+  REQUIRE(wirecal::session::writeFileAtomic(file.string(), "old", &error));
+  fs::create_symlink(file, link);
+  CHECK(wirecal::session::notReplaceableReason(link.string()).empty());
+  REQUIRE(wirecal::session::writeFileAtomic(link.string(), "new", &error));
+  CHECK(fs::is_symlink(link));
+  std::ifstream in(file);
+  std::string text;
+  std::getline(in, text);
+  CHECK(text == "new");
 }
 
 TEST_CASE("A text far longer than any controller frame is refused with its length, in every format",
