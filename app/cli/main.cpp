@@ -345,6 +345,8 @@ int exportCommand(const std::vector<std::string>& argv) {
     for (char c : meta.name)
       if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_')
         return usageError("export: --name may hold letters, digits and underscores only");
+    if (const std::string bad = ex::variableNameProblem(*format, meta.name); !bad.empty())
+      return usageError("export: --name: " + bad);
   }
   meta.software = std::string("WireCal ") + WIRECAL_VERSION;
   const auto res = ex::exportTransform(T, *format, meta);

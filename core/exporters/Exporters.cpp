@@ -3,10 +3,12 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <cctype>
 #include <charconv>
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <limits>
 #include <regex>
 #include <sstream>
 
@@ -210,8 +212,41 @@ void transformDifference(const Mat4& a, const Mat4& b, double& mm, double& deg) 
   deg = geometry::rad2deg(geometry::rotationAngleBetween(Ra, Rb));
 }
 
+std::string variableNameProblem(Format f, const std::string& name) {
+  size_t max = 0;  // 0: no name in the format's text
+  switch (f) {
+    case Format::AbbRapid:
+      max = 32;
+      break;
+    case Format::Kuka:
+      max = 24;
+      break;
+    case Format::Ur:
+    case Format::Staubli:
+      max = std::numeric_limits<size_t>::max();
+      break;
+    default:
+      return {};
+  }
+  const std::string what = std::string("a variable name in ") + info(f).name;
+  if (name.empty()) return what + " cannot be empty";
+  if (!std::isalpha(static_cast<unsigned char>(name[0])) || static_cast<unsigned char>(name[0]) >= 0x80)
+    return what + " begins with a letter ('" + name + "' does not)";
+  for (char c : name)
+    if (static_cast<unsigned char>(c) >= 0x80 || (!std::isalnum(static_cast<unsigned char>(c)) && c != '_'))
+      return what + " holds letters, digits and underscores only ('" + name + "' does not)";
+  if (name.size() > max)
+    return what + " has at most " + std::to_string(max) + " characters ('" + name + "' has " +
+           std::to_string(name.size()) + ")";
+  return {};
+}
+
 ExportResult exportTransform(const Mat4& T, Format f, const ExportMeta& meta) {
   ExportResult res;
+  if (const std::string bad = variableNameProblem(f, meta.name); !bad.empty()) {
+    res.error = bad;
+    return res;
+  }
   if (!T.allFinite()) {
     res.error = "the transform contains non-finite numbers";
     return res;

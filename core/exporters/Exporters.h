@@ -40,8 +40,13 @@ struct ExportResult {
   double readback_mm = 0, readback_deg = 0;  // difference of the parsed text from the input
 };
 
-// The transform T (mm) in format f. Fails (ok = false) for a non-rigid or non-finite matrix, or when
-// the text does not parse back to T within 0.002 mm and 0.002 deg.
+// Why `name` cannot be the variable name of format f (empty when it can, and for formats without a
+// name): an identifier begins with a letter and holds ASCII letters, digits and underscores only; at
+// most 32 characters in RAPID and 24 in KRL.
+std::string variableNameProblem(Format f, const std::string& name);
+
+// The transform T (mm) in format f. Fails (ok = false) for a non-rigid or non-finite matrix, a variable
+// name the format cannot take, or when the text does not parse back to T within 0.002 mm and 0.002 deg.
 ExportResult exportTransform(const geometry::Mat4& T, Format f, const ExportMeta& meta);
 
 // Parses a frame in format f: an export of this module, or text pasted from a pendant or a

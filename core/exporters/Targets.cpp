@@ -124,9 +124,12 @@ SelectedTransform selectTransform(const calib::CalibrationResult& result, const 
       break;
     }
   }
-  // Controller variable names: letters, digits and underscores.
+  // Controller variable names: letters, digits and underscores, as long as the format allows (the
+  // robot's name shortened when it is long).
   for (char& c : s.meta.name)
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') c = '_';
+  while (!variableNameProblem(format, s.meta.name).empty() && s.meta.name.size() > 1)
+    s.meta.name.pop_back();
   s.ok = true;
   return s;
 }

@@ -40,3 +40,46 @@ TEST_CASE("Nothing to export: the reason names the robot, as text and as a messa
   CHECK(tf.error_message.cause[0].code == MessageCode::ToolZAxisUndefined);
   CHECK(tf.error == "robot 'IRB120' has no calibration tool frame: " + one.tool_frame_note);
 }
+
+TEST_CASE("Variable names a controller cannot take are refused, and a long robot name is shortened",
+          "[exporters]") {
+  CHECK_THAT(variableNameProblem(Format::Kuka, ""), Catch::Contains("cannot be empty"));
+  CHECK_THAT(variableNameProblem(Format::AbbRapid, "1abc"), Catch::Contains("begins with a letter"));
+  CHECK_THAT(variableNameProblem(Format::Ur, "_base"), Catch::Contains("begins with a letter"));
+  CHECK_THAT(variableNameProblem(Format::Staubli, "b\xC3\xA4se"),
+             Catch::Contains("letters, digits and underscores"));
+  CHECK(variableNameProblem(Format::Kuka, std::string(24, 'k')).empty());
+  CHECK_THAT(variableNameProblem(Format::Kuka, std::string(25, 'k')), Catch::Contains("at most 24"));
+  CHECK(variableNameProblem(Format::AbbRapid, std::string(32, 'a')).empty());
+  CHECK_THAT(variableNameProblem(Format::AbbRapid, std::string(33, 'a')), Catch::Contains("at most 32"));
+  CHECK(variableNameProblem(Format::Ur, "base_KUKA_2").empty());
+  for (Format f : {Format::Fanuc, Format::Yaskawa, Format::AbbMoc, Format::Json, Format::Csv, Format::Matrix})
+    CHECK(variableNameProblem(f, "").empty());  // no name in their text
+
+  ExportMeta meta;
+  meta.name = "";
+  const auto refused = exportTransform(wirecal::geometry::Mat4::Identity(), Format::Kuka, meta);
+  CHECK_FALSE(refused.ok);
+  CHECK_THAT(refused.error, Catch::Contains("cannot be empty"));
+  CHECK(refused.text.empty());
+
+  // A robot with a long name with spaces and an umlaut: its default name fits each format.
+  wirecal::calib::CalibrationResult res;
+  res.status = wirecal::calib::Status::Success;
+  wirecal::calib::RobotResult ref, other;
+  ref.name = "ABB";
+  ref.is_reference = ref.has_pose = true;
+  other.name =
+      "Roboter S\xC3\xBC"
+      "d mit einem sehr langen Namen";
+  other.has_pose = true;
+  res.robots = {ref, other};
+  for (Format f : {Format::Kuka, Format::AbbRapid, Format::Ur, Format::Staubli}) {
+    const auto s = selectTransform(res, other.name, *targetFromString("pose"), f);
+    REQUIRE(s.ok);
+    INFO(formatName(f) << ": " << s.meta.name);
+    CHECK(variableNameProblem(f, s.meta.name).empty());
+    CHECK(s.meta.name.rfind("base_Roboter_S__d", 0) == 0);
+    CHECK(exportTransform(s.T, f, s.meta).ok);
+  }
+}
