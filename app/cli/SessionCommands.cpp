@@ -38,14 +38,30 @@ int bad(const std::string& m) {
   return kBadInput;
 }
 
-std::unique_ptr<store::Store> openStore(const Args& a, int& code) {
+// The database of --db, else the wizard's default. Only an import creates one: the other commands
+// read, and a mistyped path must not look like an empty database. A file that is not a database (or
+// a damaged one) is bad input.
+enum class Create { No, Yes };
+std::unique_ptr<store::Store> openStore(const Args& a, int& code, Create create = Create::No) {
   const auto it = a.values.find("--db");
-  const std::string path = it != a.values.end() ? it->second : store::Store::defaultPath();
+  const bool given = it != a.values.end();
+  const std::string path = given ? it->second : store::Store::defaultPath();
+  if (create == Create::No && !std::filesystem::exists(path)) {
+    std::cerr << "wirecal-cli: there is no session database at " << path
+              << (given ? " (check the path)" : " yet (the wizard's default; import a session, or give --db)")
+              << "\n";
+    code = kBadInput;
+    return nullptr;
+  }
+  if (create == Create::Yes && !given) {
+    std::error_code ec;
+    std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
+  }
   std::string error;
   auto s = store::Store::open(path, &error);
   if (!s) {
     std::cerr << "wirecal-cli: " << error << "\n";
-    code = kFailed;
+    code = kBadInput;
   }
   return s;
 }
@@ -120,7 +136,7 @@ int sessionCommand(const std::string& verb, const std::vector<std::string>& argv
     if (s.created.empty()) s.created = session::nowIso8601();
     if (s.status.empty()) s.status = "teaching";
     int code = kOk;
-    auto store = openStore(*args, code);
+    auto store = openStore(*args, code, Create::Yes);
     if (!store) return code;
     if (store->loadSession(s.id, nullptr)) {
       std::cerr << "wirecal-cli: session " << s.id << " is already in the database; nothing was imported\n";

@@ -10,6 +10,7 @@
 #include <QTimer>
 #include <iostream>
 
+#include "store/Store.h"
 #include "ui/wizard/Language.h"
 #include "ui/wizard/WizardWindow.h"
 
@@ -52,10 +53,7 @@ int main(int argc, char** argv) {
   const QString language = wirecal::ui::installLanguage(&app, cli.value(lang), &translation_file);
 
   QString dir = cli.value(data);
-  if (dir.isEmpty()) dir = qEnvironmentVariable("WIRECAL_DATA_DIR");
-  if (dir.isEmpty())
-    dir = QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
-              .filePath(QStringLiteral("sessions"));
+  if (dir.isEmpty()) dir = QString::fromStdString(wirecal::store::Store::defaultDataDir());
   QString db_path = cli.value(db);
   if (db_path.isEmpty()) db_path = qEnvironmentVariable("WIRECAL_DB");
   wirecal::ui::SessionController controller(dir, nullptr, db_path);

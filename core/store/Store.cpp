@@ -140,11 +140,20 @@ int Store::schemaVersion() {
   return kSchemaVersion;
 }
 
+std::string Store::defaultDataDir() {
+  if (const QString env = qEnvironmentVariable("WIRECAL_DATA_DIR"); !env.isEmpty()) return env.toStdString();
+  // Spelled out rather than AppDataLocation, which depends on the application's names (the wizard's
+  // are WireCal/WireCal; the command line's would be its file name).
+  return QDir(QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation))
+      .filePath(QStringLiteral("WireCal/WireCal/sessions"))
+      .toStdString();
+}
+
 std::string Store::defaultPath() {
-  if (const QByteArray env = qgetenv("WIRECAL_DB"); !env.isEmpty()) return env.toStdString();
-  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
-  QDir().mkpath(dir);
-  return QDir(dir).filePath(QStringLiteral("wirecal.sqlite")).toStdString();
+  if (const QString env = qEnvironmentVariable("WIRECAL_DB"); !env.isEmpty()) return env.toStdString();
+  return QDir(QString::fromStdString(defaultDataDir()))
+      .filePath(QStringLiteral("wirecal.sqlite"))
+      .toStdString();
 }
 
 std::unique_ptr<Store> Store::open(const std::string& path, std::string* error) {

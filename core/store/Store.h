@@ -52,7 +52,11 @@ class Store {
   Store& operator=(const Store&) = delete;
 
   static int schemaVersion();  // of this software
-  // The default database: $WIRECAL_DB, else wirecal.sqlite in the user's application data folder.
+  // Where the wizard keeps its sessions by default: $WIRECAL_DATA_DIR, else WireCal/WireCal/sessions in
+  // the user's data folder (~/.local/share on Linux).
+  static std::string defaultDataDir();
+  // The default database, the same for the wizard and the command line: $WIRECAL_DB, else
+  // wirecal.sqlite in defaultDataDir().
   static std::string defaultPath();
 
   // Inserts or replaces a whole session (setup and samples) in one transaction.

@@ -140,9 +140,23 @@ TEST_CASE("session import is all or nothing, and bad databases and ids get clear
   auto r = runCommand(kCli + " session import --db " + db + " --input " + bad.string());
   CHECK(r.code == 2);
   CHECK_THAT(r.out, Catch::Contains("bad.csv:3") && Catch::Contains("wire_length_mm"));
+  // Nothing was imported, not even an empty database; reading commands do not make one either.
+  CHECK_FALSE(fs::exists(db));
+  for (const std::string& cmd :
+       {" sessions list --db " + db, " session show --id x --db " + db,
+        " session export --id x --output " + (dir / "x.csv").string() + " --db " + db}) {
+    INFO(cmd);
+    r = runCommand(kCli + cmd);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.out, Catch::Contains("there is no session database at " + db + " (check the path)"));
+    CHECK_FALSE(fs::exists(db));
+  }
+  const std::string good = (dir / "good.csv").string();
+  std::ofstream(good) << "robot,point,sample,wire_length_mm,x_mm,y_mm,z_mm\nA,1,1,500,1,2,3\n";
+  REQUIRE(runCommand(kCli + " session import --db " + db + " --input " + good).code == 0);
   r = runCommand(kCli + " sessions list --db " + db + " --json");
   REQUIRE(r.code == 0);
-  CHECK(json(r.out)[QStringLiteral("sessions")].toArray().isEmpty());
+  CHECK(json(r.out)[QStringLiteral("sessions")].toArray().size() == 1);
 
   r = runCommand(kCli + " session show --db " + db + " --id nope");
   CHECK(r.code == 2);
@@ -151,7 +165,7 @@ TEST_CASE("session import is all or nothing, and bad databases and ids get clear
   const auto foreign = dir / "notes.txt";
   std::ofstream(foreign) << "shopping list\n";
   r = runCommand(kCli + " sessions list --db " + foreign.string());
-  CHECK(r.code == 1);
+  CHECK(r.code == 2);
   CHECK_THAT(r.out, Catch::Contains("not a WireCal database"));
   std::ifstream in(foreign);
   std::string line;
@@ -282,4 +296,27 @@ TEST_CASE("session compare gives the pose difference of two stored calibrations"
   r = runCommand(kCli + " session compare --db " + db + " --id " + ids[0] + " --with " + ids[1]);
   CHECK(r.code == 0);
   CHECK_THAT(r.out, Catch::Contains("KUKA: 1.000 mm at the tool, 1.000 mm at the base"));
+}
+
+TEST_CASE("Without --db the command line uses the wizard's database", "[session-cli]") {
+  const auto dir = freshDir("default-db");
+  // The wizard's default: WireCal/WireCal/sessions/wirecal.sqlite in the user's data folder.
+  const std::string env = "env -u WIRECAL_DB -u WIRECAL_DATA_DIR XDG_DATA_HOME=" + dir.string() + " ";
+  auto r = runCommand(env + kCli + " sessions list");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains("there is no session database at " + dir.string() +
+                                    "/WireCal/WireCal/sessions/wirecal.sqlite yet"));
+  r = runCommand(env + kCli + " session import --input " + kDual);
+  REQUIRE(r.code == 0);
+  CHECK(fs::exists(dir / "WireCal" / "WireCal" / "sessions" / "wirecal.sqlite"));
+  r = runCommand(env + kCli + " sessions list");
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("60 samples"));
+  // WIRECAL_DATA_DIR moves it, as it moves the wizard's (its --data-dir).
+  const auto other = dir / "elsewhere";
+  fs::create_directories(other);
+  r = runCommand("env -u WIRECAL_DB WIRECAL_DATA_DIR=" + other.string() + " " + kCli +
+                 " session import --input " + kDual);
+  REQUIRE(r.code == 0);
+  CHECK(fs::exists(other / "wirecal.sqlite"));
 }
