@@ -1,11 +1,13 @@
 #include "calib/Guidance.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include "calib/Statistics.h"
 #include "calib/Text.h"
 
 namespace wirecal::calib {
@@ -64,31 +66,60 @@ Plan plan(const Problem& pb, const CalibrationOptions& options, const GuidanceOp
   }
   const double mid = 0.5 * (g.shell_min_mm + g.shell_max_mm);
   for (const auto& rd : pb.robots) {
-    for (const auto& pd : rd.points) {
+    // First every point's fit: a point not fitted yet borrows its robot's fitted points' place and
+    // residual scale.
+    std::vector<PointFitCandidates> fits(rd.points.size());
+    std::vector<Vec3> fitted_at;
+    std::vector<double> fitted_sigma;
+    for (size_t k = 0; k < rd.points.size(); ++k) {
+      int usable = 0;
+      for (const auto& s : rd.points[k].samples)
+        usable += s.enabled && !s.validation;
+      if (usable < 4) continue;
+      fits[k] = fitPoint(rd.points[k], options.point);
+      if (fits[k].candidates[0].ok) {
+        fitted_at.push_back(fits[k].candidates[0].position_mm);
+        fitted_sigma.push_back(fits[k].candidates[0].sigma_mm);
+      }
+    }
+    Vec3 others = Vec3::Zero();
+    for (const auto& q : fitted_at)
+      others += q;
+    if (!fitted_at.empty()) others /= static_cast<double>(fitted_at.size());
+    const double others_sigma =
+        fitted_sigma.empty() ? options.point.sensor_noise_mm : stats::median(fitted_sigma);
+    for (size_t k = 0; k < rd.points.size(); ++k) {
+      const auto& pd = rd.points[k];
       PointGuidance pg;
       pg.robot = rd.name;
       pg.point = pd.point;
+      const bool tried = !fits[k].candidates.empty();
+      const PointFit* f = tried ? &fits[k].candidates[0] : nullptr;
+      // The samples a fit uses: after the stale and outlier tests when it ran.
       std::vector<Vec3> tcp;
-      for (const auto& s : pd.samples)
-        if (s.enabled && !s.validation) tcp.push_back(s.tcp_mm);
+      for (size_t j = 0; j < pd.samples.size(); ++j) {
+        const auto& s = pd.samples[j];
+        if (f ? f->samples[j].status == SampleStatus::Used : s.enabled && !s.validation)
+          tcp.push_back(s.tcp_mm);
+      }
       pg.samples = static_cast<int>(tcp.size());
       Vec3 p = Vec3::Zero();
-      for (const auto& t : tcp)
-        p += t;
-      if (!tcp.empty()) p /= static_cast<double>(tcp.size());
-      pg.sigma_mm = options.point.sensor_noise_mm;
-      if (tcp.size() >= 4) {
-        const auto fit = fitPoint(pd, options.point);
-        if (fit.candidates[0].ok) {
-          const auto& f = fit.candidates[0];
-          pg.fitted = true;
-          p = f.position_mm;
-          pg.sigma_mm = f.sigma_mm;
-          pg.thickness_ratio = f.extent_mm > 0 ? f.thickness_mm / f.extent_mm : 0;
-          tcp.clear();
-          for (size_t j = 0; j < pd.samples.size(); ++j)
-            if (f.samples[j].status == SampleStatus::Used) tcp.push_back(pd.samples[j].tcp_mm);
-          pg.samples = f.used;
+      if (f && f->ok) {
+        pg.fitted = true;
+        p = f->position_mm;
+        pg.sigma_mm = f->sigma_mm;
+        pg.thickness_ratio = f->extent_mm > 0 ? f->thickness_mm / f->extent_mm : 0;
+      } else {
+        pg.sigma_mm = others_sigma;
+        if (f) pg.fit_error = f->error;
+        if (!fitted_at.empty()) {
+          p = others;
+          pg.position_source = "robot's other points";
+        } else {
+          for (const auto& t : tcp)
+            p += t;
+          if (!tcp.empty()) p /= static_cast<double>(tcp.size());
+          pg.position_source = "teach points";
         }
       }
       pg.position_mm = p;
@@ -113,10 +144,12 @@ Plan plan(const Problem& pb, const CalibrationOptions& options, const GuidanceOp
       Mat3 M = N;
       int extra = 0;
       while (sd(M) > g.target_point_sd_mm && extra < g.max_extra_samples) {
-        const size_t k = bestDirection(M, dirs);
-        M += dirs[k] * dirs[k].transpose();
+        const size_t d = bestDirection(M, dirs);
+        M += dirs[d] * dirs[d].transpose();
         ++extra;
       }
+      // A point not fitted needs at least four usable samples, and one more when those it has do not fit.
+      if (!pg.fitted) extra = std::max({extra, 4 - pg.samples, 1});
       pg.more_samples_needed = extra;
       pg.target_reachable = sd(M) <= g.target_point_sd_mm;
       out.points.push_back(pg);
@@ -146,7 +179,9 @@ Plan plan(const Problem& pb, const CalibrationOptions& options, const GuidanceOp
     out.advice.push_back("no pose yet: " + res.message);
   }
   for (const auto& pg : out.points) {
-    if (!pg.fitted)
+    if (!pg.fitted && !pg.fit_error.empty())
+      out.advice.push_back(pg.robot + " " + pg.fit_error);
+    else if (!pg.fitted)
       out.advice.push_back(pg.robot + " point " + std::to_string(pg.point) + ": " +
                            std::to_string(pg.samples) + " samples; teach at least " +
                            std::to_string(std::max(0, 4 - pg.samples)) +

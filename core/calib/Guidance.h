@@ -26,13 +26,18 @@ struct GuidanceOptions {
 struct PointGuidance {
   std::string robot;
   int point = 0;
-  int samples = 0;      // samples the fit uses now
-  bool fitted = false;  // false with fewer than 4 samples: only a direction is given
+  int samples = 0;      // samples the fit uses now (usable ones when it cannot fit yet)
+  bool fitted = false;  // false with fewer than 4 usable samples, or when they do not fit
   Vec3 position_mm = Vec3::Zero();
-  double thickness_ratio = 0;           // teach-point thickness / extent (0: all in one plane)
-  double condition = 0;                 // ratio of the largest to the smallest eigenvalue of sum u u^T
-  double sigma_mm = 0;                  // residual scale used for predictions
-  double predicted_sd_mm = 0;           // now, sqrt(trace(cov)); infinity when not fitted
+  // Where position_mm comes from: "fit"; for a point not fitted yet, "robot's other points" (the
+  // mean of this robot's fitted points: the exits are a tool's size apart) or, with none,
+  // "teach points" (their centroid: the next pose is then only a rough direction).
+  std::string position_source = "fit";
+  std::string fit_error;       // why the samples it has do not fit (empty when fitted or too few to try)
+  double thickness_ratio = 0;  // teach-point thickness / extent (0: all in one plane)
+  double condition = 0;        // ratio of the largest to the smallest eigenvalue of sum u u^T
+  double sigma_mm = 0;         // residual scale used for predictions (not fitted: the robot's fitted points')
+  double predicted_sd_mm = 0;  // now, sqrt(trace(cov)); infinity when not fitted
   int more_samples_needed = 0;          // with guided poses, to reach the target
   bool target_reachable = true;         // false: even max_extra_samples guided poses do not reach it
   Vec3 next_direction = Vec3::UnitZ();  // unit vector from the point toward the next teach pose

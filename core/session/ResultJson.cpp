@@ -203,6 +203,7 @@ std::string planToJson(const calib::Plan& plan, const calib::GuidanceOptions& g)
                               {QStringLiteral("samples"), p.samples},
                               {QStringLiteral("fitted"), p.fitted},
                               {QStringLiteral("position_mm"), vec(p.position_mm)},
+                              {QStringLiteral("position_source"), qs(p.position_source)},
                               {QStringLiteral("thickness_ratio"), p.thickness_ratio},
                               {QStringLiteral("condition"), num(p.condition)},
                               {QStringLiteral("sigma_mm"), p.sigma_mm},

@@ -64,15 +64,51 @@ TEST_CASE("Fewer than four samples still get a direction and say how many are mi
   const auto p = plan(cell.problem, CalibrationOptions{});
   REQUIRE(p.ok);
   bool found = false;
+  std::vector<double> others_sigma;
+  for (const auto& g : p.points)
+    if (g.robot == "R2" && g.point != 1) others_sigma.push_back(g.sigma_mm);
+  REQUIRE(others_sigma.size() == 2);
   for (const auto& g : p.points)
     if (g.robot == "R2" && g.point == 1) {
       found = true;
       CHECK_FALSE(g.fitted);
+      CHECK(g.samples == 2);
+      CHECK(g.more_samples_needed >= 2);
       CHECK(g.next_direction.norm() == Approx(1.0));
+      // Placed at the robot's fitted points (the exits lie within the tool's 190 mm of each other),
+      // with their residual scale: not at the teach points, some 600 mm away.
+      CHECK(g.position_source == "robot's other points");
+      const Vec3 truth = cell.T_ref_robot[1].inverse() * cell.points_ref[0];
+      CHECK((g.position_mm - truth).norm() < 200);
+      CHECK(g.sigma_mm == Approx(0.5 * (others_sigma[0] + others_sigma[1])));
     }
   CHECK(found);
   bool advised = false;
   for (const auto& a : p.advice)
     advised |= a.find("teach at least 2 more") != std::string::npos;
+  CHECK(advised);
+}
+
+TEST_CASE("A point whose samples are stale needs more than it seems, and the advice says why", "[guidance]") {
+  testing::CellSpec spec;
+  spec.samples_per_point = 10;
+  auto cell = testing::makeCell(spec);
+  // A sensor stuck on one value from the fourth sample of R1 point 2 on: seven stale readings.
+  auto& samples = cell.problem.robots[0].points[1].samples;
+  for (size_t j = 3; j < samples.size(); ++j)
+    samples[j].wire_length_mm = samples[2].wire_length_mm;
+  const auto p = plan(cell.problem, CalibrationOptions{});
+  REQUIRE(p.ok);
+  const PointGuidance* g = nullptr;
+  for (const auto& q : p.points)
+    if (q.robot == "R1" && q.point == 2) g = &q;
+  REQUIRE(g);
+  CHECK_FALSE(g->fitted);
+  CHECK(g->samples == 3);  // the usable ones, not the ten taught
+  CHECK(g->more_samples_needed >= 1);
+  CHECK_THAT(g->fit_error, Catch::Contains("rejected as stale readings 7"));
+  bool advised = false;
+  for (const auto& a : p.advice)
+    advised |= a.find("R1 point 2: usable samples 3") != std::string::npos;
   CHECK(advised);
 }
