@@ -221,6 +221,11 @@ int tcp(const std::vector<std::string>& argv) {
   std::vector<wirecal::calib::FlangePose> poses;
   for (const auto& row : std::get<std::vector<wirecal::session::FlangePoseRow>>(imported))
     poses.push_back({row.pose, row.R, row.position_mm});
+  if (poses.size() < 4) {  // too little input, as for solve: bad input, not a failed computation
+    std::cerr << "wirecal-cli: " << args->values["--input"] << ": " << poses.size()
+              << " flange poses; at least 4 with clearly different orientations are needed\n";
+    return kBadInput;
+  }
   const auto r = wirecal::calib::calibrateTcp(poses);
   if (!r.ok) {
     std::cerr << "wirecal-cli: the TCP calibration failed: " << r.error << "\n";
@@ -277,6 +282,7 @@ int exportCommand(const std::vector<std::string>& argv) {
     return usageError("export: give either --transform FILE.json or --input FILE with --robot and --what");
   wirecal::geometry::Mat4 T;
   ex::ExportMeta meta;
+  wirecal::calib::CalibrationOptions options;  // of the solve, with --input
   if (v.count("--transform")) {
     const std::string path = v["--transform"];
     std::ifstream in(path, std::ios::binary);
@@ -300,7 +306,6 @@ int exportCommand(const std::vector<std::string>& argv) {
       return usageError("export: --input needs --robot ROBOT and --what pose|tool-frame|robot:OTHER");
     const auto target = ex::targetFromString(v["--what"]);
     if (!target) return usageError("export: --what must be pose, tool-frame or robot:OTHER");
-    wirecal::calib::CalibrationOptions options;
     if (v.count("--frame-method")) {
       auto m = wirecal::calib::frameMethodFromString(v["--frame-method"]);
       if (!m) return usageError("export: unknown --frame-method '" + v["--frame-method"] + "'");
@@ -351,7 +356,17 @@ int exportCommand(const std::vector<std::string>& argv) {
   meta.software = std::string("WireCal ") + WIRECAL_VERSION;
   const auto res = ex::exportTransform(T, *format, meta);
   if (!res.ok) {
-    std::cerr << "wirecal-cli: export: " << res.error << "\n";
+    // A matrix the user gave is bad input; one this solve made (the paper's frame method makes
+    // matrices that are not rigid) is a result that cannot be exported.
+    if (v.count("--transform")) {
+      std::cerr << "wirecal-cli: export: " << v["--transform"] << ": " << res.error << "\n";
+      return kBadInput;
+    }
+    std::cerr << "wirecal-cli: export: " << res.error
+              << (options.frame_method == wirecal::calib::FrameMethod::Paper
+                      ? "; the paper's frame method gives such matrices: solve with the joint method"
+                      : "")
+              << "\n";
     return kFailed;
   }
   if (v.count("--output")) {

@@ -253,9 +253,7 @@ ExportResult exportTransform(const Mat4& T, Format f, const ExportMeta& meta) {
   }
   if (!geometry::isRigid(T, 1e-6)) {
     res.error =
-        "the transform is not rigid (its rotation part is not orthonormal), so no controller can take it; "
-        "the "
-        "paper's frame method gives such matrices: solve with the joint method";
+        "the transform is not rigid (its rotation part is not orthonormal), so no controller can take it";
     return res;
   }
   const Mat3 R = T.topLeftCorner<3, 3>();

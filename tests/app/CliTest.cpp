@@ -285,6 +285,13 @@ TEST_CASE("tcp finds the tool offset in every brand's convention", "[cli][tcp]")
   for (int k = 0; k < 3; ++k)
     CHECK(off[static_cast<size_t>(k)] == Approx(u[k]).margin(0.3));
   CHECK(run("tcp --input x.csv --convention nachi").code == 2);
+  // Three poses are too little input (exit 2, as solve with three samples), not a failed computation.
+  const auto three = writeTemp("three_poses.csv",
+                               "pose,x_mm,y_mm,z_mm,a_deg,b_deg,c_deg\n1,900,0,500,0,0,180\n"
+                               "2,900,10,500,20,0,180\n3,910,0,500,0,20,180\n");
+  const auto few = run("tcp --input " + three + " --convention kuka");
+  CHECK(few.code == 2);
+  CHECK_THAT(few.out, Catch::Contains("3 flange poses; at least 4"));
 }
 
 TEST_CASE("solve reports uncertainty, a point of use, validation and a Monte Carlo spread", "[cli]") {

@@ -170,8 +170,15 @@ TEST_CASE("export: errors say what is wrong, and a failed export leaves the targ
                       "--frame-method paper --output " +
                       target.string());
   CHECK(r.code == 1);
-  CHECK_THAT(r.out, Catch::Contains("not rigid"));
+  CHECK_THAT(r.out, Catch::Contains("not rigid") && Catch::Contains("solve with the joint method"));
   CHECK(readFile(target) == "previous content\n");
+  // The same from a matrix the user wrote: bad input (exit 2), named, and not blamed on a method.
+  const fs::path skew = dir / "skew.json";
+  std::ofstream(skew) << "{\"matrix\": [[1,0.2,0,10],[0,1,0,20],[0,0,1,30],[0,0,0,1]]}";
+  r = runCommand(kCli + " export --transform " + skew.string() + " --format kuka");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains(skew.string() + ": the transform is not rigid"));
+  CHECK_THAT(r.out, !Catch::Contains("paper"));
 
   r = runCommand(kCli + " export --input " + kDual + " --robot ABB --what pose --format kuka --output " +
                  (dir / "no" / "such" / "dir.dat").string());
