@@ -40,7 +40,8 @@ std::string configIssueText(ConfigIssue issue, long value) {
     case ConfigIssue::Function:
       return "function must be 3 (holding) or 4 (input registers)";
     case ConfigIssue::Address:
-      return "register address " + v + " is not in 0-65535";
+      return "register address " + v +
+             ": the value's registers must lie within 0-65535 (a 32-bit value takes two)";
     case ConfigIssue::Scale:
       return "scale must be a non-zero number (mm per count)";
     case ConfigIssue::Offset:

@@ -437,8 +437,8 @@
         <translation>Funktion muss 3 (Holding-Register) oder 4 (Input-Register) sein</translation>
     </message>
     <message>
-        <source>register address %1 is not in 0-65535</source>
-        <translation>Registeradresse %1 liegt nicht in 0-65535</translation>
+        <source>register address %1: the value&apos;s registers must lie within 0-65535 (a 32-bit value takes two)</source>
+        <translation>Registeradresse %1: Die Register des Werts müssen in 0-65535 liegen (ein 32-Bit-Wert belegt zwei)</translation>
     </message>
     <message>
         <source>scale must be a non-zero number (mm per count)</source>

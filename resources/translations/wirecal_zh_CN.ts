@@ -437,8 +437,8 @@
         <translation>功能码必须为 3（保持寄存器）或 4（输入寄存器）</translation>
     </message>
     <message>
-        <source>register address %1 is not in 0-65535</source>
-        <translation>寄存器地址 %1 不在 0-65535 范围内</translation>
+        <source>register address %1: the value&apos;s registers must lie within 0-65535 (a 32-bit value takes two)</source>
+        <translation>寄存器地址 %1：该数值占用的寄存器必须在 0-65535 范围内（32 位数值占用两个）</translation>
     </message>
     <message>
         <source>scale must be a non-zero number (mm per count)</source>

@@ -122,12 +122,11 @@ QString messageText(const calib::Message& m) {
       return q(m.text);
     case MessageCode::PointTooFewSamples:
       if (m.ints.size() > 1 && m.ints[1] > 0)
-        point_text =
-            QCoreApplication::translate(
-                "CoreMessage",
-                "point %1: usable samples %2, at least 4 are needed; rejected as stale readings %3 "
-                "(check that the sensor's value changes as the wire moves, then teach again)")
-                .arg(point, integer(0), integer(1));
+        point_text = QCoreApplication::translate(
+                         "CoreMessage",
+                         "point %1: usable samples %2, at least 4 are needed; rejected as stale readings %3 "
+                         "(check that the sensor's value changes as the wire moves, then teach again)")
+                         .arg(point, integer(0), integer(1));
       else
         point_text =
             QCoreApplication::translate(
@@ -447,7 +446,10 @@ QString configIssueText(const sensor::SensorConfig::Check& c) {
       return QCoreApplication::translate("SensorSettings",
                                          "function must be 3 (holding) or 4 (input registers)");
     case I::Address:
-      return QCoreApplication::translate("SensorSettings", "register address %1 is not in 0-65535").arg(v);
+      return QCoreApplication::translate("SensorSettings",
+                                         "register address %1: the value's registers must lie within 0-65535 "
+                                         "(a 32-bit value takes two)")
+          .arg(v);
     case I::Scale:
       return QCoreApplication::translate("SensorSettings", "scale must be a non-zero number (mm per count)");
     case I::Offset:
