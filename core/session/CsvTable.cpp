@@ -119,6 +119,15 @@ std::optional<CsvError> readCsv(std::string_view content, const CsvFormat& forma
         0, "",
         "the input is empty; a " + format.kind + " starts with the header line " + format.header_example};
 
+  // Lines ended by CR alone (classic Mac OS): one line as far as the reader can tell, whose header
+  // would seem to lack columns. Say what it is.
+  if (const auto cr = content.find('\r'); cr != std::string_view::npos && cr + 1 < content.size() &&
+                                          content[cr + 1] != '\n' &&
+                                          content.find('\n') == std::string_view::npos)
+    return CsvError{1, "",
+                    "the lines end in CR alone (old Mac line endings); save the file with LF or CRLF line "
+                    "endings and import it again"};
+
   CsvHeader header;
   bool have_header = false;
   bool have_rows = false;

@@ -269,6 +269,45 @@ TEST_CASE("robots keep their first appearance, points are sorted, samples keep t
   CHECK(s.name.empty());  // the stream import does not invent a name
 }
 
+TEST_CASE("a control character in a robot name, and CR-only line endings, get their own message", "[csv]") {
+  const ImportError nul =
+      expectError(kHeader + "A,1,1,500,1,2,3\n" + std::string("AB\0B", 4) + ",1,2,500,1,2,3\n");
+  CHECK(nul.line == 3);
+  CHECK(nul.column == "robot");
+  CHECK_THAT(nul.message, Catch::Contains("control character"));
+  const ImportError cr = expectError("robot,point,sample,wire_length_mm,x_mm,y_mm,z_mm\rA,1,1,500,1,2,3\r");
+  CHECK(cr.line == 1);
+  CHECK_THAT(cr.message, Catch::Contains("CR alone") && Catch::Contains("LF or CRLF"));
+  // CRLF and a lone CR at the very end are fine.
+  CHECK(expectSession("robot,point,sample,wire_length_mm,x_mm,y_mm,z_mm\r\nA,1,1,500,1,2,3\r\n")
+            .samples.size() == 1);
+  CHECK(expectSession(kHeader + "A,1,1,500,1,2,3\r").samples.size() == 1);
+}
+
+TEST_CASE("timestamp and raw must be what the contract says: ISO 8601 and hex register words", "[csv]") {
+  const std::string head = "robot,point,sample,wire_length_mm,x_mm,y_mm,z_mm,timestamp,raw\n";
+  for (const char* ok : {"2024-05-01", "2024-05-01T10:00", "2024-05-01 10:00:05", "2024-05-01T10:00:05-0500",
+                         "2024-05-01T10:00:05+01"}) {
+    INFO(ok);
+    CHECK(expectSession(head + "A,1,1,500,1,2,3," + ok + ",0x4416 0X1234\n").samples.at(0).timestamp == ok);
+  }
+  CHECK(expectSession(head + "A,1,1,500,1,2,3,,4416\t1234 \n").samples.at(0).raw == "4416\t1234");
+  for (const char* bad : {"not-a-date", "2024-5-1", "2024-05-01T10", "2024-05-01T10:00:05Q", "12/05/2024"}) {
+    INFO(bad);
+    const ImportError e = expectError(head + "A,1,1,500,1,2,3,,1\nA,1,2,500,1,2,3," + bad + ",1\n");
+    CHECK(e.line == 3);
+    CHECK(e.column == "timestamp");
+    CHECK_THAT(e.message, Catch::Contains("ISO 8601"));
+  }
+  for (const char* bad : {"zzzz", "0x", "44160 0x1234x", "123456789"}) {
+    INFO(bad);
+    const ImportError e = expectError(head + "A,1,1,500,1,2,3,," + bad + "\n");
+    CHECK(e.line == 2);
+    CHECK(e.column == "raw");
+    CHECK_THAT(e.message, Catch::Contains("in hex"));
+  }
+}
+
 TEST_CASE("optional columns are read", "[csv]") {
   const Session s = expectSession(
       "robot,point,sample,wire_length_mm,x_mm,y_mm,z_mm,enabled,timestamp,raw,validation\n"
@@ -372,14 +411,14 @@ TEST_CASE("number syntax", "[csv]") {
   SECTION("accepted forms") {
     const Session s = expectSession(kHeader +
                                     "A,1,1,+1.5,-2,1e3,.5\n"
-                                    "A,01,+2,5.,1E-2,-0.0,12345678.125\n");
+                                    "A,01,+2,5.,1E-2,-0.0,123456.125\n");
     REQUIRE(s.samples.size() == 2);
     CHECK(s.samples[0].wire_length_mm == 1.5);
     CHECK(s.samples[0].tcp_mm == Vec3(-2, 1000, 0.5));
     CHECK(s.samples[1].point == 1);
     CHECK(s.samples[1].sample == 2);
     CHECK(s.samples[1].wire_length_mm == 5.0);
-    CHECK(s.samples[1].tcp_mm == Vec3(0.01, 0, 12345678.125));
+    CHECK(s.samples[1].tcp_mm == Vec3(0.01, 0, 123456.125));
   }
   SECTION("the whole field must be a finite number") {
     for (const std::string bad : {"12abc", "1.2.3", "0x10", "1 000", "12mm", "--1", "+-1", "+", "-", ".",
@@ -389,6 +428,12 @@ TEST_CASE("number syntax", "[csv]") {
       const ImportError e = expectError("# c\n" + kHeader + "A,1,1,500,1,2,3\nA,1,2,500," + field + ",2,3\n");
       checkError(e, 4, "x_mm", "\"" + bad + "\"");
     }
+  }
+  SECTION("numbers beyond any robot cell: a kilometre and more") {
+    checkError(expectError(kHeader + "A,1,1,500,1e308,2,3\n"), 2, "x_mm", "more than a kilometre");
+    checkError(expectError(kHeader + "A,1,1,500,1,-1000001,3\n"), 2, "y_mm", "check the unit");
+    checkError(expectError(kHeader + "A,1,1,2e6,1,2,3\n"), 2, "wire_length_mm", "more than a kilometre");
+    CHECK(expectSession(kHeader + "A,1,1,999999,1,-1000000,3\n").samples.size() == 1);
   }
   SECTION("empty numeric fields") {
     checkError(expectError(kHeader + "A,1,1,500,,2,3\n"), 2, "x_mm", "empty");
@@ -711,7 +756,7 @@ TEST_CASE("export: quoted blanks at the ends of values and column names survive"
   // and the next import trimmed them, so robot " A" came back as "A" and note column "said " as "said".
   const Session s = expectSession(
       "robot,point,sample,wire_length_mm,x_mm,y_mm,z_mm,\"said \",raw\n"
-      "\" A\",1,1,500,1,2,3,\"\tok \",\" #4499\"\n"
+      "\" A\",1,1,500,1,2,3,\"\tok \",\" 4499 \"\n"
       "\"  #B\",1,1,500,1,2,3,x,\n");
   REQUIRE(s.samples.size() == 2);
   REQUIRE(s.samples[0].robot == " A");
@@ -724,7 +769,7 @@ TEST_CASE("export: quoted blanks at the ends of values and column names survive"
     CHECK(back.samples[i].notes == s.samples[i].notes);
   }
   CHECK(back.samples[0].notes.front() == std::make_pair(std::string("said "), std::string("\tok ")));
-  CHECK(back.samples[0].raw == " #4499");
+  CHECK(back.samples[0].raw == " 4499 ");
 }
 
 TEST_CASE("export: a line break in the session's name or id stays inside the comment line", "[csv][export]") {
