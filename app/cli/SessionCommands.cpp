@@ -279,8 +279,9 @@ int sessionCommand(const std::string& verb, const std::vector<std::string>& argv
       std::cout << d.robot << ": " << exporters::fixedC(d.at_tool_mm, 3) << " mm at the tool, "
                 << exporters::fixedC(d.at_base_mm, 3) << " mm at the base, "
                 << exporters::fixedC(d.rotation_deg, 4) << " deg; "
-                << (d.beyond_uncertainty() ? "more than" : "within") << " the combined 95 % radius of "
-                << exporters::fixedC(d.expected_r95_mm, 3) << " mm\n";
+                << "at the tool " << (d.beyond_uncertainty() ? "more than" : "within")
+                << " the two results' combined 95 % radius there, " << exporters::fixedC(d.expected_r95_mm, 3)
+                << " mm\n";
     return cmp.ok ? kOk : kFailed;
   }
   return bad("unknown command 'session " + verb + "'");

@@ -387,9 +387,9 @@ ReportOutcome writeReport(const ReportInput& in, const std::string& path) {
            row({QStringLiteral("Controller format"), QStringLiteral("Pose of %1").arg(esc(r.name))}, true);
       std::vector<exporters::Format> formats;
       if (known_brand) formats.push_back(own);
-      for (exporters::Format f :
-           {exporters::Format::AbbRapid, exporters::Format::Kuka, exporters::Format::Fanuc,
-            exporters::Format::Ur, exporters::Format::Staubli, exporters::Format::Yaskawa})
+      for (exporters::Format f : {exporters::Format::AbbRapid, exporters::Format::AbbMoc,
+                                  exporters::Format::Kuka, exporters::Format::Fanuc, exporters::Format::Ur,
+                                  exporters::Format::Staubli, exporters::Format::Yaskawa})
         if (!known_brand || f != own) formats.push_back(f);
       for (exporters::Format f : formats) {
         const auto sel = exporters::selectTransform(res, r.name, {exporters::What::Pose, {}}, f);
@@ -425,8 +425,8 @@ ReportOutcome writeReport(const ReportInput& in, const std::string& path) {
     for (const auto& pt : r.points) {
       const auto& f = pt.fit;
       const QString where = QStringLiteral("%1 point %2").arg(esc(r.name)).arg(f.point);
-      for (const auto& w : f.warnings)
-        point_notes << where + QStringLiteral(": ") + esc(w);
+      for (const auto& w : f.warning_messages)  // "point 3: ..." as the robot's: "KUKA point 3: ..."
+        point_notes << esc(calib::forRobot(w, r.name).text);
       if (pt.ambiguous)
         point_notes << where + QStringLiteral(": mirror solution resolved: ") + esc(pt.resolution);
       if (!f.stale().empty())

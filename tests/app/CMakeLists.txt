@@ -19,5 +19,5 @@ target_compile_definitions(test_export_cli PRIVATE WIRECAL_TEST_SOURCE_DIR="${CM
 
 wirecal_add_test(test_session_cli app.session
   SOURCES SessionCliTest.cpp
-  LIBS WireCal::test_support WireCal::store Qt6::Core)
+  LIBS WireCal::test_support WireCal::store WireCal::exporters Qt6::Core)
 add_dependencies(test_session_cli wirecal-cli)

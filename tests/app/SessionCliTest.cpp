@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "exporters/Exporters.h"
 #include "store/Store.h"
 #include "support/Process.h"
 #include "support/TempDir.h"
@@ -210,6 +211,9 @@ TEST_CASE("session report writes the calibration report as PDF", "[session-cli]"
     CHECK_THAT(text.out, Catch::Contains(buf));
   }
   CHECK_THAT(text.out, Catch::Contains("Paper cell") && Catch::Contains(id) && Catch::Contains("6, 7, 10"));
+  // A point's warning is named once: "KUKA point 3: the teach points lie close to one plane".
+  CHECK_THAT(text.out, Catch::Contains("KUKA point 3: the teach points lie close to one plane"));
+  CHECK_THAT(text.out, !Catch::Contains("point 3: point 3"));
 
   r = runCommand(kCli + " session report --db " + db + " --id nope --output " + (dir / "x.pdf").string());
   CHECK(r.code == 2);
@@ -296,6 +300,11 @@ TEST_CASE("session compare gives the pose difference of two stored calibrations"
   r = runCommand(kCli + " session compare --db " + db + " --id " + ids[0] + " --with " + ids[1]);
   CHECK(r.code == 0);
   CHECK_THAT(r.out, Catch::Contains("KUKA: 1.000 mm at the tool, 1.000 mm at the base"));
+  // The 95 % radius it is compared with is the one at the tool, and the text says so.
+  const double r95 = kuka[QStringLiteral("expected_r95_mm")].toDouble();
+  REQUIRE(r95 > 1.0);
+  CHECK_THAT(r.out, Catch::Contains("at the tool within the two results' combined 95 % radius there, " +
+                                    wirecal::exporters::fixedC(r95, 3) + " mm"));
 }
 
 TEST_CASE("Without --db the command line uses the wizard's database", "[session-cli]") {

@@ -149,7 +149,7 @@ TEST_CASE("The report of a stored session carries its key numbers", "[report]") 
   }();
   contains(text, m.str());
   contains(text, "kuka (this robot)");
-  for (const char* f : {"abb-rapid", "fanuc", "ur", "staubli", "yaskawa"})
+  for (const char* f : {"abb-rapid", "abb-moc", "fanuc", "ur", "staubli", "yaskawa"})
     contains(text, f);
   // The acceptance gate with the held-out sample, and the recorded export.
   REQUIRE(st.result.checks.validation.samples.size() == 1);
