@@ -51,7 +51,8 @@ const char* kUsage =
     "  wirecal-cli tcp --input POSES.csv --convention kuka|abb|fanuc|ur|staubli|yaskawa [--json]\n"
     "  wirecal-cli export --transform FILE.json --format FORMAT [--name NAME] [--output FILE]\n"
     "  wirecal-cli export --input FILE --reference ROBOT --robot ROBOT --what pose|tool-frame|robot:OTHER\n"
-    "                     --format FORMAT [--frame-method M] [--name NAME] [--output FILE]\n"
+    "                     --format FORMAT [--frame-method M] [--estimate-offset] [--name NAME] [--output "
+    "FILE]\n"
     "      FORMAT: abb-rapid abb-moc kuka fanuc ur staubli yaskawa json csv matrix\n"
     "      FILE: a measurement CSV or a session file; without --reference, the session's reference\n"
     "            robot, else the first robot in the file\n";
@@ -261,7 +262,7 @@ int exportCommand(const std::vector<std::string>& argv) {
   auto args = parse(argv,
                     {"--transform", "--input", "--reference", "--robot", "--what", "--format", "--name",
                      "--output", "--frame-method"},
-                    {}, error);
+                    {"--estimate-offset"}, error);
   if (!args) return usageError("export: " + error);
   auto& v = args->values;
   if (v.count("--output")) {
@@ -311,6 +312,8 @@ int exportCommand(const std::vector<std::string>& argv) {
       if (!m) return usageError("export: unknown --frame-method '" + v["--frame-method"] + "'");
       options.frame_method = *m;
     }
+    options.estimate_offset = args->has("--estimate-offset");  // the pose as `solve` gives it with the flag
+    if (!options.isValid(&error)) return usageError("export: " + error);
     int code = kOk;
     const std::string input = v["--input"];
     auto problem = loadProblem(input, v.count("--reference") ? v["--reference"] : "", code);
@@ -341,9 +344,12 @@ int exportCommand(const std::vector<std::string>& argv) {
     }
     T = sel.T;
     meta = sel.meta;
-    meta.source = std::filesystem::path(input).filename().string() + " (sha256 " + fileHash(input) +
-                  "), reference " + problem->robots[static_cast<size_t>(problem->reference)].name +
-                  ", frame method " + wirecal::calib::frameMethodName(options.frame_method);
+    meta.source =
+        std::filesystem::path(input).filename().string() + " (sha256 " + fileHash(input) + "), reference " +
+        problem->robots[static_cast<size_t>(problem->reference)].name + ", frame method " +
+        wirecal::calib::frameMethodName(options.frame_method) +
+        (options.estimate_offset ? ", wire offset estimated: " + ex::fixedC(result.wire_offset_mm, 3) + " mm"
+                                 : std::string());
   }
   if (v.count("--name")) {
     meta.name = v["--name"];

@@ -146,6 +146,18 @@ TEST_CASE("export --input: the pose, the tool frame and another robot's base agr
   checkClose(matrixFromJsonOutput(r.out, "matrix"), T_abb_G);
   CHECK_THAT(r.out, Catch::Contains("x_ABB = T * x_G"));
 
+  // With the wire offset estimated: the pose of solve --estimate-offset, which differs from the plain one.
+  const auto solved_c =
+      runCommand(kCli + " solve --input " + kDual + " --reference KUKA --estimate-offset --json");
+  REQUIRE(solved_c.code == 0);
+  const Mat4 T_c = matrixFromJsonOutput(solved_c.out, "T_reference_robot", 0);
+  REQUIRE((T_c - T_kuka_abb).norm() > 1e-3);
+  r = runCommand(kCli + " export --input " + kDual +
+                 " --reference KUKA --robot ABB --what pose --format json --estimate-offset");
+  REQUIRE(r.code == 0);
+  checkClose(matrixFromJsonOutput(r.out, "matrix"), T_c);
+  CHECK_THAT(r.out, Catch::Contains("wire offset estimated"));
+
   r = runCommand(kCli + " export --input " + kDual +
                  " --reference KUKA --robot ABB --what robot:KUKA --format json");
   REQUIRE(r.code == 0);
