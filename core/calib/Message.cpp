@@ -321,7 +321,8 @@ std::string englishText(const Message& m) {
           .append(joinInts(m.samples));
       if (!m.stale.empty())
         w.append(" (stale reading, repeats the previous value: ").append(joinInts(m.stale)).append(")");
-      return w.append("; check them, re-teach or re-enable them if they are right");
+      return w.append(m.samples.size() > 1 ? "; check them, re-teach or re-enable them if they are right"
+                                           : "; check it, re-teach or re-enable it if it is right");
     }
     case MessageCode::RobotNoToolFrame:
       return m.robot + ": " + causeText(m);

@@ -167,7 +167,7 @@
         <translation>Abnahmeprüfung fehlgeschlagen: %1, Punkt %2, Validierungsmesswert %3: gemessen %4 mm, berechnet %5 mm (zulässig %6 mm). Nicht exportieren; prüfen Sie das Werkzeug und teachen Sie diesen Punkt neu</translation>
     </message>
     <message>
-        <source>%1 point %2: rejected sample %3; check them, re-teach or re-enable them if they are right</source>
+        <source>%1 point %2: rejected sample %3; check it, re-teach or re-enable it if it is right</source>
         <translation>%1, Punkt %2: Messwert %3 verworfen; prüfen Sie ihn, teachen Sie neu oder aktivieren Sie ihn wieder, falls er stimmt</translation>
     </message>
     <message>
@@ -175,7 +175,7 @@
         <translation>%1, Punkt %2: Messwerte %3 verworfen; prüfen Sie sie, teachen Sie neu oder aktivieren Sie sie wieder, falls sie stimmen</translation>
     </message>
     <message>
-        <source>%1 point %2: rejected sample %3 (stale reading, repeats the previous value: %4); check them, re-teach or re-enable them if they are right</source>
+        <source>%1 point %2: rejected sample %3 (stale reading, repeats the previous value: %4); check it, re-teach or re-enable it if it is right</source>
         <translation>%1, Punkt %2: Messwert %3 verworfen (veralteter Messwert, wiederholt den vorigen Wert: %4); prüfen Sie ihn, teachen Sie neu oder aktivieren Sie ihn wieder, falls er stimmt</translation>
     </message>
     <message>

@@ -167,7 +167,7 @@
         <translation>验收检查未通过：%1 标定点 %2 验证样本 %3 测量值 %4 mm，预测值 %5 mm（允许 %6 mm）：请勿导出；请重新检查工具并重新示教该标定点</translation>
     </message>
     <message>
-        <source>%1 point %2: rejected sample %3; check them, re-teach or re-enable them if they are right</source>
+        <source>%1 point %2: rejected sample %3; check it, re-teach or re-enable it if it is right</source>
         <translation>%1 标定点 %2：已剔除样本 %3；请检查，重新示教，或在其正确时重新启用</translation>
     </message>
     <message>
@@ -175,7 +175,7 @@
         <translation>%1 标定点 %2：已剔除样本 %3；请检查，重新示教，或在其正确时重新启用</translation>
     </message>
     <message>
-        <source>%1 point %2: rejected sample %3 (stale reading, repeats the previous value: %4); check them, re-teach or re-enable them if they are right</source>
+        <source>%1 point %2: rejected sample %3 (stale reading, repeats the previous value: %4); check it, re-teach or re-enable it if it is right</source>
         <translation>%1 标定点 %2：已剔除样本 %3（过期读数，与前一个值相同：%4）；请检查，重新示教，或在其正确时重新启用</translation>
     </message>
     <message>

@@ -275,17 +275,16 @@ QString messageText(const calib::Message& m) {
       const bool one = m.samples.size() == 1;
       if (m.stale.empty())
         return (one ? QCoreApplication::translate("CoreMessage",
-                                                  "%1 point %2: rejected sample %3; check them, re-teach or "
-                                                  "re-enable them if they are right")
+                                                  "%1 point %2: rejected sample %3; check it, re-teach or "
+                                                  "re-enable it if it is right")
                     : QCoreApplication::translate("CoreMessage",
                                                   "%1 point %2: rejected samples %3; check them, re-teach or "
                                                   "re-enable them if they are right"))
             .arg(robot, point, numbers(m.samples));
-      return (one ? QCoreApplication::translate(
-                        "CoreMessage",
-                        "%1 point %2: rejected sample %3 (stale reading, repeats the "
-                        "previous value: %4); check them, re-teach or re-enable them if "
-                        "they are right")
+      return (one ? QCoreApplication::translate("CoreMessage",
+                                                "%1 point %2: rejected sample %3 (stale reading, repeats the "
+                                                "previous value: %4); check it, re-teach or re-enable it if "
+                                                "it is right")
                   : QCoreApplication::translate(
                         "CoreMessage",
                         "%1 point %2: rejected samples %3 (stale reading, repeats the "

@@ -164,6 +164,12 @@ TEST_CASE("The paper's two robots: the messages and their numbers", "[message][p
   CHECK(rej->point == 3);
   CHECK(rej->samples == std::vector<int>{6, 7, 10});
   CHECK(rej->stale == std::vector<int>{6});
+  CHECK_THAT(rej->text, Catch::EndsWith("; check them, re-teach or re-enable them if they are right"));
+  Message one = *rej;  // one sample: the sentence in the singular
+  one.samples = {7};
+  one.stale.clear();
+  CHECK(composed(one).text ==
+        "ABB point 3: rejected sample 7; check it, re-teach or re-enable it if it is right");
   // KUKA point 3 is nearly coplanar: the numbers are the fit's own.
   const Message* cop = findCode(res.warning_messages, MessageCode::PointCoplanar);
   REQUIRE(cop);
