@@ -111,7 +111,10 @@ Plan plan(const Problem& pb, const CalibrationOptions& options, const GuidanceOp
         pg.thickness_ratio = f->extent_mm > 0 ? f->thickness_mm / f->extent_mm : 0;
       } else {
         pg.sigma_mm = others_sigma;
-        if (f) pg.fit_error = f->error;
+        if (f) {
+          pg.fit_error = f->error;
+          pg.fit_message = f->error_message;
+        }
         if (!fitted_at.empty()) {
           p = others;
           pg.position_source = "robot's other points";

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "calib/Calibration.h"
+#include "calib/Message.h"
 
 namespace wirecal::calib {
 
@@ -34,6 +35,7 @@ struct PointGuidance {
   // "teach points" (their centroid: the next pose is then only a rough direction).
   std::string position_source = "fit";
   std::string fit_error;       // why the samples it has do not fit (empty when fitted or too few to try)
+  Message fit_message;         // the same as a message, for the wizard's words
   double thickness_ratio = 0;  // teach-point thickness / extent (0: all in one plane)
   double condition = 0;        // ratio of the largest to the smallest eigenvalue of sum u u^T
   double sigma_mm = 0;         // residual scale used for predictions (not fitted: the robot's fitted points')

@@ -1730,6 +1730,10 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
         <translation>%1 Messwerte. Mindestens 4 sind für eine erste Schätzung nötig, 10 oder mehr für eine gute.</translation>
     </message>
     <message>
+        <source>Next pose: about X %1, Y %2, Z %3 mm (robot frame), estimated from this robot&apos;s other points.</source>
+        <translation>Nächste Pose: etwa X %1, Y %2, Z %3 mm (Roboterkoordinaten), geschätzt aus den anderen Punkten dieses Roboters.</translation>
+    </message>
+    <message>
         <source>Point sd now %1 mm (target %2 mm).</source>
         <translation>Punkt-sd jetzt %1 mm (Ziel %2 mm).</translation>
     </message>

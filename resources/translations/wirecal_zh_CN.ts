@@ -1729,6 +1729,10 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
         <translation>%1 个样本。初步估计至少需要 4 个，良好估计需要 10 个或更多。</translation>
     </message>
     <message>
+        <source>Next pose: about X %1, Y %2, Z %3 mm (robot frame), estimated from this robot&apos;s other points.</source>
+        <translation>下一个位姿：约 X %1，Y %2，Z %3 mm（机器人坐标系），根据该机器人的其他标定点估计。</translation>
+    </message>
+    <message>
         <source>Point sd now %1 mm (target %2 mm).</source>
         <translation>当前标定点 sd 为 %1 mm（目标 %2 mm）。</translation>
     </message>

@@ -330,8 +330,17 @@ void TeachPage::refreshGuidance() {
       if (pg.robot == robot() && pg.point == point()) g = &pg;
   if (!g || !g->fitted) {
     quality_->setValue(0);
-    guidance_->setText(
-        tr("%1 samples. At least 4 are needed for a first estimate, 10 or more for a good one.").arg(n));
+    QString text =
+        tr("%1 samples. At least 4 are needed for a first estimate, 10 or more for a good one.").arg(n);
+    // Why the samples taught do not fit (stale readings: the sensor, not the poses).
+    if (g && !g->fit_error.empty()) text += QLatin1Char('\n') + messageText(g->fit_message);
+    // Placed by this robot's fitted points, the next pose can be suggested already.
+    if (g && g->position_source == "robot's other points")
+      text +=
+          QLatin1Char('\n') +
+          tr("Next pose: about X %1, Y %2, Z %3 mm (robot frame), estimated from this robot's other points.")
+              .arg(mm(g->next_pose_mm.x(), 0), mm(g->next_pose_mm.y(), 0), mm(g->next_pose_mm.z(), 0));
+    guidance_->setText(text);
     return;
   }
   const calib::GuidanceOptions go;
