@@ -1,5 +1,6 @@
 #include "SessionCommands.h"
 
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -38,22 +39,34 @@ int bad(const std::string& m) {
   return kBadInput;
 }
 
-// The database of --db, else the wizard's default. Only an import creates one: the other commands
-// read, and a mistyped path must not look like an empty database. A file that is not a database (or
-// a damaged one) is bad input.
+// The database of --db, else $WIRECAL_DB, else the wizard's default.
+std::string dbPath(const Args& a, std::string* whence) {
+  const auto it = a.values.find("--db");
+  if (it != a.values.end()) {
+    *whence = "check the path";
+    return it->second;
+  }
+  *whence = qEnvironmentVariableIsEmpty("WIRECAL_DB") ? "the wizard's default; import a session, or give --db"
+                                                      : "from WIRECAL_DB; check it";
+  return store::Store::defaultPath();
+}
+
+bool dbExists(const std::string& path) {
+  return QFileInfo::exists(QString::fromStdString(path));
+}
+
+// Only an import creates a database: the other commands read, and a mistyped path must not leave an
+// empty database behind. A file that is not a database (or a damaged one) is bad input.
 enum class Create { No, Yes };
 std::unique_ptr<store::Store> openStore(const Args& a, int& code, Create create = Create::No) {
-  const auto it = a.values.find("--db");
-  const bool given = it != a.values.end();
-  const std::string path = given ? it->second : store::Store::defaultPath();
-  if (create == Create::No && !std::filesystem::exists(path)) {
-    std::cerr << "wirecal-cli: there is no session database at " << path
-              << (given ? " (check the path)" : " yet (the wizard's default; import a session, or give --db)")
-              << "\n";
+  std::string whence;
+  const std::string path = dbPath(a, &whence);
+  if (create == Create::No && !dbExists(path)) {
+    std::cerr << "wirecal-cli: there is no session database at " << path << " (" << whence << ")\n";
     code = kBadInput;
     return nullptr;
   }
-  if (create == Create::Yes && !given) {
+  if (create == Create::Yes && !a.values.count("--db")) {
     std::error_code ec;
     std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
   }
@@ -76,10 +89,17 @@ int sessionsList(const std::vector<std::string>& argv) {
   std::string error;
   auto args = parse(argv, {"--db"}, {"--json"}, error);
   if (!args) return bad("sessions list: " + error);
-  int code = kOk;
-  auto store = openStore(*args, code);
-  if (!store) return code;
-  const auto rows = store->listSessions();
+  // No database yet: no sessions (as before), said on stderr, and no empty database made.
+  std::vector<store::SessionRow> rows;
+  std::string whence;
+  if (const std::string path = dbPath(*args, &whence); !dbExists(path)) {
+    std::cerr << "wirecal-cli: there is no session database at " << path << " yet (" << whence << ")\n";
+  } else {
+    int code = kOk;
+    auto store = openStore(*args, code);
+    if (!store) return code;
+    rows = store->listSessions();
+  }
   if (args->has("--json")) {
     QJsonArray list;
     for (const auto& r : rows) {

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include <QCoreApplication>
 #include <QCryptographicHash>
 
 #include <fstream>
@@ -54,8 +55,7 @@ const char* kUsage =
     "                     --format FORMAT [--frame-method M] [--estimate-offset] [--name NAME] [--output "
     "FILE]\n"
     "      FORMAT: abb-rapid abb-moc kuka fanuc ur staubli yaskawa json csv matrix\n"
-    "      FILE: a measurement CSV or a session file; without --reference, the session's reference\n"
-    "            robot, else the first robot in the file\n";
+    "      FILE: a measurement CSV or a session file; --reference defaults to the first robot in it\n";
 
 std::string usageText() {
   return std::string(kUsage) + wirecal::cli::kSensorUsage + wirecal::cli::kSessionUsage;
@@ -85,8 +85,9 @@ std::optional<wirecal::geometry::Vec3> parseXyz(const std::string& text) {
 }
 
 // Imports a measurement CSV or a session file and builds the solver's input; on failure prints why and
-// sets the exit code. Without --reference: a session file's own reference robot, else the first robot.
-std::optional<wirecal::calib::Problem> loadProblem(const std::string& input, std::string reference,
+// sets the exit code. Without --reference, the first robot in the file (the contract's rule, for a
+// session file too).
+std::optional<wirecal::calib::Problem> loadProblem(const std::string& input, const std::string& reference,
                                                    int& code) {
   auto imported = wirecal::session::importInputFile(input);
   if (auto* e = std::get_if<wirecal::session::ImportError>(&imported)) {
@@ -95,7 +96,6 @@ std::optional<wirecal::calib::Problem> loadProblem(const std::string& input, std
     return std::nullopt;
   }
   const auto& session = std::get<wirecal::session::Session>(imported);
-  if (reference.empty()) reference = session.reference;
   auto problem = session.toProblem(reference);
   if (!problem) {
     std::string names;
@@ -222,12 +222,11 @@ int tcp(const std::vector<std::string>& argv) {
   std::vector<wirecal::calib::FlangePose> poses;
   for (const auto& row : std::get<std::vector<wirecal::session::FlangePoseRow>>(imported))
     poses.push_back({row.pose, row.R, row.position_mm});
-  if (poses.size() < 4) {  // too little input, as for solve: bad input, not a failed computation
-    std::cerr << "wirecal-cli: " << args->values["--input"] << ": " << poses.size()
-              << " flange poses; at least 4 with clearly different orientations are needed\n";
+  const auto r = wirecal::calib::calibrateTcp(poses);
+  if (!r.ok && poses.size() < wirecal::calib::kMinTcpPoses) {  // too little input, as for solve: exit 2
+    std::cerr << "wirecal-cli: " << args->values["--input"] << ": " << r.error << "\n";
     return kBadInput;
   }
-  const auto r = wirecal::calib::calibrateTcp(poses);
   if (!r.ok) {
     std::cerr << "wirecal-cli: the TCP calibration failed: " << r.error << "\n";
     return kFailed;
@@ -398,10 +397,12 @@ static int run(std::vector<std::string> args) {
     std::cout << "wirecal-cli " << WIRECAL_VERSION << "\n";
     return kOk;
   }
-  // --help anywhere (wirecal-cli solve --help) prints the usage.
-  if (cmd == "--help" || cmd == "-h" || cmd == "help" ||
-      std::find_if(args.begin(), args.end(),
-                   [](const std::string& a) { return a == "--help" || a == "-h"; }) != args.end()) {
+  // --help right after the command (wirecal-cli solve --help, session import --help) prints the
+  // usage; later it may be an option's value (--name -h), which the command then judges.
+  const auto help = [](const std::string& a) { return a == "--help" || a == "-h"; };
+  const bool two_words = cmd == "session" || cmd == "sessions" || cmd == "sensor";
+  if (cmd == "--help" || cmd == "-h" || cmd == "help" || (!args.empty() && help(args[0])) ||
+      (two_words && args.size() > 1 && help(args[1]))) {
     std::cout << usageText();
     return kOk;
   }
@@ -430,6 +431,9 @@ static int run(std::vector<std::string> args) {
 }
 
 int main(int argc, char** argv) {
+  // The wizard's names: its application data folder, and so its default session database.
+  QCoreApplication::setOrganizationName(QStringLiteral("WireCal"));
+  QCoreApplication::setApplicationName(QStringLiteral("WireCal"));
   int code = kFailed;
   try {
     code = run(std::vector<std::string>(argv + 1, argv + argc));

@@ -13,9 +13,9 @@ namespace wirecal::calib {
 TcpResult calibrateTcp(const std::vector<FlangePose>& poses, const TcpOptions& options) {
   TcpResult res;
   const auto n = static_cast<Eigen::Index>(poses.size());
-  if (n < 4) {
-    res.error =
-        std::to_string(n) + " flange poses; at least 4 with clearly different orientations are needed";
+  if (poses.size() < kMinTcpPoses) {
+    res.error = std::to_string(n) + " flange poses; at least " + std::to_string(kMinTcpPoses) +
+                " with clearly different orientations are needed";
     return res;
   }
   Eigen::MatrixXd A(3 * n, 6);

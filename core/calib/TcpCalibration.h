@@ -20,6 +20,9 @@ struct FlangePose {
   Vec3 f_mm = Vec3::Zero();   // flange position in the base frame
 };
 
+// Fewer flange poses than this do not determine the tool offset and the fixed point.
+inline constexpr size_t kMinTcpPoses = 4;
+
 struct TcpOptions {
   double max_rms_mm = 1.0;         // warn when the poses miss a common point by more than this (RMS)
   double min_spread_deg = 20.0;    // warn when no two orientations differ by more than this

@@ -10,7 +10,12 @@ std::string notReplaceableReason(const std::string& path) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);  // follows links
   switch (st.type()) {
-    case fs::file_type::not_found:
+    case fs::file_type::not_found: {
+      const fs::path parent = fs::path(path).parent_path();
+      if (!parent.empty() && !fs::is_directory(parent, ec))
+        return "the folder " + parent.string() + " does not exist";
+      return {};
+    }
     case fs::file_type::regular:
       return {};
     case fs::file_type::directory:

@@ -6,9 +6,9 @@
 
 namespace wirecal::session {
 
-// Empty when `path` may be replaced by a new file: it does not exist yet, or it is a regular file (or
-// a link to one). Else why not ("it is a named pipe, not a file"): renaming a new file over a
-// device, a pipe or a folder would destroy it instead of writing into it.
+// Empty when `path` may be replaced by a new file: it does not exist yet (in a folder that does), or
+// it is a regular file (or a link to one). Else why not ("it is a named pipe, not a file"): renaming
+// a new file over a device, a pipe or a folder would destroy it instead of writing into it.
 std::string notReplaceableReason(const std::string& path);
 
 // False with `error` (naming the file and the reason) when the file cannot be written (also when it is

@@ -9,12 +9,16 @@
 #include <QStringDecoder>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
+#include <sstream>
 #include <string_view>
 #include <tuple>
 
 #include "session/AtomicFile.h"
+#include "session/CsvTable.h"
 
 namespace wirecal::session {
 
@@ -225,20 +229,27 @@ std::optional<Session> readSessionFile(const std::string& path, std::string* err
 }
 
 ImportResult importInputFile(const std::string& path) {
-  bool json = false;
-  if (std::ifstream in(path, std::ios::binary); in) {
-    char head[256];
-    in.read(head, sizeof head);
-    std::string_view h(head, static_cast<size_t>(in.gcount()));
-    if (h.substr(0, 3) == "\xEF\xBB\xBF") h.remove_prefix(3);
-    const size_t first = h.find_first_not_of(" \t\r\n");
-    json = first != std::string_view::npos && h[first] == '{';
+  // Read once: the input may be a pipe (--input /dev/stdin, <(...)), which cannot be read twice.
+  const std::string source = csvSourceName(path);
+  std::ifstream in;
+  if (auto e = openCsvFile(path, "measurement CSV or session", in))
+    return ImportError{source, e->line, e->column, e->message};
+  const std::string content{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) return ImportError{source, 0, "", "reading the file failed; check it and try again"};
+  std::string_view h(content);
+  if (h.substr(0, 3) == "\xEF\xBB\xBF") h.remove_prefix(3);
+  const size_t first = h.find_first_not_of(" \t\r\n");
+  if (first != std::string_view::npos && h[first] == '{') {
+    std::string error;
+    auto session = sessionFromJson(content, &error);
+    if (!session) return ImportError{"", 0, "", path + ": " + error};
+    return *session;
   }
-  if (!json) return importMeasurementCsvFile(path);
-  std::string error;
-  auto s = readSessionFile(path, &error);
-  if (!s) return ImportError{"", 0, "", error};
-  return *s;
+  std::istringstream csv(content);
+  ImportResult result = importMeasurementCsv(csv, source);
+  if (auto* session = std::get_if<Session>(&result))
+    session->name = std::filesystem::path(path).stem().string();
+  return result;
 }
 
 bool writeSessionFile(const std::string& path, const Session& session, std::string* error) {

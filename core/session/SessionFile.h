@@ -19,7 +19,8 @@ std::optional<Session> sessionFromJson(const std::string& json, std::string* err
 std::optional<Session> readSessionFile(const std::string& path, std::string* error);
 // A measurement CSV or a session file, told apart by what the file holds (not its name): a session
 // file is a JSON object, its first character after a byte order mark and white space '{', which no
-// measurement CSV begins with. Errors as importMeasurementCsvFile's and readSessionFile's.
+// measurement CSV begins with. Errors as importMeasurementCsvFile's and readSessionFile's. The file is
+// read once, so a pipe will do.
 ImportResult importInputFile(const std::string& path);
 // Atomic: the old file stays intact if anything fails.
 bool writeSessionFile(const std::string& path, const Session& session, std::string* error);

@@ -142,10 +142,11 @@ int Store::schemaVersion() {
 
 std::string Store::defaultDataDir() {
   if (const QString env = qEnvironmentVariable("WIRECAL_DATA_DIR"); !env.isEmpty()) return env.toStdString();
-  // Spelled out rather than AppDataLocation, which depends on the application's names (the wizard's
-  // are WireCal/WireCal; the command line's would be its file name).
-  return QDir(QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation))
-      .filePath(QStringLiteral("WireCal/WireCal/sessions"))
+  // The application data folder of organisation and application "WireCal" (set by both programs
+  // before this is asked), as the wizard has always used it: ~/.local/share/WireCal/WireCal on Linux,
+  // the roaming AppData folder on Windows.
+  return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+      .filePath(QStringLiteral("sessions"))
       .toStdString();
 }
 

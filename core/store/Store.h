@@ -52,8 +52,9 @@ class Store {
   Store& operator=(const Store&) = delete;
 
   static int schemaVersion();  // of this software
-  // Where the wizard keeps its sessions by default: $WIRECAL_DATA_DIR, else WireCal/WireCal/sessions in
-  // the user's data folder (~/.local/share on Linux).
+  // Where the wizard keeps its sessions by default: $WIRECAL_DATA_DIR, else "sessions" in the
+  // application data folder (~/.local/share/WireCal/WireCal on Linux). The caller sets the
+  // organisation and application name to "WireCal" first, as the wizard and the command line do.
   static std::string defaultDataDir();
   // The default database, the same for the wizard and the command line: $WIRECAL_DB, else
   // wirecal.sqlite in defaultDataDir().

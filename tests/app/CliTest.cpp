@@ -64,12 +64,17 @@ TEST_CASE("Output that cannot be written is a failure with a message, never a si
 }
 
 TEST_CASE("--help after a command prints the usage", "[cli]") {
-  for (const char* args : {"solve --help", "export -h", "session import --help"}) {
+  for (const char* args : {"solve --help", "export -h", "session import --help", "sensor read -h"}) {
     INFO(args);
     const auto r = run(args);
     CHECK(r.code == 0);
     CHECK_THAT(r.out, Catch::Contains("usage:") && Catch::Contains("wirecal-cli solve --input FILE"));
   }
+  // As an option's value it is a value: judged by the command, not taken for help.
+  const auto name = run("export --input " + shared("mao2023/dual_robot.csv") +
+                        " --robot ABB --what pose --format kuka --name -h");
+  CHECK(name.code == 2);
+  CHECK_THAT(name.out, Catch::Contains("--name may hold letters, digits and underscores only"));
 }
 
 TEST_CASE("solve prints the ABB pose in the KUKA frame with rejected samples and warnings", "[cli]") {

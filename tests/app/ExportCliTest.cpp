@@ -194,8 +194,8 @@ TEST_CASE("export: errors say what is wrong, and a failed export leaves the targ
 
   r = runCommand(kCli + " export --input " + kDual + " --robot ABB --what pose --format kuka --output " +
                  (dir / "no" / "such" / "dir.dat").string());
-  CHECK(r.code == 1);
-  CHECK_THAT(r.out, Catch::Contains("cannot write"));
+  CHECK(r.code == 2);  // a bad --output, found before solving
+  CHECK_THAT(r.out, Catch::Contains("cannot write") && Catch::Contains("does not exist"));
 
   // A named pipe, or a folder, as --output: refused before anything is computed, and left as it is.
   const fs::path fifo = dir / "pipe";

@@ -110,7 +110,8 @@ TEST_CASE("session import, list, show and export round trip without loss", "[ses
     REQUIRE(e2.out.find("DECL FRAME") != std::string::npos);
     CHECK(body(e1.out) == body(e2.out));
   }
-  // Without --reference: the first robot, or the session's own reference robot when it names one.
+  // Without --reference: the first robot in the file, as the contract says, even when the session
+  // names another as its reference.
   auto s4 = runCommand(kCli + " solve --input " + odd + " --json");
   REQUIRE(s4.code == 0);
   CHECK(json(s4.out)[QStringLiteral("reference")].toString() == QStringLiteral("ABB"));
@@ -123,8 +124,16 @@ TEST_CASE("session import, list, show and export round trip without loss", "[ses
   }
   s4 = runCommand(kCli + " solve --input " + odd + " --json");
   REQUIRE(s4.code == 0);
-  CHECK(json(s4.out)[QStringLiteral("reference")].toString() == QStringLiteral("KUKA"));
-  CHECK(json(s1.out)[QStringLiteral("robots")] == json(s4.out)[QStringLiteral("robots")]);
+  CHECK(json(s4.out)[QStringLiteral("reference")].toString() == QStringLiteral("ABB"));
+  // Read from a pipe: the file is read once.
+  const auto piped =
+      runCommand("cat " + odd + " | " + kCli + " solve --input /dev/stdin --reference KUKA --json");
+  REQUIRE(piped.code == 0);
+  CHECK(json(s1.out)[QStringLiteral("robots")] == json(piped.out)[QStringLiteral("robots")]);
+  const auto piped_csv =
+      runCommand("cat " + kDual + " | " + kCli + " solve --input /dev/stdin --reference KUKA --json");
+  REQUIRE(piped_csv.code == 0);
+  CHECK(json(s1.out)[QStringLiteral("robots")] == json(piped_csv.out)[QStringLiteral("robots")]);
   // A damaged session file is named in the error.
   std::ofstream(odd, std::ios::trunc) << "{\"schema\": \"wirecal.session/1\", \"robots\": [";
   const auto s5 = runCommand(kCli + " solve --input " + odd);
@@ -144,7 +153,7 @@ TEST_CASE("session import is all or nothing, and bad databases and ids get clear
   // Nothing was imported, not even an empty database; reading commands do not make one either.
   CHECK_FALSE(fs::exists(db));
   for (const std::string& cmd :
-       {" sessions list --db " + db, " session show --id x --db " + db,
+       {" session show --id x --db " + db,
         " session export --id x --output " + (dir / "x.csv").string() + " --db " + db}) {
     INFO(cmd);
     r = runCommand(kCli + cmd);
@@ -152,6 +161,12 @@ TEST_CASE("session import is all or nothing, and bad databases and ids get clear
     CHECK_THAT(r.out, Catch::Contains("there is no session database at " + db + " (check the path)"));
     CHECK_FALSE(fs::exists(db));
   }
+  // Listing a database not made yet: no sessions, as ever, and a note; still nothing created.
+  r = runCommand(kCli + " sessions list --json --db " + db);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("there is no session database at " + db + " yet (check the path)"));
+  CHECK(json(r.out)[QStringLiteral("sessions")].toArray().isEmpty());
+  CHECK_FALSE(fs::exists(db));
   const std::string good = (dir / "good.csv").string();
   std::ofstream(good) << "robot,point,sample,wire_length_mm,x_mm,y_mm,z_mm\nA,1,1,500,1,2,3\n";
   REQUIRE(runCommand(kCli + " session import --db " + db + " --input " + good).code == 0);
@@ -312,9 +327,10 @@ TEST_CASE("Without --db the command line uses the wizard's database", "[session-
   // The wizard's default: WireCal/WireCal/sessions/wirecal.sqlite in the user's data folder.
   const std::string env = "env -u WIRECAL_DB -u WIRECAL_DATA_DIR XDG_DATA_HOME=" + dir.string() + " ";
   auto r = runCommand(env + kCli + " sessions list");
-  CHECK(r.code == 2);
+  CHECK(r.code == 0);
   CHECK_THAT(r.out, Catch::Contains("there is no session database at " + dir.string() +
-                                    "/WireCal/WireCal/sessions/wirecal.sqlite yet"));
+                                    "/WireCal/WireCal/sessions/wirecal.sqlite yet (the wizard's default"));
+  CHECK_FALSE(fs::exists(dir / "WireCal"));
   r = runCommand(env + kCli + " session import --input " + kDual);
   REQUIRE(r.code == 0);
   CHECK(fs::exists(dir / "WireCal" / "WireCal" / "sessions" / "wirecal.sqlite"));
