@@ -9,7 +9,8 @@ add_library(wirecal_session STATIC
   SessionFile.cpp
   TcpText.cpp
   CsvExport.cpp
-  History.cpp)
+  History.cpp
+  SampleChecks.cpp)
 add_library(WireCal::session ALIAS wirecal_session)
 target_include_directories(wirecal_session PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(wirecal_session PUBLIC WireCal::calib Qt6::Core PRIVATE WireCal::flags)

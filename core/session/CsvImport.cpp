@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "session/CsvTable.h"
+#include "session/SampleChecks.h"
 
 namespace wirecal::session {
 
@@ -28,72 +29,6 @@ std::string ImportError::toString() const {
 }
 
 namespace {
-
-bool digitsAt(std::string_view t, size_t at, size_t n) {
-  if (t.size() < at + n) return false;
-  for (size_t i = at; i < at + n; ++i)
-    if (t[i] < '0' || t[i] > '9') return false;
-  return true;
-}
-
-// ISO 8601 as the wizard writes it (2026-12-13T21:15:30Z) and its usual variants: a date alone, a
-// space for the T, minutes without seconds, fractions of a second, Z or an offset (+01:00, +0100).
-bool isIso8601(std::string_view t) {
-  if (!(digitsAt(t, 0, 4) && t.size() >= 10 && t[4] == '-' && digitsAt(t, 5, 2) && t[7] == '-' &&
-        digitsAt(t, 8, 2)))
-    return false;
-  size_t i = 10;
-  if (i == t.size()) return true;
-  if (!(t[i] == 'T' || t[i] == ' ') || !digitsAt(t, i + 1, 2) || t.size() < i + 6 || t[i + 3] != ':' ||
-      !digitsAt(t, i + 4, 2))
-    return false;
-  i += 6;
-  if (i < t.size() && t[i] == ':') {
-    if (!digitsAt(t, i + 1, 2)) return false;
-    i += 3;
-    if (i < t.size() && (t[i] == '.' || t[i] == ',')) {
-      ++i;
-      const size_t start = i;
-      while (i < t.size() && t[i] >= '0' && t[i] <= '9')
-        ++i;
-      if (i == start) return false;
-    }
-  }
-  if (i == t.size()) return true;
-  if (t[i] == 'Z') return i + 1 == t.size();
-  if (t[i] != '+' && t[i] != '-') return false;
-  const std::string_view z = t.substr(i + 1);
-  return (z.size() == 2 && digitsAt(z, 0, 2)) || (z.size() == 4 && digitsAt(z, 0, 4)) ||
-         (z.size() == 5 && digitsAt(z, 0, 2) && z[2] == ':' && digitsAt(z, 3, 2));
-}
-
-// Lengths and coordinates of a robot cell, in mm: a kilometre is far beyond any, and a number like
-// 1e308 would overflow the solver's squares. Most likely metres or micrometres were written.
-std::optional<std::string> withinReach(std::string_view text, double mm) {
-  if (std::abs(mm) <= 1e6) return std::nullopt;
-  return quotedForMessage(text) +
-         " mm is more than a kilometre; lengths and TCP coordinates are in mm "
-         "(check the unit)";
-}
-
-// Register words in hex, separated by blanks, each with or without 0x: "4416 1234", "0x4416 0x1234".
-bool isHexWords(std::string_view t) {
-  bool any = false;
-  size_t i = 0;
-  while (i < t.size()) {
-    if (t[i] == ' ' || t[i] == '\t') {
-      ++i;
-      continue;
-    }
-    if (t.size() > i + 1 && t[i] == '0' && (t[i + 1] == 'x' || t[i + 1] == 'X')) i += 2;
-    const size_t start = i;
-    while (i < t.size() && std::isxdigit(static_cast<unsigned char>(t[i])))
-      ++i;
-    if (i == start || i - start > 8 || (i < t.size() && t[i] != ' ' && t[i] != '\t')) return false;
-    any = true;
-  }
-  return any;
-}
 
 constexpr std::array<std::string_view, 7> kRequired = {"robot", "point", "sample", "wire_length_mm",
                                                        "x_mm",  "y_mm",  "z_mm"};
@@ -166,11 +101,8 @@ class Importer {
             s.robot = v;
             if (trimCsvBlanks(v).empty())
               msg = "the robot name is empty; enter the name of the robot that took this sample";
-            else if (std::any_of(v.begin(), v.end(),
-                                 [](char ch) { return static_cast<unsigned char>(ch) < 0x20 && ch != '\t'; }))
-              msg =
-                  "the robot name holds a control character (a byte below 0x20); enter the name as plain "
-                  "text";
+            else if (auto bad = robotNameProblem(v))
+              msg = *bad;
             break;
           case Col::kPoint:
             msg = parseCsvPositiveInt(v, s.point);
@@ -183,19 +115,19 @@ class Importer {
             if (!msg && !(s.wire_length_mm > 0))
               msg = quotedForMessage(v) +
                     " is not positive; a wire length is greater than 0 mm (check the sensor reading)";
-            if (!msg) msg = withinReach(v, s.wire_length_mm);
+            if (!msg && beyondReach(s.wire_length_mm)) msg = quotedForMessage(v) + " mm " + kBeyondReach;
             break;
           case Col::kX:
             msg = parseCsvDouble(v, s.tcp_mm.x());
-            if (!msg) msg = withinReach(v, s.tcp_mm.x());
+            if (!msg && beyondReach(s.tcp_mm.x())) msg = quotedForMessage(v) + " mm " + kBeyondReach;
             break;
           case Col::kY:
             msg = parseCsvDouble(v, s.tcp_mm.y());
-            if (!msg) msg = withinReach(v, s.tcp_mm.y());
+            if (!msg && beyondReach(s.tcp_mm.y())) msg = quotedForMessage(v) + " mm " + kBeyondReach;
             break;
           case Col::kZ:
             msg = parseCsvDouble(v, s.tcp_mm.z());
-            if (!msg) msg = withinReach(v, s.tcp_mm.z());
+            if (!msg && beyondReach(s.tcp_mm.z())) msg = quotedForMessage(v) + " mm " + kBeyondReach;
             break;
           case Col::kEnabled:
             msg = parseCsvFlag(v, true, "1 (use the sample) or 0 (leave it out)", s.enabled);

@@ -19,6 +19,7 @@
 
 #include "session/AtomicFile.h"
 #include "session/CsvTable.h"
+#include "session/SampleChecks.h"
 
 namespace wirecal::session {
 
@@ -153,6 +154,7 @@ std::optional<Session> sessionFromJson(const std::string& json, std::string* err
     const QJsonObject o = v.toObject();
     Robot r{s(o[k("name")]), s(o[k("brand")])};
     if (r.name.empty()) return fail("a robot has no name");
+    if (auto bad = robotNameProblem(r.name)) return fail("robot '" + r.name + "': " + *bad);
     if (ss.findRobot(r.name)) return fail("robot '" + r.name + "' appears twice");
     ss.robots.push_back(r);
   }
@@ -193,11 +195,19 @@ std::optional<Session> sessionFromJson(const std::string& json, std::string* err
       return fail(where + ": wire_length_mm must be > 0 (the wire's length in mm), not " +
                   o[k("wire_length_mm")].toVariant().toString().toStdString());
     if (!readVec(o[k("tcp_mm")], x.tcp_mm)) return fail(where + ": tcp_mm must be [x, y, z] in mm");
+    // The checks of the measurement CSV: what one way in accepts, the other does.
+    if (beyondReach(x.wire_length_mm)) return fail(where + ": wire_length_mm " + kBeyondReach);
+    for (int c = 0; c < 3; ++c)
+      if (beyondReach(x.tcp_mm[c])) return fail(where + ": tcp_mm " + kBeyondReach);
     x.enabled = o[k("enabled")].toBool(true);
     x.validation = o[k("validation")].toBool(false);
     x.reason = s(o[k("reason")]);
     x.timestamp = s(o[k("timestamp")]);
     x.raw = s(o[k("raw")]);
+    if (!x.timestamp.empty() && !isIso8601(x.timestamp))
+      return fail(where + ": timestamp '" + x.timestamp + "' is not an ISO 8601 time (2026-12-13T21:15:30Z)");
+    if (!x.raw.empty() && !isHexWords(x.raw))
+      return fail(where + ": raw '" + x.raw + "' is not the sensor's register words in hex ('4416 1234')");
     const QJsonObject notes = o[k("notes")].toObject();
     for (auto it = notes.begin(); it != notes.end(); ++it)
       x.notes.emplace_back(it.key().toStdString(), it.value().toString().toStdString());

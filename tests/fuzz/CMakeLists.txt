@@ -16,6 +16,7 @@ add_library(wirecal_fuzz_parsers STATIC
   ${_core}/session/Session.cpp
   ${_core}/session/CsvTable.cpp
   ${_core}/session/CsvImport.cpp
+  ${_core}/session/SampleChecks.cpp
   ${_core}/session/CsvExport.cpp
   ${_core}/session/PoseCsvImport.cpp
   ${_core}/session/AtomicFile.cpp

@@ -111,6 +111,24 @@ TEST_CASE("Bad session files say what is wrong", "[session]") {
       R"({"schema":"wirecal.session/1","robots":[{"name":"A"}],"points":[{"number":1},{"number":2},{"number":1}]})",
       &error));
   CHECK_THAT(error, Catch::Contains("calibration point 1 appears twice"));
+  // The CSV's value checks: kilometre-sized numbers, control characters, timestamp and raw.
+  const std::string head =
+      R"({"schema":"wirecal.session/1","robots":[{"name":"A"}],"samples":[{"robot":"A","point":1,"sample":1,)";
+  for (const auto& [sample, what] : std::vector<std::pair<std::string, std::string>>{
+           {R"("wire_length_mm":5,"tcp_mm":[1e308,0,0]})", "tcp_mm is more than a kilometre"},
+           {R"("wire_length_mm":2e6,"tcp_mm":[0,0,0]})", "wire_length_mm is more than a kilometre"},
+           {R"("wire_length_mm":5,"tcp_mm":[0,0,0],"timestamp":"yesterday"})", "not an ISO 8601 time"},
+           {R"("wire_length_mm":5,"tcp_mm":[0,0,0],"raw":"zzzz"})", "register words in hex"}}) {
+    INFO(sample);
+    CHECK_FALSE(sessionFromJson(head + sample + "]}", &error));
+    CHECK_THAT(error, Catch::Contains("sample 1 (robot 'A', point 1, sample 1)") && Catch::Contains(what));
+  }
+  CHECK_FALSE(sessionFromJson(R"({"schema":"wirecal.session/1","robots":[{"name":"A\u0001B"}]})", &error));
+  CHECK_THAT(error, Catch::Contains("control character"));
+  CHECK(sessionFromJson(
+      head +
+          R"("wire_length_mm":5,"tcp_mm":[0,0,0],"timestamp":" 2026-12-13T21:15:30Z","raw":"4416 0x1234"}]})",
+      &error));
   CHECK_FALSE(sessionFromJson(
       R"({"schema":"wirecal.session/1","robots":[{"name":"A"}],"samples":[{"robot":"A","point":1,"sample":1,"wire_length_mm":5,"tcp_mm":[0,0,0]},{"robot":"A","point":1,"sample":1,"wire_length_mm":6,"tcp_mm":[0,0,0]}]})",
       &error));
