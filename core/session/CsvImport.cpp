@@ -1,9 +1,6 @@
 #include "session/CsvImport.h"
 
-#include <algorithm>
 #include <array>
-#include <cctype>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -95,6 +92,10 @@ class Importer {
       const std::string& v = fields[c];
       const std::string& name = names_[c];
       std::optional<std::string> msg = csvUtf8Error(v);
+      const auto reach = [&v](double mm) -> std::optional<std::string> {
+        if (!beyondReach(mm)) return std::nullopt;
+        return quotedForMessage(v) + " mm " + kBeyondReach;
+      };
       if (!msg) {
         switch (kinds_[c]) {
           case Col::kRobot:
@@ -115,19 +116,19 @@ class Importer {
             if (!msg && !(s.wire_length_mm > 0))
               msg = quotedForMessage(v) +
                     " is not positive; a wire length is greater than 0 mm (check the sensor reading)";
-            if (!msg && beyondReach(s.wire_length_mm)) msg = quotedForMessage(v) + " mm " + kBeyondReach;
+            if (!msg) msg = reach(s.wire_length_mm);
             break;
           case Col::kX:
             msg = parseCsvDouble(v, s.tcp_mm.x());
-            if (!msg && beyondReach(s.tcp_mm.x())) msg = quotedForMessage(v) + " mm " + kBeyondReach;
+            if (!msg) msg = reach(s.tcp_mm.x());
             break;
           case Col::kY:
             msg = parseCsvDouble(v, s.tcp_mm.y());
-            if (!msg && beyondReach(s.tcp_mm.y())) msg = quotedForMessage(v) + " mm " + kBeyondReach;
+            if (!msg) msg = reach(s.tcp_mm.y());
             break;
           case Col::kZ:
             msg = parseCsvDouble(v, s.tcp_mm.z());
-            if (!msg && beyondReach(s.tcp_mm.z())) msg = quotedForMessage(v) + " mm " + kBeyondReach;
+            if (!msg) msg = reach(s.tcp_mm.z());
             break;
           case Col::kEnabled:
             msg = parseCsvFlag(v, true, "1 (use the sample) or 0 (leave it out)", s.enabled);
