@@ -30,6 +30,9 @@ LiveReadout::LiveReadout(QWidget* parent) : QWidget(parent) {
   detail_->setObjectName(QStringLiteral("sensorDetail"));
   detail_->setWordWrap(true);
   detail_->setAlignment(Qt::AlignCenter);
+  // Room for two lines at all times: a wrapped fault text ("Nothing answers at this address: check the
+  // address, the port and that the sensor is on") was squeezed into one line's height and clipped.
+  detail_->setMinimumHeight(2 * detail_->fontMetrics().lineSpacing() + 4);
   lay->addWidget(value_);
   lay->addWidget(state_);
   lay->addWidget(detail_);
