@@ -134,6 +134,14 @@ TEST_CASE("The demo flow end to end: teach 3 points x 2 robots over Modbus TCP, 
       for (int j = 0; j < 10; ++j) {
         INFO("point " << point << " robot " << robot << " sample " << j + 1 << ": "
                       << find<QLabel>(&w, "captureFeedback")->text().toStdString());
+        if (point == 2 && robot == 0 && j == 2) {
+          // Two samples of point 2: not fitted yet, but point 1 places it: a first next pose is offered.
+          REQUIRE(waitUntil([&] { return !c.solving(); }, 5000));
+          QTest::qWait(100);
+          const std::string g = find<QLabel>(&w, "guidance")->text().toStdString();
+          CHECK_THAT(g, Catch::Contains("2 samples. At least 4 are needed") &&
+                            Catch::Contains("estimated from this robot's other points"));
+        }
         REQUIRE(teachOne(&w, j % 2 == 0));
         ++captures;
       }
