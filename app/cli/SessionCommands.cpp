@@ -180,8 +180,8 @@ int sessionCommand(const std::string& verb, const std::vector<std::string>& argv
     if (verb == "export" && !args->values.count("--output"))
       return bad("session export: --output FILE is required");
     if (verb == "export") {
-      if (const auto why = session::notReplaceableReason(args->values["--output"]); !why.empty())
-        return bad("session export: cannot write " + args->values["--output"] + ": " + why);
+      if (const auto why = session::cannotReplaceMessage(args->values["--output"]); !why.empty())
+        return bad("session export: " + why);
     }
     int code = kOk;
     auto store = openStore(*args, code);
@@ -227,8 +227,8 @@ int sessionCommand(const std::string& verb, const std::vector<std::string>& argv
     if (!args) return bad("session report: " + error);
     if (!args->values.count("--id")) return bad("session report: --id ID is required");
     if (!args->values.count("--output")) return bad("session report: --output FILE.pdf is required");
-    if (const auto why = session::notReplaceableReason(args->values["--output"]); !why.empty())
-      return bad("session report: cannot write " + args->values["--output"] + ": " + why);
+    if (const auto why = session::cannotReplaceMessage(args->values["--output"]); !why.empty())
+      return bad("session report: " + why);
     int code = kOk;
     auto store = openStore(*args, code);
     if (!store) return code;

@@ -265,8 +265,8 @@ int exportCommand(const std::vector<std::string>& argv) {
   if (!args) return usageError("export: " + error);
   auto& v = args->values;
   if (v.count("--output")) {
-    if (const auto why = wirecal::session::notReplaceableReason(v["--output"]); !why.empty()) {
-      std::cerr << "wirecal-cli: export: cannot write " << v["--output"] << ": " << why << "\n";
+    if (const auto why = wirecal::session::cannotReplaceMessage(v["--output"]); !why.empty()) {
+      std::cerr << "wirecal-cli: export: " << why << "\n";
       return kBadInput;
     }
   }

@@ -529,10 +529,7 @@ ReportOutcome writeReport(const ReportInput& in, const std::string& path) {
   doc.addResource(QTextDocument::ImageResource, QUrl(QStringLiteral("wirecal:scene")), scene);
   doc.setHtml(h);
 
-  if (const std::string why = session::notReplaceableReason(path); !why.empty()) {
-    out.error = "cannot write " + path + ": " + why;
-    return out;
-  }
+  if (out.error = session::cannotReplaceMessage(path); !out.error.empty()) return out;
   QSaveFile file(qs(path));
   if (!file.open(QIODevice::WriteOnly)) {
     out.error = "cannot write " + path + ": " + file.errorString().toStdString();

@@ -32,6 +32,11 @@ std::string notReplaceableReason(const std::string& path) {
   }
 }
 
+std::string cannotReplaceMessage(const std::string& path) {
+  const std::string why = notReplaceableReason(path);
+  return why.empty() ? why : "cannot write " + path + ": " + why;
+}
+
 bool writeFileAtomic(const std::string& path, const std::string& content, std::string* error) {
   QSaveFile f(QString::fromStdString(path));
   auto fail = [&](const QString& why) {
@@ -39,8 +44,8 @@ bool writeFileAtomic(const std::string& path, const std::string& content, std::s
     f.cancelWriting();
     return false;
   };
-  if (const std::string why = notReplaceableReason(path); !why.empty()) {
-    if (error) *error = "cannot write " + path + ": " + why;
+  if (std::string why = cannotReplaceMessage(path); !why.empty()) {
+    if (error) *error = std::move(why);
     return false;
   }
   if (!f.open(QIODevice::WriteOnly)) return fail(f.errorString());

@@ -10,6 +10,8 @@ namespace wirecal::session {
 // it is a regular file (or a link to one). Else why not ("it is a named pipe, not a file"): renaming
 // a new file over a device, a pipe or a folder would destroy it instead of writing into it.
 std::string notReplaceableReason(const std::string& path);
+// The same as the error every writer gives: "cannot write PATH: why", or empty.
+std::string cannotReplaceMessage(const std::string& path);
 
 // False with `error` (naming the file and the reason) when the file cannot be written (also when it is
 // not a regular file, see above); the target is then unchanged.
