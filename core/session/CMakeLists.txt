@@ -10,7 +10,9 @@ add_library(wirecal_session STATIC
   TcpText.cpp
   CsvExport.cpp
   History.cpp
-  SampleChecks.cpp)
+  SampleChecks.cpp
+  SessionEditor.cpp
+  FileStorage.cpp)
 add_library(WireCal::session ALIAS wirecal_session)
 target_include_directories(wirecal_session PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(wirecal_session PUBLIC WireCal::calib Qt6::Core PRIVATE WireCal::flags)

@@ -52,6 +52,9 @@ struct Session {
   std::vector<Robot> robots;             // in order of first appearance
   std::vector<CalibrationPoint> points;  // sorted by number
   std::vector<Sample> samples;           // in input order
+  // Samples the operator deleted, kept so that their numbers are never used again and a delete can be
+  // undone; never solved, never exported.
+  std::vector<Sample> deleted_samples;
 
   const Robot* findRobot(const std::string& name) const;
   int robotIndex(const std::string& name) const;  // -1 when absent

@@ -13,13 +13,14 @@
 #include <cmath>
 #include <functional>
 
+#include "session/SessionEditor.h"
 #include "session/SessionFile.h"
 
 namespace wirecal::store {
 
 namespace {
 
-constexpr int kSchemaVersion = 1;
+constexpr int kSchemaVersion = 2;
 
 // Text as bound to the database. Never a null QString: Qt SQL binds a null string as NULL, and every
 // text column is NOT NULL. A leading U+FEFF is content here, but Qt's UTF-8 decoder and SQLite's UTF-16
@@ -66,6 +67,11 @@ const std::vector<std::vector<const char*>> kMigrations = {
         "hash TEXT "
         "NOT NULL, operator TEXT NOT NULL)",
     },
+    {
+        // A deleted sample stays, marked with when it was deleted, so that its number is never used again
+        // and the delete can be undone; '' for a sample in use.
+        "ALTER TABLE samples ADD COLUMN deleted TEXT NOT NULL DEFAULT ''",
+    },
 };
 
 }  // namespace
@@ -85,6 +91,41 @@ struct Store::Impl {
     return true;
   }
 
+  bool writeSetup(const session::Session& s, std::string* err);
+
+  // Marks a sample in use deleted at `when`, or ('' for when) a deleted one in use again; a sample that
+  // is not there (in use, or deleted) is an error.
+  bool markDeleted(const std::string& id, const std::string& robot, int point, int sample,
+                   const std::string& when, std::string* error) {
+    return transaction(
+        [&](std::string* err) {
+          QSqlQuery query(db());
+          query.prepare(QStringLiteral(
+              "UPDATE samples SET deleted = ? WHERE session_id = ? AND robot = ? AND point = ? "
+              "AND sample = ? AND (deleted = '') = ?"));
+          query.addBindValue(q(when));
+          query.addBindValue(q(id));
+          query.addBindValue(q(robot));
+          query.addBindValue(point);
+          query.addBindValue(sample);
+          query.addBindValue(when.empty() ? 0 : 1);
+          if (!query.exec()) {
+            if (err) *err = "database: " + query.lastError().text().toStdString();
+            return false;
+          }
+          if (query.numRowsAffected() != 1) {
+            if (err)
+              *err = std::string("database: no ") + (when.empty() ? "deleted " : "") + "sample " +
+                     std::to_string(sample) + " of point " + std::to_string(point) + " for " + robot +
+                     " in session " + id;
+            return false;
+          }
+          return true;
+        },
+        error);
+  }
+  bool deleteRows(const char* table, const std::string& id, std::string* err);
+
   bool transaction(const std::function<bool(std::string*)>& body, std::string* error) {
     QSqlDatabase d = db();
     if (!d.transaction()) {
@@ -103,12 +144,20 @@ struct Store::Impl {
     return true;
   }
 
-  bool insertSample(const std::string& id, const session::Sample& s, std::string* error) {
+  // Inserted, or updated in place when (robot, point, sample) exists. deleted: '' for a sample in use,
+  // else when it was deleted.
+  bool insertSample(const std::string& id, const session::Sample& s, std::string* error,
+                    const std::string& deleted = {}) {
     QSqlQuery query(db());
     query.prepare(QStringLiteral(
-        "INSERT OR REPLACE INTO samples (session_id, robot, point, sample, wire_length_mm, x_mm, y_mm, z_mm, "
-        "enabled, "
-        "reason, validation, timestamp, raw, notes) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)"));
+        "INSERT INTO samples (session_id, robot, point, sample, wire_length_mm, x_mm, y_mm, z_mm, enabled, "
+        "reason, validation, timestamp, raw, notes, deleted) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+        "?, ?) "
+        "ON CONFLICT (session_id, robot, point, sample) DO UPDATE SET wire_length_mm = "
+        "excluded.wire_length_mm, "
+        "x_mm = excluded.x_mm, y_mm = excluded.y_mm, z_mm = excluded.z_mm, enabled = excluded.enabled, "
+        "reason = excluded.reason, validation = excluded.validation, timestamp = excluded.timestamp, "
+        "raw = excluded.raw, notes = excluded.notes, deleted = excluded.deleted"));
     QString notes = QStringLiteral("");
     for (const auto& [k, v] : s.notes)
       notes += q(k) + QLatin1Char('\x1f') + q(v) + QLatin1Char('\x1e');
@@ -116,7 +165,7 @@ struct Store::Impl {
          {QVariant(q(id)), QVariant(q(s.robot)), QVariant(s.point), QVariant(s.sample),
           QVariant(s.wire_length_mm), QVariant(s.tcp_mm.x()), QVariant(s.tcp_mm.y()), QVariant(s.tcp_mm.z()),
           QVariant(s.enabled ? 1 : 0), QVariant(q(s.reason)), QVariant(s.validation ? 1 : 0),
-          QVariant(q(s.timestamp)), QVariant(q(s.raw)), QVariant(notes)})
+          QVariant(q(s.timestamp)), QVariant(q(s.raw)), QVariant(notes), QVariant(q(deleted))})
       query.addBindValue(v);
     if (!query.exec()) {
       if (error) *error = "database: cannot save a sample: " + query.lastError().text().toStdString();
@@ -233,6 +282,63 @@ std::unique_ptr<Store> Store::open(const std::string& path, std::string* error) 
   return s;
 }
 
+bool Store::Impl::writeSetup(const session::Session& s, std::string* err) {
+  QSqlQuery query(db());
+  query.prepare(QStringLiteral(
+      "INSERT INTO sessions (id, name, cell, operator, created, reference, status, sensor, "
+      "revision_of) VALUES (?, ?, ?, ?, ?, ?, ?, ?, NULL) ON CONFLICT(id) DO UPDATE SET name = "
+      "excluded.name, cell = excluded.cell, operator = excluded.operator, reference = "
+      "excluded.reference, status = excluded.status, sensor = excluded.sensor"));
+  for (const std::string& v :
+       {s.id, s.name, s.cell, s.operator_name, s.created.empty() ? session::nowIso8601() : s.created,
+        s.reference, s.status.empty() ? std::string("teaching") : s.status, s.sensor})
+    query.addBindValue(q(v));
+  if (!query.exec()) {
+    if (err) *err = "database: cannot save the session: " + query.lastError().text().toStdString();
+    return false;
+  }
+  if (!deleteRows("robots", s.id, err) || !deleteRows("points", s.id, err)) return false;
+  for (size_t i = 0; i < s.robots.size(); ++i) {
+    QSqlQuery r(db());
+    r.prepare(QStringLiteral("INSERT INTO robots (session_id, position, name, brand) VALUES (?, ?, ?, ?)"));
+    r.addBindValue(q(s.id));
+    r.addBindValue(static_cast<int>(i));
+    r.addBindValue(q(s.robots[i].name));
+    r.addBindValue(q(s.robots[i].brand));
+    if (!r.exec()) {
+      if (err) *err = "database: " + r.lastError().text().toStdString();
+      return false;
+    }
+  }
+  for (const auto& p : s.points) {
+    QSqlQuery r(db());
+    r.prepare(QStringLiteral(
+        "INSERT INTO points (session_id, number, nominal_x, nominal_y, nominal_z, instruction) "
+        "VALUES (?, ?, ?, ?, ?, ?)"));
+    r.addBindValue(q(s.id));
+    r.addBindValue(p.number);
+    for (int k = 0; k < 3; ++k)
+      r.addBindValue(p.nominal_G_mm ? QVariant((*p.nominal_G_mm)[k]) : QVariant());
+    r.addBindValue(q(p.instruction));
+    if (!r.exec()) {
+      if (err) *err = "database: " + r.lastError().text().toStdString();
+      return false;
+    }
+  }
+  return true;
+}
+
+bool Store::Impl::deleteRows(const char* table, const std::string& id, std::string* err) {
+  QSqlQuery del(db());
+  del.prepare(QStringLiteral("DELETE FROM %1 WHERE session_id = ?").arg(QLatin1String(table)));
+  del.addBindValue(q(id));
+  if (!del.exec()) {
+    if (err) *err = "database: " + del.lastError().text().toStdString();
+    return false;
+  }
+  return true;
+}
+
 bool Store::saveSession(const session::Session& s, std::string* error) {
   if (s.id.empty()) {
     if (error) *error = "the session has no id";
@@ -240,66 +346,23 @@ bool Store::saveSession(const session::Session& s, std::string* error) {
   }
   return d_->transaction(
       [&](std::string* err) {
-        QSqlQuery query(d_->db());
-        query.prepare(
-            QStringLiteral("INSERT INTO sessions (id, name, cell, operator, created, reference, status, "
-                           "sensor, revision_of) VALUES "
-                           "(?, ?, ?, ?, ?, ?, ?, ?, NULL) ON CONFLICT(id) DO UPDATE SET name = "
-                           "excluded.name, cell = excluded.cell, "
-                           "operator = excluded.operator, reference = excluded.reference, status = "
-                           "excluded.status, sensor = "
-                           "excluded.sensor"));
-        for (const std::string& v :
-             {s.id, s.name, s.cell, s.operator_name, s.created.empty() ? session::nowIso8601() : s.created,
-              s.reference, s.status.empty() ? std::string("teaching") : s.status, s.sensor})
-          query.addBindValue(q(v));
-        if (!query.exec()) {
-          if (err) *err = "database: cannot save the session: " + query.lastError().text().toStdString();
-          return false;
-        }
-        for (const char* table : {"robots", "points", "samples"}) {
-          QSqlQuery del(d_->db());
-          del.prepare(QStringLiteral("DELETE FROM %1 WHERE session_id = ?").arg(QLatin1String(table)));
-          del.addBindValue(q(s.id));
-          if (!del.exec()) {
-            if (err) *err = "database: " + del.lastError().text().toStdString();
-            return false;
-          }
-        }
-        for (size_t i = 0; i < s.robots.size(); ++i) {
-          QSqlQuery r(d_->db());
-          r.prepare(
-              QStringLiteral("INSERT INTO robots (session_id, position, name, brand) VALUES (?, ?, ?, ?)"));
-          r.addBindValue(q(s.id));
-          r.addBindValue(static_cast<int>(i));
-          r.addBindValue(q(s.robots[i].name));
-          r.addBindValue(q(s.robots[i].brand));
-          if (!r.exec()) {
-            if (err) *err = "database: " + r.lastError().text().toStdString();
-            return false;
-          }
-        }
-        for (const auto& p : s.points) {
-          QSqlQuery r(d_->db());
-          r.prepare(
-              QStringLiteral("INSERT INTO points (session_id, number, nominal_x, nominal_y, nominal_z, "
-                             "instruction) VALUES (?, ?, ?, "
-                             "?, ?, ?)"));
-          r.addBindValue(q(s.id));
-          r.addBindValue(p.number);
-          for (int k = 0; k < 3; ++k)
-            r.addBindValue(p.nominal_G_mm ? QVariant((*p.nominal_G_mm)[k]) : QVariant());
-          r.addBindValue(q(p.instruction));
-          if (!r.exec()) {
-            if (err) *err = "database: " + r.lastError().text().toStdString();
-            return false;
-          }
-        }
+        if (!d_->writeSetup(s, err) || !d_->deleteRows("samples", s.id, err)) return false;
         for (const auto& x : s.samples)
           if (!d_->insertSample(s.id, x, err)) return false;
+        const std::string now = session::nowIso8601();
+        for (const auto& x : s.deleted_samples)
+          if (!d_->insertSample(s.id, x, err, now)) return false;
         return true;
       },
       error);
+}
+
+bool Store::saveSetup(const session::Session& s, std::string* error) {
+  if (s.id.empty()) {
+    if (error) *error = "the session has no id";
+    return false;
+  }
+  return d_->transaction([&](std::string* err) { return d_->writeSetup(s, err); }, error);
 }
 
 bool Store::saveSample(const std::string& id, const session::Sample& sample, std::string* error) {
@@ -308,22 +371,12 @@ bool Store::saveSample(const std::string& id, const session::Sample& sample, std
 
 bool Store::deleteSample(const std::string& id, const std::string& robot, int point, int sample,
                          std::string* error) {
-  return d_->transaction(
-      [&](std::string* err) {
-        QSqlQuery query(d_->db());
-        query.prepare(QStringLiteral(
-            "DELETE FROM samples WHERE session_id = ? AND robot = ? AND point = ? AND sample = ?"));
-        query.addBindValue(q(id));
-        query.addBindValue(q(robot));
-        query.addBindValue(point);
-        query.addBindValue(sample);
-        if (!query.exec()) {
-          if (err) *err = "database: " + query.lastError().text().toStdString();
-          return false;
-        }
-        return true;
-      },
-      error);
+  return d_->markDeleted(id, robot, point, sample, session::nowIso8601(), error);
+}
+
+bool Store::restoreSample(const std::string& id, const std::string& robot, int point, int sample,
+                          std::string* error) {
+  return d_->markDeleted(id, robot, point, sample, {}, error);
 }
 
 std::optional<session::Session> Store::loadSession(const std::string& id, std::string* error) const {
@@ -368,7 +421,7 @@ std::optional<session::Session> Store::loadSession(const std::string& id, std::s
   x.prepare(
       QStringLiteral("SELECT robot, point, sample, wire_length_mm, x_mm, y_mm, z_mm, enabled, reason, "
                      "validation, timestamp, raw, "
-                     "notes FROM samples WHERE session_id = ? ORDER BY rowid"));
+                     "notes, deleted FROM samples WHERE session_id = ? ORDER BY rowid"));
   x.addBindValue(q(id));
   x.exec();
   while (x.next()) {
@@ -387,7 +440,7 @@ std::optional<session::Session> Store::loadSession(const std::string& id, std::s
       const auto parts = kv.split(QLatin1Char('\x1f'));
       a.notes.emplace_back(parts.value(0).toStdString(), parts.value(1).toStdString());
     }
-    s.samples.push_back(a);
+    (x.value(13).toString().isEmpty() ? s.samples : s.deleted_samples).push_back(a);
   }
   return s;
 }
@@ -397,7 +450,7 @@ std::vector<SessionRow> Store::listSessions(const SessionFilter& f) const {
   QString sql = QStringLiteral(
       "SELECT id, name, cell, operator, created, status, reference, COALESCE(revision_of, ''), (SELECT "
       "COUNT(*) "
-      "FROM samples WHERE session_id = sessions.id) FROM sessions WHERE 1 = 1");
+      "FROM samples WHERE session_id = sessions.id AND deleted = '') FROM sessions WHERE 1 = 1");
   QVariantList binds;
   if (!f.text.empty()) {
     sql += QStringLiteral(
@@ -489,6 +542,7 @@ std::optional<session::Session> Store::startRevision(const std::string& id, std:
   auto s = loadSession(id, error);
   if (!s) return std::nullopt;
   s->id = session::newSessionId();
+  s->name = session::revisionName(s->name);
   s->created = session::nowIso8601();
   s->status = "teaching";
   if (!saveSession(*s, error)) return std::nullopt;

@@ -60,18 +60,25 @@ class Store {
   // wirecal.sqlite in defaultDataDir().
   static std::string defaultPath();
 
-  // Inserts or replaces a whole session (setup and samples) in one transaction.
+  // Inserts or replaces a whole session (setup, samples and deleted samples) in one transaction.
   bool saveSession(const session::Session& s, std::string* error);
-  // One sample, one transaction: inserted, or replaced when (robot, point, sample) exists.
+  // The session without its samples (name, cell, operator, reference, status, sensor, robots, points).
+  bool saveSetup(const session::Session& s, std::string* error);
+  // One sample, one transaction: inserted, or updated in place when (robot, point, sample) exists.
   bool saveSample(const std::string& session_id, const session::Sample& sample, std::string* error);
+  // A deleted sample is kept, marked deleted, so that its number is never used again (loadSession gives
+  // it in deleted_samples); restoreSample brings it back. Unknown samples are an error.
   bool deleteSample(const std::string& session_id, const std::string& robot, int point, int sample,
                     std::string* error);
+  bool restoreSample(const std::string& session_id, const std::string& robot, int point, int sample,
+                     std::string* error);
   std::optional<session::Session> loadSession(const std::string& id, std::string* error) const;
   std::vector<SessionRow> listSessions(const SessionFilter& filter = {}) const;
   bool hasExports(const std::string& session_id) const;
   // The session this one revises (empty when it is an original or unknown).
   std::string revisionOf(const std::string& session_id) const;
-  // A copy of the session under a new id that links to it (for edits after an export).
+  // A copy of the session under a new id and name (session::revisionName) that links to it (for edits
+  // after an export).
   std::optional<session::Session> startRevision(const std::string& session_id, std::string* error);
   bool recordResult(const std::string& session_id, const ResultRecord& r, std::string* error);
   bool recordExport(const std::string& session_id, const ExportRecord& e, std::string* error);
