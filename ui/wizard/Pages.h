@@ -4,6 +4,8 @@
 #include <QWidget>
 #include <optional>
 #include <set>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "ui/wizard/SessionController.h"
@@ -46,7 +48,8 @@ class StartPage : public QWidget {
   StartPage(SessionController* c, QWidget* parent = nullptr);
   void refresh();
  Q_SIGNALS:
-  void started();  // a session is ready: go to Setup
+  void started();  // a new session is ready: go to Setup
+  void opened();   // an earlier session is open: go on where the operator stopped
   void historyRequested();
 
  private:
@@ -90,8 +93,17 @@ class TeachPage : public QWidget {
   std::string robot() const;
   int point() const;
   void setTcp(const geometry::Vec3& tcp);
+  // Shows (robot, point), as when the operator picks them.
+  void enterAt(const std::string& robot, int point);
   bool captureNow();  // what Enter and the Capture button do; false when refused (message shown)
  private:
+  void clearTcp();
+  void showFeedback(const QString& text, bool ok);
+  QString pasteRefusal() const;
+  // The TCP as typed (or pasted), or nothing with the reason.
+  std::optional<geometry::Vec3> typedTcp(QString* why) const;
+  // False (with the reason shown) for a TCP that needs a second look and has not had it.
+  bool confirmedTcp(const geometry::Vec3& tcp);
   void refreshSamples();
   void refreshGuidance();
   void refreshSensor();
@@ -101,8 +113,10 @@ class TeachPage : public QWidget {
   QComboBox* robot_;
   QLabel* instruction_;
   LiveReadout* live_;
-  QDoubleSpinBox* tcp_[3];
+  QLineEdit* tcp_[3];
   QLineEdit* paste_;
+  std::pair<std::string, int> shown_;      // the robot and point the fields are for
+  std::optional<geometry::Vec3> confirm_;  // a TCP that a second Enter captures despite its concern
   QDoubleSpinBox* manual_;
   QLabel* manual_label_;
   QPushButton *capture_, *demo_pose_, *reject_, *delete_, *undo_;

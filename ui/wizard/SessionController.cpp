@@ -18,8 +18,10 @@
 
 #include "report/Report.h"
 #include "session/CsvExport.h"
+#include "session/FileStorage.h"
 #include "session/ResultJson.h"
 #include "session/SessionFile.h"
+#include "store/StoreStorage.h"
 
 namespace wirecal::ui {
 
@@ -43,6 +45,15 @@ std::string configToJson(const sensor::SensorConfig& c) {
   return QJsonDocument(first).toJson(QJsonDocument::Compact).toStdString();
 }
 
+constexpr const char* kDefaultSensorPreset = "generic-float32";
+
+// The name the demo gives its sensor settings: a session with them is taught on the simulator.
+constexpr const char* kDemoSensorName = "demo simulator";
+
+bool isDemoConfig(const sensor::SensorConfig& c) {
+  return c.name == kDemoSensorName;
+}
+
 std::optional<sensor::SensorConfig> configFromJson(const std::string& json) {
   if (json.empty()) return std::nullopt;
   const std::string doc = R"({"schema":"wirecal.sensor-presets/1","presets":[)" + json + "]}";
@@ -60,10 +71,15 @@ SessionController::SessionController(const QString& data_dir, QObject* parent, c
   const QString db = db_path.isEmpty() ? QDir(data_dir_).filePath(QStringLiteral("wirecal.sqlite")) : db_path;
   std::string error;
   store_ = store::Store::open(db.toStdString(), &error);
-  if (!store_)
+  if (store_) {
+    storage_ = std::make_unique<store::StoreStorage>(*store_);
+  } else {
     store_error_ = tr("The session database cannot be used: %1. Sessions are saved as files in %2 instead.")
                        .arg(qs(error), data_dir_);
-  config_ = *sensor::builtInPreset("generic-float32");
+    storage_ = std::make_unique<session::FileStorage>(data_dir_.toStdString());
+  }
+  editor_ = session::SessionEditor(storage_.get());
+  config_ = *sensor::builtInPreset(kDefaultSensorPreset);
   newSession();
 }
 
@@ -76,26 +92,30 @@ SessionController::~SessionController() {
 
 void SessionController::newSession() {
   stopSensor();
-  session_ = {};
-  session_.id = session::newSessionId();
-  session_.created = session::nowIso8601();
+  stopDemo();
+  session::Session s;
+  s.id = session::newSessionId();
+  s.created = session::nowIso8601();
   // The default name in the operator's language, stored as shown (like the robots' names below).
-  session_.name = tr("Calibration %1").arg(qs(session_.created.substr(0, 10))).toStdString();
-  session_.status = "teaching";
+  s.name = tr("Calibration %1").arg(qs(s.created.substr(0, 10))).toStdString();
+  s.status = "teaching";
   // Default names in the operator's language; the operator renames them on the Setup page.
-  session_.robots = {{tr("Robot %1").arg(1).toStdString(), "abb"},
-                     {tr("Robot %1").arg(2).toStdString(), "kuka"}};
-  session_.reference = session_.robots.front().name;
+  s.robots = {{tr("Robot %1").arg(1).toStdString(), "abb"}, {tr("Robot %1").arg(2).toStdString(), "kuka"}};
+  s.reference = s.robots.front().name;
   for (int k = 1; k <= 3; ++k)
-    session_.points.push_back(
+    s.points.push_back(
         {k, std::nullopt,
          QCoreApplication::translate("SessionController", kDefaultInstructions[k - 1]).toStdString()});
-  read_only_ = false;
-  deleted_.clear();
-  result_.reset();
-  plan_.reset();
+  s.sensor = configToJson(config_);
+  adopt(std::move(s), false);  // stored with its first change, so an untouched new session leaves nothing
   Q_EMIT sessionChanged();
   Q_EMIT solved();
+}
+
+void SessionController::adopt(session::Session s, bool stored) {
+  editor_.reset(std::move(s), stored);
+  result_.reset();
+  plan_.reset();
 }
 
 bool SessionController::openSession(const QString& key, QString* error) {
@@ -107,13 +127,16 @@ bool SessionController::openSession(const QString& key, QString* error) {
     return false;
   }
   stopSensor();
-  session_ = std::move(*s);
-  if (session_.id.empty()) session_.id = session::newSessionId();
-  if (const auto c = configFromJson(session_.sensor)) config_ = *c;
-  deleted_.clear();
-  result_.reset();
-  plan_.reset();
-  read_only_ = false;
+  stopDemo();
+  const bool stored = !s->id.empty();
+  if (!stored) s->id = session::newSessionId();
+  if (const auto c = configFromJson(s->sensor)) config_ = *c;
+  adopt(std::move(*s), stored);
+  // A demo session is taught on its simulator: it starts again with the session.
+  if (isDemoConfig(config_) && !resumeDemo(error)) {
+    Q_EMIT sessionChanged();
+    return false;
+  }
   Q_EMIT sessionChanged();
   solveAsync();
   return true;
@@ -140,7 +163,7 @@ std::vector<SessionSummary> SessionController::listSessions() const {
 
 bool SessionController::openReadOnly(const QString& key, QString* error) {
   if (!openSession(key, error)) return false;
-  read_only_ = true;
+  editor_.setReadOnly(true);
   Q_EMIT sessionChanged();
   return true;
 }
@@ -237,14 +260,14 @@ void SessionController::writeReportAsync(const QString& path, const QByteArray& 
   report::ReportInput input;
   std::string error;
   if (store_) {
-    auto in = report::inputFromStore(*store_, session_.id, &error);
+    auto in = report::inputFromStore(*store_, session().id, &error);
     if (!in) {
       Q_EMIT reportWritten(path, qs(error));
       return;
     }
     input = std::move(*in);
   } else {
-    input.session = session_;
+    input.session = session();
     input.options = options();
   }
   input.snapshot_png = snapshot_png.toStdString();
@@ -259,39 +282,43 @@ void SessionController::writeReportAsync(const QString& path, const QByteArray& 
 }
 
 QString SessionController::sessionKey() const {
-  if (store_) return qs(session_.id);
-  return QDir(data_dir_).filePath(qs(session_.id) + QStringLiteral(".wirecal.json"));
+  if (store_) return qs(session().id);
+  return QDir(data_dir_).filePath(qs(session().id) + QStringLiteral(".wirecal.json"));
 }
 
-void SessionController::autosave() {
-  if (read_only_) return;
-  session_.sensor = configToJson(config_);
-  std::string error;
-  if (store_) {
-    // An exported session is not edited in place: the edit starts a revision linked to it.
-    if (store_->hasExports(session_.id)) {
-      const std::string old = session_.id;
-      const auto rev = store_->startRevision(old, &error);
-      if (!rev) {
-        Q_EMIT message(tr("Could not start a revision: %1").arg(qs(error)));
-        return;
-      }
-      session_.id = rev->id;
-      session_.created = rev->created;
-      session_.status = "teaching";
-      Q_EMIT message(
-          tr("Session %1 was exported: this change starts revision %2").arg(qs(old), qs(session_.id)));
-    }
-    if (!store_->saveSession(session_, &error))
-      Q_EMIT message(tr("Could not save the session: %1").arg(qs(error)));
-    return;
+QString SessionController::editText(const session::EditOutcome& o) const {
+  using session::EditStatus;
+  switch (o.status) {
+    case EditStatus::Done:
+      return {};
+    case EditStatus::ReadOnly:
+      return tr("This session is open read-only: start a new revision to change it.");
+    case EditStatus::UnknownRobot:
+      return tr("Unknown robot %1.").arg(qs(o.key.robot));
+    case EditStatus::UnknownPoint:
+      return tr("There is no point %1 in this session.").arg(o.key.point);
+    case EditStatus::NoSuchSample:
+      return tr("There is no sample %1 of point %2 for %3.")
+          .arg(o.key.sample)
+          .arg(o.key.point)
+          .arg(qs(o.key.robot));
+    case EditStatus::NothingToUndo:
+      return tr("There is no delete to undo.");
+    case EditStatus::StorageFailed:
+      return tr("Could not save the change, so it was not made: %1").arg(qs(o.error));
   }
-  if (!session::writeSessionFile(sessionKey().toStdString(), session_, &error))
-    Q_EMIT message(tr("Could not save the session: %1").arg(qs(error)));
+  return {};
+}
+
+bool SessionController::edited(const session::EditOutcome& o) {
+  if (!o.revision_of.empty())
+    Q_EMIT message(tr("Session %1 was exported, so this change started a revision of it: \"%2\" (%3).")
+                       .arg(qs(o.revision_of), qs(session().name), qs(session().id)));
+  if (!o.ok()) Q_EMIT message(editText(o));
+  return o.ok();
 }
 
 void SessionController::changed(bool resolve) {
-  autosave();
   Q_EMIT sessionChanged();
   if (resolve) solveAsync();
 }
@@ -299,32 +326,23 @@ void SessionController::changed(bool resolve) {
 // ---- setup ----
 
 void SessionController::setInfo(const QString& name, const QString& cell, const QString& op) {
-  session_.name = name.toStdString();
-  session_.cell = cell.toStdString();
-  session_.operator_name = op.toStdString();
+  edited(editor_.setInfo(name.toStdString(), cell.toStdString(), op.toStdString()));
   changed(false);
 }
 
 void SessionController::setRobots(const std::vector<session::Robot>& robots, const QString& reference) {
-  // Samples of a renamed robot follow it (robots are matched by position in the list).
-  for (size_t i = 0; i < robots.size() && i < session_.robots.size(); ++i)
-    if (robots[i].name != session_.robots[i].name)
-      for (auto& s : session_.samples)
-        if (s.robot == session_.robots[i].name) s.robot = robots[i].name;
-  session_.robots = robots;
-  session_.reference = reference.toStdString();
+  edited(editor_.setRobots(robots, reference.toStdString()));
   changed();
 }
 
 void SessionController::setNominal(int point, const std::optional<geometry::Vec3>& n) {
-  for (auto& p : session_.points)
-    if (p.number == point) p.nominal_G_mm = n;
+  edited(editor_.setNominal(point, n));
   changed();
 }
 
 QString SessionController::reference() const {
-  if (!session_.reference.empty()) return qs(session_.reference);
-  return session_.robots.empty() ? QString() : qs(session_.robots.front().name);
+  if (!session().reference.empty()) return qs(session().reference);
+  return session().robots.empty() ? QString() : qs(session().robots.front().name);
 }
 
 // ---- sensor ----
@@ -336,7 +354,7 @@ void SessionController::setSensorMode(SensorMode m) {
 
 void SessionController::setSensorConfig(const sensor::SensorConfig& c) {
   config_ = c;
-  autosave();
+  edited(editor_.setSensor(configToJson(config_)));
 }
 
 void SessionController::startSensor() {
@@ -374,52 +392,79 @@ void SessionController::noteMotion() {
 
 // ---- demo ----
 
-bool SessionController::startDemo(QString* error) {
+bool SessionController::startDemoCell(QString* error) {
   stopSensor();
-  stopDemoSimulator();
+  stopDemo();
   demo_ = sensor::makeDemoCell(1);
   demo_dir_ = std::make_unique<QTemporaryDir>();
   const QString scene = demo_dir_->filePath(QStringLiteral("demo-scene.json"));
-  {
-    QFile f(scene);
-    if (!f.open(QIODevice::WriteOnly) ||
-        f.write(QByteArray::fromStdString(sensor::sceneToJson(demo_->scene))) < 0) {
-      if (error) *error = tr("cannot write the demo scene to %1").arg(scene);
-      return false;
-    }
+  QFile f(scene);
+  if (!f.open(QIODevice::WriteOnly) ||
+      f.write(QByteArray::fromStdString(sensor::sceneToJson(demo_->scene))) < 0 || !f.flush()) {
+    if (error) *error = tr("cannot write the demo scene to %1: %2").arg(scene, f.errorString());
+    stopDemo();
+    return false;
   }
+  f.close();
   sim_port_ = 0;
-  if (!restartDemoSimulator(error)) return false;
-  session_ = {};
-  session_.id = session::newSessionId();
-  session_.created = session::nowIso8601();
-  session_.name = "Demo " + session_.created.substr(0, 16);
-  session_.cell = "Demo cell";
-  session_.operator_name = "Demo";
-  session_.status = "teaching";
-  for (size_t r = 0; r < demo_->scene.robots.size(); ++r)
-    session_.robots.push_back({demo_->scene.robots[r].name, demo_->brands[r]});
-  session_.reference = session_.robots.front().name;
-  for (int k = 1; k <= 3; ++k) {
-    const auto& n = demo_->nominal_G_mm[static_cast<size_t>(k - 1)];
-    session_.points.push_back(
-        {k, geometry::Vec3(n[0], n[1], n[2]),
-         QCoreApplication::translate("SessionController", kDefaultInstructions[k - 1]).toStdString()});
-  }
-  deleted_.clear();
   demo_next_.clear();
-  result_.reset();
-  plan_.reset();
-  read_only_ = false;
+  if (!restartDemoSimulator(error)) {
+    stopDemo();
+    return false;
+  }
   mode_ = SensorMode::Demo;
   config_ = *sensor::builtInPreset("wirecal-sim");
   config_.port = sim_port_;
-  config_.name = "demo simulator";
-  autosave();
+  config_.name = kDemoSensorName;
+  return true;
+}
+
+bool SessionController::startDemo(QString* error) {
+  if (!startDemoCell(error)) return false;
+  session::Session s;
+  s.id = session::newSessionId();
+  s.created = session::nowIso8601();
+  s.name = "Demo " + s.created.substr(0, 16);
+  s.cell = "Demo cell";
+  s.operator_name = "Demo";
+  s.status = "teaching";
+  s.sensor = configToJson(config_);
+  for (size_t r = 0; r < demo_->scene.robots.size(); ++r)
+    s.robots.push_back({demo_->scene.robots[r].name, demo_->brands[r]});
+  s.reference = s.robots.front().name;
+  for (int k = 1; k <= 3; ++k) {
+    const auto& n = demo_->nominal_G_mm[static_cast<size_t>(k - 1)];
+    s.points.push_back(
+        {k, geometry::Vec3(n[0], n[1], n[2]),
+         QCoreApplication::translate("SessionController", kDefaultInstructions[k - 1]).toStdString()});
+  }
+  adopt(std::move(s), false);  // stored with its first capture: a demo only looked at leaves nothing behind
   startSensor();
   Q_EMIT sessionChanged();
   Q_EMIT solved();
   return true;
+}
+
+bool SessionController::resumeDemo(QString* error) {
+  QString why;
+  if (!startDemoCell(&why)) {
+    if (error) *error = tr("This is a demo session, and its sensor simulator could not start: %1").arg(why);
+    return false;
+  }
+  // The virtual pendant goes on with the poses not used yet.
+  for (const auto& r : session().robots)
+    for (const auto& p : session().points)
+      demo_next_[{r.name, p.number}] = editor_.nextSampleNumber(r.name, p.number) - 1;
+  return true;
+}
+
+void SessionController::stopDemo() {
+  stopDemoSimulator();
+  demo_.reset();
+  demo_dir_.reset();
+  demo_next_.clear();
+  if (mode_ == SensorMode::Demo) mode_ = SensorMode::Modbus;
+  if (isDemoConfig(config_)) config_ = *sensor::builtInPreset(kDefaultSensorPreset);
 }
 
 bool SessionController::demoRunning() const {
@@ -504,21 +549,17 @@ std::optional<geometry::Vec3> SessionController::nextDemoPose(const std::string&
 // ---- teaching ----
 
 std::vector<const session::Sample*> SessionController::samples(const std::string& robot, int point) const {
-  std::vector<const session::Sample*> out;
-  for (const auto& s : session_.samples)
-    if (s.robot == robot && s.point == point) out.push_back(&s);
-  std::sort(out.begin(), out.end(), [](auto* a, auto* b) { return a->sample < b->sample; });
-  return out;
+  return editor_.samples(robot, point);
 }
 
 CaptureOutcome SessionController::capture(const std::string& robot, int point, const geometry::Vec3& tcp,
                                           std::optional<double> manual_length, bool validation) {
   CaptureOutcome o;
-  if (read_only_) {
+  if (readOnly()) {
     o.message = tr("This session is open read-only: start a new revision to add samples.");
     return o;
   }
-  if (!session_.findRobot(robot)) {
+  if (!session().findRobot(robot)) {
     o.message = tr("Unknown robot %1.").arg(qs(robot));
     return o;
   }
@@ -532,75 +573,88 @@ CaptureOutcome SessionController::capture(const std::string& robot, int point, c
   s.tcp_mm = tcp;
   s.validation = validation;
   s.timestamp = session::nowIso8601();
-  if (mode_ == SensorMode::Manual || manual_length) {
-    if (!manual_length || !(*manual_length > 0)) {
-      o.message = tr("Enter the wire length in mm.");
-      return o;
-    }
-    s.wire_length_mm = *manual_length;
-  } else {
-    if (!poller_) {
-      o.message = tr("The sensor is not connected: go back to Setup and test the connection.");
-      return o;
-    }
-    const sensor::Capture c = poller_->capture(true);
-    if (!c.ok) {
-      o.message = captureText(c);
-      return o;
-    }
-    if (!(c.length_mm > 0)) {
-      // A wire length is positive: the sensor's offset or scale is wrong, or the wire is not drawn.
-      o.message = tr("The sensor reads %1 mm, but a wire length is greater than 0 mm: check the sensor's "
-                     "scale and offset in Setup, or draw the wire out.")
-                      .arg(QLocale().toString(c.length_mm, 'f', 2));
-      return o;
-    }
-    s.wire_length_mm = c.length_mm;
-    s.raw = c.reading.rawHex();
+  if (!readWire(s, manual_length, &o.message)) return o;
+  const auto e = editor_.capture(s);
+  if (!edited(e)) {
+    o.message = editText(e);
+    return o;
   }
-  int next = 1;
-  for (const auto& x : session_.samples)
-    if (x.robot == robot && x.point == point) next = std::max(next, x.sample + 1);
-  s.sample = next;
-  session_.samples.push_back(s);
   o.ok = true;
-  o.sample = next;
+  o.sample = e.key.sample;
   o.message = tr("Captured sample %1 of point %2 for %3: %4 mm")
-                  .arg(next)
+                  .arg(e.key.sample)
                   .arg(point)
                   .arg(qs(robot))
-                  .arg(QString::number(s.wire_length_mm, 'f', 2));
+                  .arg(QLocale().toString(s.wire_length_mm, 'f', 2));
+  if (!e.revision_of.empty())
+    o.message +=
+        QLatin1Char(' ') + tr("Session %1 was exported, so this capture started its revision \"%2\".")
+                               .arg(qs(e.revision_of), qs(session().name));
   changed();
   return o;
 }
 
+bool SessionController::readWire(session::Sample& s, std::optional<double> manual_length, QString* why) {
+  if (mode_ == SensorMode::Manual || manual_length) {
+    if (!manual_length || !(*manual_length > 0)) {
+      *why = tr("Enter the wire length in mm.");
+      return false;
+    }
+    s.wire_length_mm = *manual_length;
+    return true;
+  }
+  if (!poller_) {
+    *why = tr("The sensor is not connected: go back to Setup and test the connection.");
+    return false;
+  }
+  const sensor::Capture c = poller_->capture(true);
+  if (!c.ok) {
+    *why = captureText(c);
+    return false;
+  }
+  if (!(c.length_mm > 0)) {
+    // A wire length is positive: the sensor's offset or scale is wrong, or the wire is not drawn.
+    *why = tr("The sensor reads %1 mm, but a wire length is greater than 0 mm: check the sensor's "
+              "scale and offset in Setup, or draw the wire out.")
+               .arg(QLocale().toString(c.length_mm, 'f', 2));
+    return false;
+  }
+  s.wire_length_mm = c.length_mm;
+  s.raw = c.reading.rawHex();
+  return true;
+}
+
 void SessionController::setSampleEnabled(const std::string& robot, int point, int sample, bool enabled,
                                          const QString& reason) {
-  for (auto& s : session_.samples)
-    if (s.robot == robot && s.point == point && s.sample == sample) {
-      s.enabled = enabled;
-      s.reason = enabled ? std::string() : reason.toStdString();
-    }
-  changed();
+  if (edited(editor_.setEnabled({robot, point, sample}, enabled, reason.toStdString()))) changed();
 }
 
-bool SessionController::deleteSample(const std::string& robot, int point, int sample) {
-  const auto it = std::find_if(
-      session_.samples.begin(), session_.samples.end(),
-      [&](const session::Sample& s) { return s.robot == robot && s.point == point && s.sample == sample; });
-  if (it == session_.samples.end()) return false;
-  deleted_.push_back(*it);
-  session_.samples.erase(it);
-  changed();
-  return true;
+CaptureOutcome SessionController::deleteSample(const std::string& robot, int point, int sample) {
+  CaptureOutcome o;
+  const auto e = editor_.remove({robot, point, sample});
+  o.sample = sample;
+  o.ok = edited(e);
+  o.message = o.ok ? tr("Sample %1 of point %2 for %3 deleted. Undo delete brings it back.")
+                         .arg(sample)
+                         .arg(point)
+                         .arg(qs(robot))
+                   : editText(e);
+  if (o.ok) changed();
+  return o;
 }
 
-bool SessionController::undoDelete() {
-  if (deleted_.empty()) return false;
-  session_.samples.push_back(deleted_.back());
-  deleted_.pop_back();
-  changed();
-  return true;
+CaptureOutcome SessionController::undoDelete() {
+  CaptureOutcome o;
+  const auto e = editor_.undoRemove();
+  o.sample = e.key.sample;
+  o.ok = edited(e);
+  o.message = o.ok ? tr("Sample %1 of point %2 for %3 is back, as it was before the delete.")
+                         .arg(e.key.sample)
+                         .arg(e.key.point)
+                         .arg(qs(e.key.robot))
+                   : editText(e);
+  if (o.ok) changed();
+  return o;
 }
 
 // ---- results ----
@@ -621,7 +675,7 @@ void SessionController::solveAsync() {
     solve_again_ = true;
     return;
   }
-  auto problem = session_.toProblem(reference().toStdString());
+  auto problem = session().toProblem(reference().toStdString());
   if (!problem) return;
   solving_ = true;
   const calib::CalibrationOptions o = options();
@@ -640,8 +694,8 @@ void SessionController::solveAsync() {
     plan_ = out.plan;
     partial_ = out.partial;
     // Every complete result is committed with what produced it (once per distinct input).
-    if (store_ && !out.partial && out.result && out.result->ok() && !read_only_) {
-      const auto last = store_->latestResult(session_.id);
+    if (store_ && !out.partial && out.result && out.result->ok() && !readOnly() && editor_.stored()) {
+      const auto last = store_->latestResult(session().id);
       if (!last || last->input_hash != out.input_hash) {
         std::string error;
         store::ResultRecord record;
@@ -650,7 +704,7 @@ void SessionController::solveAsync() {
         record.software = std::string("WireCal ") + WIRECAL_VERSION;
         record.input_hash = out.input_hash;
         record.json = out.json;
-        if (!store_->recordResult(session_.id, record, &error))
+        if (!store_->recordResult(session().id, record, &error))
           Q_EMIT message(tr("Could not record the result: %1").arg(qs(error)));
       }
     }
@@ -680,7 +734,7 @@ void SessionController::solveAsync() {
 
 session::SceneData SessionController::scene() const {
   // While teaching, the partial result holds the point fits made so far.
-  return session::buildScene(session_, reference().toStdString(), result_.get());
+  return session::buildScene(session(), reference().toStdString(), result_.get());
 }
 
 // ---- export ----
@@ -699,8 +753,8 @@ exporters::ExportResult SessionController::exportText(const std::string& robot,
     return r;
   }
   exporters::ExportMeta meta = sel.meta;
-  meta.source = "session " + session_.name + " (" + session_.id + "), cell " + session_.cell + ", operator " +
-                session_.operator_name;
+  const auto& s = session();
+  meta.source = "session " + s.name + " (" + s.id + "), cell " + s.cell + ", operator " + s.operator_name;
   meta.software = std::string("WireCal ") + WIRECAL_VERSION;
   r = exporters::exportTransform(sel.T, format, meta);
   if (!r.ok && error) *error = qs(r.error);
@@ -709,16 +763,19 @@ exporters::ExportResult SessionController::exportText(const std::string& robot,
 
 void SessionController::recordExport(const QString& format, const QString& text, const QString& where) {
   std::string error;
+  // The export is recorded against the session as exported: stored first, if it was not yet.
+  if (!editor_.stored() && !edited(editor_.setStatus(session().status))) return;
   if (store_) {
     store::ExportRecord record;
     record.format = format.toStdString();
     record.text = text.toStdString();
-    record.operator_name = session_.operator_name;
-    if (!store_->saveSession(session_, &error) || !store_->recordExport(session_.id, record, &error))
+    record.operator_name = session().operator_name;
+    if (!store_->recordExport(session().id, record, &error)) {
       Q_EMIT message(tr("Could not record the export: %1").arg(qs(error)));
+      return;
+    }
   }
-  session_.status = "exported";
-  if (!store_) autosave();
+  if (session().status != "exported") edited(editor_.setStatus("exported"));
   Q_EMIT message(tr("Exported %1 (%2)").arg(format, where));
 }
 

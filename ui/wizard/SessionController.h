@@ -22,6 +22,7 @@
 #include "session/History.h"
 #include "session/SceneModel.h"
 #include "session/Session.h"
+#include "session/SessionEditor.h"
 #include "store/Store.h"
 
 namespace wirecal::ui {
@@ -63,10 +64,12 @@ class SessionController : public QObject {
   void newSession();
   bool openSession(const QString& key, QString* error);
   std::vector<SessionSummary> listSessions() const;
-  const session::Session& session() const { return session_; }
+  const session::Session& session() const { return editor_.session(); }
   QString sessionKey() const;  // what listSessions() calls the current session
-  bool readOnly() const { return read_only_; }
-  void setReadOnly(bool ro) { read_only_ = ro; }
+  bool readOnly() const { return editor_.readOnly(); }
+  void setReadOnly(bool ro) { editor_.setReadOnly(ro); }
+  // Where the operator stopped teaching the current session (its latest capture), if anywhere.
+  std::optional<session::SampleKey> resumeAt() const { return editor_.resumeAt(); }
 
   // ---- setup ----
   void setInfo(const QString& name, const QString& cell, const QString& operator_name);
@@ -98,10 +101,15 @@ class SessionController : public QObject {
   // Captures the live reading (median of the steady window) or, in manual mode, manual_length_mm.
   CaptureOutcome capture(const std::string& robot, int point, const geometry::Vec3& tcp_mm,
                          std::optional<double> manual_length_mm = std::nullopt, bool validation = false);
+  // Why a TCP should be looked at again before it is captured (the origin, an earlier sample's).
+  session::TcpCheck checkTcp(const std::string& robot, int point, const geometry::Vec3& tcp_mm) const {
+    return editor_.checkTcp(robot, point, tcp_mm);
+  }
   void setSampleEnabled(const std::string& robot, int point, int sample, bool enabled, const QString& reason);
-  bool deleteSample(const std::string& robot, int point, int sample);
-  bool undoDelete();
-  bool canUndoDelete() const { return !deleted_.empty(); }
+  // What happened, in the operator's words (also sent as message()).
+  CaptureOutcome deleteSample(const std::string& robot, int point, int sample);
+  CaptureOutcome undoDelete();
+  bool canUndoDelete() const { return editor_.canUndo(); }
   std::vector<const session::Sample*> samples(const std::string& robot, int point) const;
 
   // ---- results ----
@@ -149,20 +157,27 @@ class SessionController : public QObject {
   void reportWritten(const QString& path, const QString& error);  // error empty: written
 
  private:
-  void autosave();
+  // Reports an edit that failed (or started a revision); true when it was made.
+  bool edited(const session::EditOutcome& o);
   void changed(bool resolve = true);
+  void adopt(session::Session s, bool stored);  // the session to edit from now on
+  bool startDemoCell(QString* error);  // the demo cell and its simulator, for a new or a reopened session
+  bool resumeDemo(QString* error);     // a demo session reopened: its simulator again
+  void stopDemo();                     // the simulator and the demo cell go
+  QString editText(const session::EditOutcome& o) const;
+  // The wire length of a capture: the sensor's steady median, or the one typed in manual mode.
+  bool readWire(session::Sample& s, std::optional<double> manual_length, QString* why);
   calib::CalibrationOptions options() const;
 
   QString data_dir_;
   std::unique_ptr<store::Store> store_;
+  std::unique_ptr<session::SessionStorage> storage_;  // the store's, or session files in data_dir
   QString store_error_;
-  session::Session session_;
-  bool read_only_ = false;
+  session::SessionEditor editor_;
   SensorMode mode_ = SensorMode::Modbus;
   sensor::SensorConfig config_;
   std::unique_ptr<sensor::SensorPoller> poller_;
   sensor::SensorStatus status_;
-  std::vector<session::Sample> deleted_;
   std::optional<geometry::Vec3> point_of_use_;
   std::shared_ptr<const calib::CalibrationResult> result_;
   std::shared_ptr<const calib::Plan> plan_;

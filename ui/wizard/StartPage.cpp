@@ -124,7 +124,7 @@ StartPage::StartPage(SessionController* c, QWidget* parent) : QWidget(parent), c
       info_->setText(tr("Cannot open the session: %1").arg(error));
       return;
     }
-    Q_EMIT started();
+    Q_EMIT opened();
   };
   connect(open_, &QPushButton::clicked, this, openSelected);
   connect(sessions_, &QTableWidget::cellDoubleClicked, this, openSelected);

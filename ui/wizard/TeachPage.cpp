@@ -29,6 +29,18 @@ namespace {
 QString mm(double v, int decimals = 2) {
   return QLocale().toString(v, 'f', decimals);
 }
+
+// A number as the operator typed it: in the display language's notation (1295,78 in German) or with
+// a decimal point; never with group separators, so that nothing is guessed.
+std::optional<double> parseNumber(const QString& text) {
+  for (QLocale locale : {QLocale(), QLocale::c()}) {
+    locale.setNumberOptions(QLocale::RejectGroupSeparator);
+    bool ok = false;
+    const double v = locale.toDouble(text.trimmed(), &ok);
+    if (ok && std::isfinite(v)) return v;
+  }
+  return std::nullopt;
+}
 }  // namespace
 
 TeachPage::TeachPage(SessionController* c, QWidget* parent) : QWidget(parent), c_(c) {
@@ -64,13 +76,10 @@ TeachPage::TeachPage(SessionController* c, QWidget* parent) : QWidget(parent), c
   auto* tf = new QFormLayout(tcpBox);
   const char* axes[3] = {"X", "Y", "Z"};
   for (int i = 0; i < 3; ++i) {
-    tcp_[i] = new QDoubleSpinBox(tcpBox);
+    tcp_[i] = new QLineEdit(tcpBox);
     tcp_[i]->setObjectName(QStringLiteral("tcp%1").arg(QLatin1String(axes[i])));
-    tcp_[i]->setRange(-20000, 20000);
-    tcp_[i]->setDecimals(3);
-    tcp_[i]->setSuffix(tr(" mm"));
-    tcp_[i]->setKeyboardTracking(false);
-    tf->addRow(QString::fromLatin1(axes[i]), tcp_[i]);
+    tcp_[i]->setPlaceholderText(tr("%1 in mm, as the pendant shows it").arg(QLatin1String(axes[i])));
+    tf->addRow(tr("%1 (mm)").arg(QLatin1String(axes[i])), tcp_[i]);
   }
   paste_ = new QLineEdit(tcpBox);
   paste_->setObjectName(QStringLiteral("tcpPaste"));
@@ -128,6 +137,9 @@ TeachPage::TeachPage(SessionController* c, QWidget* parent) : QWidget(parent), c
   reject_ = new QPushButton(tr("&Reject / restore"), right);
   delete_ = new QPushButton(tr("De&lete"), right);
   undo_ = new QPushButton(tr("&Undo delete"), right);
+  reject_->setObjectName(QStringLiteral("rejectButton"));
+  delete_->setObjectName(QStringLiteral("deleteButton"));
+  undo_->setObjectName(QStringLiteral("undoButton"));
   for (auto* b : {reject_, delete_, undo_})
     tb->addWidget(b);
   tb->addStretch();
@@ -153,12 +165,11 @@ TeachPage::TeachPage(SessionController* c, QWidget* parent) : QWidget(parent), c
   connect(points_, &QTabBar::currentChanged, this, [this] { enter(); });
   connect(robot_, &QComboBox::currentIndexChanged, this, [this] { enter(); });
   connect(paste_, &QLineEdit::textChanged, this, [this](const QString& t) {
-    if (const auto v = session::parseTcpText(t.toStdString())) {
-      setTcp(*v);
-      paste_->setStyleSheet(QString());
-    } else if (!t.trimmed().isEmpty()) {
-      paste_->setStyleSheet(QStringLiteral("QLineEdit { background: #fee2e2; }"));
-    }
+    const auto v = session::parseTcpText(t.toStdString());
+    if (v) setTcp(*v);
+    const bool bad = !v && !t.trimmed().isEmpty();
+    paste_->setStyleSheet(bad ? QStringLiteral("QLineEdit { background: #fee2e2; }") : QString());
+    if (bad) showFeedback(pasteRefusal(), false);
   });
   connect(capture_, &QPushButton::clicked, this, [this] { captureNow(); });
   auto* enterKey = new QShortcut(QKeySequence(Qt::Key_Return), this, [this] { captureNow(); });
@@ -169,13 +180,16 @@ TeachPage::TeachPage(SessionController* c, QWidget* parent) : QWidget(parent), c
     QString error;
     if (const auto tcp = c_->nextDemoPose(robot(), point(), &error)) {
       setTcp(*tcp);
-      feedback_->setText(tr("The demo robot moved: wait for STEADY, then capture."));
+      showFeedback(tr("The demo robot moved: wait for STEADY, then capture."), true);
     } else {
-      feedback_->setText(error);
+      showFeedback(error, false);
     }
   });
-  for (auto* sb : tcp_)
-    connect(sb, &QDoubleSpinBox::valueChanged, this, [this] { c_->noteMotion(); });
+  for (auto* field : tcp_)
+    connect(field, &QLineEdit::textEdited, this, [this] {
+      confirm_.reset();
+      c_->noteMotion();
+    });
   connect(reject_, &QPushButton::clicked, this, [this] {
     int s = 0;
     selectedSample(s);
@@ -187,10 +201,14 @@ TeachPage::TeachPage(SessionController* c, QWidget* parent) : QWidget(parent), c
   connect(delete_, &QPushButton::clicked, this, [this] {
     int s = 0;
     selectedSample(s);
-    if (s && c_->deleteSample(robot(), point(), s))
-      feedback_->setText(tr("Sample %1 deleted. Undo brings it back.").arg(s));
+    if (!s) return;
+    const auto o = c_->deleteSample(robot(), point(), s);
+    showFeedback(o.message, o.ok);
   });
-  connect(undo_, &QPushButton::clicked, this, [this] { c_->undoDelete(); });
+  connect(undo_, &QPushButton::clicked, this, [this] {
+    const auto o = c_->undoDelete();
+    showFeedback(o.message, o.ok);
+  });
   connect(c_, &SessionController::sensorUpdated, this, [this] {
     if (isVisible()) refreshSensor();
   });
@@ -214,11 +232,29 @@ int TeachPage::point() const {
 }
 
 void TeachPage::setTcp(const geometry::Vec3& t) {
-  for (int i = 0; i < 3; ++i) {
-    tcp_[i]->blockSignals(true);
-    tcp_[i]->setValue(t[i]);
-    tcp_[i]->blockSignals(false);
-  }
+  for (int i = 0; i < 3; ++i)
+    tcp_[i]->setText(mm(t[i], 3));
+  confirm_.reset();
+}
+
+void TeachPage::clearTcp() {
+  for (auto* field : tcp_)
+    field->clear();
+  paste_->blockSignals(true);
+  paste_->clear();
+  paste_->setStyleSheet(QString());
+  paste_->blockSignals(false);
+  confirm_.reset();
+}
+
+void TeachPage::enterAt(const std::string& robot, int point) {
+  robot_->blockSignals(true);
+  robot_->setCurrentText(qs(robot));
+  robot_->blockSignals(false);
+  points_->blockSignals(true);
+  points_->setCurrentIndex(point - 1);
+  points_->blockSignals(false);
+  enter();
 }
 
 void TeachPage::enter() {
@@ -230,6 +266,9 @@ void TeachPage::enter() {
     robot_->addItem(qs(r.name));
   if (!current.isEmpty()) robot_->setCurrentText(current);
   robot_->blockSignals(false);
+  // The fields hold one robot's TCP for one point: another robot or point starts them empty.
+  if (robot() != shown_.first || point() != shown_.second) clearTcp();
+  shown_ = {robot(), point()};
   for (const auto& p : s.points)
     if (p.number == point())
       instruction_->setText(
@@ -261,18 +300,80 @@ void TeachPage::refreshSensor() {
                           : tr("Capture is disabled while the sensor is not reading"));
 }
 
+void TeachPage::showFeedback(const QString& text, bool ok) {
+  feedback_->setText(text);
+  feedback_->setStyleSheet(ok ? QStringLiteral("color: #15803d;") : QStringLiteral("color: #b91c1c;"));
+}
+
+QString TeachPage::pasteRefusal() const {
+  return tr("The pasted text \"%1\" is not a TCP position. Paste it as 'X 1295.78 Y -46.49 Z 1042.74', as "
+            "'[1295.78, -46.49, 1042.74]' or as three spreadsheet cells, or clear it and type X, Y and Z.")
+      .arg(paste_->text().trimmed());
+}
+
+std::optional<geometry::Vec3> TeachPage::typedTcp(QString* why) const {
+  // A paste that did not parse would leave the fields as they were: nothing is captured then.
+  if (!paste_->text().trimmed().isEmpty() && !session::parseTcpText(paste_->text().toStdString())) {
+    *why = pasteRefusal();
+    return std::nullopt;
+  }
+  geometry::Vec3 tcp;
+  const char* axes[3] = {"X", "Y", "Z"};
+  for (int i = 0; i < 3; ++i) {
+    const QString text = tcp_[i]->text().trimmed();
+    const auto v = parseNumber(text);
+    if (!v) {
+      *why = text.isEmpty() ? tr("Type the TCP's %1 from the pendant first (mm).").arg(QLatin1String(axes[i]))
+                            : tr("%1 is \"%2\", which is not a number: correct it (for example %3).")
+                                  .arg(QLatin1String(axes[i]), text, mm(1295.78, 2));
+      return std::nullopt;
+    }
+    tcp[i] = *v;
+  }
+  return tcp;
+}
+
 bool TeachPage::captureNow() {
   if (!capture_->isEnabled()) {
-    feedback_->setText(tr("Capture is not possible now: %1").arg(capture_->toolTip()));
+    showFeedback(tr("Capture is not possible now: %1").arg(capture_->toolTip()), false);
     return false;
   }
-  const geometry::Vec3 tcp(tcp_[0]->value(), tcp_[1]->value(), tcp_[2]->value());
+  QString why;
+  const auto tcp = typedTcp(&why);
+  if (!tcp) {
+    showFeedback(why, false);
+    return false;
+  }
+  if (!confirmedTcp(*tcp)) return false;
   std::optional<double> manual;
-  if (c_->sensorMode() == SensorMode::Manual) manual = manual_->value();
-  const auto o = c_->capture(robot(), point(), tcp, manual, validation_->isChecked());
-  feedback_->setText(o.message);
-  feedback_->setStyleSheet(o.ok ? QStringLiteral("color: #15803d;") : QStringLiteral("color: #b91c1c;"));
+  if (c_->sensorMode() == SensorMode::Manual) {
+    manual_->interpretText();  // what the field shows, even while it is being edited
+    manual = manual_->value();
+  }
+  const auto o = c_->capture(robot(), point(), *tcp, manual, validation_->isChecked());
+  showFeedback(o.message, o.ok);
+  // The next pose is typed afresh: a second Enter cannot capture this one again.
+  if (o.ok) clearTcp();
   return o.ok;
+}
+
+bool TeachPage::confirmedTcp(const geometry::Vec3& tcp) {
+  const auto check = c_->checkTcp(robot(), point(), tcp);
+  if (check.concern == session::TcpConcern::Origin) {
+    showFeedback(tr("The TCP is 0, 0, 0, the origin of the robot base, where no TCP can be: type the "
+                    "position the pendant shows."),
+                 false);
+    return false;
+  }
+  if (check.concern == session::TcpConcern::None) return true;
+  // The same pose again is taken only when the operator says so: a second Enter with the same values.
+  if (confirm_ && *confirm_ == tcp) return true;
+  confirm_ = tcp;
+  showFeedback(tr("This TCP is the same as sample %1's: move the robot to a new pose and type its TCP, or "
+                  "press Enter again to capture this pose once more.")
+                   .arg(check.same_as_sample),
+               false);
+  return false;
 }
 
 void TeachPage::selectedSample(int& sample) const {

@@ -59,6 +59,7 @@ WizardWindow::WizardWindow(SessionController* c, QWidget* parent) : QMainWindow(
     if (r != step()) goTo(r);
   });
   connect(start_, &StartPage::started, this, [this] { goTo(Setup); });
+  connect(start_, &StartPage::opened, this, [this] { resume(); });
   connect(start_, &StartPage::historyRequested, this, [this] { goTo(History); });
   // A session opened from the history is shown as a result.
   connect(history_, &HistoryPage::opened, this, [this] { goTo(Review); });
@@ -115,6 +116,15 @@ void WizardWindow::goTo(int s) {
       break;
   }
   updateTitle();
+}
+
+void WizardWindow::resume() {
+  // A session looked at read-only is a result; one with samples goes on at its latest capture.
+  if (c_->readOnly()) return goTo(Review);
+  const auto at = c_->resumeAt();
+  if (!at) return goTo(Setup);
+  goTo(Teach);
+  teach_->enterAt(at->robot, at->point);
 }
 
 void WizardWindow::startAutopilot(int n) {

@@ -25,6 +25,9 @@ class WizardWindow : public QMainWindow {
   // The demo teaches n samples by itself (next demo pose, wait, capture), across the points and robots,
   // and prints "captured K" on stdout after each: for demonstrations and the crash test.
   void startAutopilot(int n);
+  // After a session was opened: Review when it is read-only, else Teach at the robot and point of its
+  // latest capture, or Setup when it has none.
+  void resume();
 
  private:
   void updateTitle();

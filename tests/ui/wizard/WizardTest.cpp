@@ -262,8 +262,11 @@ TEST_CASE("The demo flow end to end: teach 3 points x 2 robots over Modbus TCP, 
   select(&w, 3, 1);
   find<QCheckBox>(&w, "validationCapture")->setChecked(true);
   QTest::mouseClick(find<QPushButton>(&w, "nextDemoPose"), Qt::LeftButton);
-  auto* x = find<QDoubleSpinBox>(&w, "tcpX");
-  x->setValue(x->value() + 20);
+  auto* x = find<QLineEdit>(&w, "tcpX");
+  const double shifted = QLocale().toDouble(x->text()) + 20;
+  x->setFocus();
+  x->selectAll();
+  QTest::keyClicks(x, QString::number(shifted, 'f', 3));
   REQUIRE(waitUntil(
       [&] { return find<QPushButton>(&w, "captureButton")->isEnabled() && w.teachPage()->captureNow(); },
       8000));
@@ -370,6 +373,33 @@ TEST_CASE("Resume: a session saved by one window opens in the next with every sa
   REQUIRE(c2.openSession(list[0].key, &error));
   CHECK(c2.session().samples.size() == 2);
   CHECK(c2.session().robots.size() == 2);
+  // A demo session goes on on a simulator of its own, where the operator stopped.
+  CHECK(c2.demoRunning());
+  WizardWindow w2(&c2);
+  w2.show();
+  w2.resume();
+  CHECK(w2.step() == WizardWindow::Teach);
+  CHECK(w2.teachPage()->robot() == c2.session().samples.back().robot);
+  CHECK(w2.teachPage()->point() == c2.session().samples.back().point);
+  REQUIRE(waitUntil([&] { return c2.sensorStatus().state == sensor::PollState::Ok; }, 5000));
+  REQUIRE(teachOne(&w2, true));
+  CHECK(c2.session().samples.size() == 3);
+  CHECK(c2.session().samples.back().sample == 3);
+}
+
+TEST_CASE("A demo only looked at leaves no session behind", "[gui]") {
+  QTemporaryDir data;
+  {
+    SessionController c(data.path());
+    WizardWindow w(&c);
+    w.show();
+    QTest::mouseClick(find<QPushButton>(&w, "startDemoButton"), Qt::LeftButton);
+    REQUIRE(c.demoRunning());
+    QTest::mouseClick(find<QPushButton>(&w, "nextButton"), Qt::LeftButton);  // Setup applied unchanged
+    REQUIRE(w.step() == WizardWindow::Teach);
+  }
+  SessionController c(data.path());
+  CHECK(c.listSessions().empty());
 }
 
 TEST_CASE("kill -9 while teaching: on restart the session is offered and every captured sample is there",
@@ -511,4 +541,181 @@ TEST_CASE("History: filter, compare, drift, re-solve, open read-only and report 
   CHECK(c.readOnly());
   CHECK(c.session().id == ids[1]);
   CHECK(w.windowTitle().contains(QStringLiteral("read-only")));
+}
+
+namespace {
+
+// Types into a field as an operator does: click into it, select what is there, type.
+void typeInto(QWidget* field, const QString& text) {
+  QTest::mouseClick(field, Qt::LeftButton);
+  QTest::keyClick(field, Qt::Key_A, Qt::ControlModifier);
+  if (text.isEmpty())
+    QTest::keyClick(field, Qt::Key_Backspace);
+  else
+    QTest::keyClicks(field, text);
+}
+
+// Where the window's keystrokes go (its focus widget: under Xvfb no window manager makes it active).
+QWidget* focused(QWidget* page) {
+  QWidget* f = page->window()->focusWidget();
+  REQUIRE(f);
+  return f;
+}
+
+// X, Tab, Y, Tab, Z, Enter: the pendant's TCP typed with the keyboard alone.
+void typeTcp(QWidget* page, const QString& x, const QString& y, const QString& z) {
+  typeInto(find<QWidget>(page, "tcpX"), x);
+  QTest::keyClick(focused(page), Qt::Key_Tab);
+  REQUIRE(focused(page)->objectName() == QStringLiteral("tcpY"));
+  QTest::keyClicks(focused(page), y);
+  QTest::keyClick(focused(page), Qt::Key_Tab);
+  REQUIRE(focused(page)->objectName() == QStringLiteral("tcpZ"));
+  QTest::keyClicks(focused(page), z);
+  QTest::keyClick(focused(page), Qt::Key_Return);
+  QApplication::processEvents();
+}
+
+struct Typed {
+  int sample;
+  double x, y, z, wire;
+};
+
+// The database as a fresh process reads it.
+std::vector<session::Sample> storedSamples(const QString& dir, const std::string& id,
+                                           std::vector<session::Sample>* deleted = nullptr) {
+  std::string error;
+  auto db = store::Store::open(QDir(dir).filePath(QStringLiteral("wirecal.sqlite")).toStdString(), &error);
+  REQUIRE(db);
+  auto s = db->loadSession(id, &error);
+  REQUIRE(s);
+  if (deleted) *deleted = s->deleted_samples;
+  return s->samples;
+}
+
+void checkStored(const std::vector<session::Sample>& stored, const std::string& robot, int point,
+                 const std::vector<Typed>& typed) {
+  std::vector<const session::Sample*> mine;
+  for (const auto& s : stored)
+    if (s.robot == robot && s.point == point) mine.push_back(&s);
+  std::sort(mine.begin(), mine.end(), [](auto* a, auto* b) { return a->sample < b->sample; });
+  REQUIRE(mine.size() == typed.size());
+  for (size_t i = 0; i < typed.size(); ++i) {
+    INFO("sample " << typed[i].sample);
+    CHECK(mine[i]->sample == typed[i].sample);
+    CHECK(mine[i]->tcp_mm == geometry::Vec3(typed[i].x, typed[i].y, typed[i].z));
+    CHECK(mine[i]->wire_length_mm == typed[i].wire);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("Teaching by keystrokes: the database holds exactly the samples the operator typed, numbered once",
+          "[gui]") {
+  QTemporaryDir data;
+  std::string id;
+  {
+    SessionController c(data.path());
+    WizardWindow w(&c);
+    w.resize(1366, 768);
+    w.show();
+    REQUIRE(QTest::qWaitForWindowExposed(&w));
+    // Keystrokes and Enter's shortcut go to the active window; Xvfb has no window manager to make it so.
+    QApplication::setActiveWindow(&w);
+    REQUIRE(QApplication::activeWindow() == &w);
+    QTest::mouseClick(find<QPushButton>(&w, "newSessionButton"), Qt::LeftButton);
+    REQUIRE(w.step() == WizardWindow::Setup);
+    find<QComboBox>(&w, "sensorMode")->setCurrentIndex(2);  // no sensor: the wire length is typed too
+    QTest::mouseClick(find<QPushButton>(&w, "nextButton"), Qt::LeftButton);
+    REQUIRE(w.step() == WizardWindow::Teach);
+    QWidget* page = w.teachPage();
+    auto* feedback = find<QLabel>(page, "captureFeedback");
+    const std::string robot = w.teachPage()->robot();
+    auto wire = [&](const QString& mm) { typeInto(find<QWidget>(page, "manualLength"), mm); };
+
+    // Two poses typed and captured with Enter right after Z: Z is the one typed, not the one before.
+    wire(QStringLiteral("612.5"));
+    typeTcp(page, QStringLiteral("1301.2"), QStringLiteral("-50.1"), QStringLiteral("1042.7"));
+    INFO(feedback->text().toStdString());
+    REQUIRE(feedback->text().startsWith(QStringLiteral("Captured sample 1")));
+    wire(QStringLiteral("640.25"));
+    typeTcp(page, QStringLiteral("1310.4"), QStringLiteral("-20"), QStringLiteral("990.125"));
+    REQUIRE(feedback->text().startsWith(QStringLiteral("Captured sample 2")));
+    id = c.session().id;
+    checkStored(storedSamples(data.path(), id), robot, 1,
+                {{1, 1301.2, -50.1, 1042.7, 612.5}, {2, 1310.4, -20, 990.125, 640.25}});
+
+    // Enter once more: the fields were emptied by the capture, nothing is captured twice.
+    QTest::keyClick(focused(page), Qt::Key_Return);
+    CHECK(feedback->text().contains(QStringLiteral("Type the TCP's X")));
+    CHECK(c.session().samples.size() == 2);
+
+    // A paste without Z: refused, with the formats that are accepted, and Enter captures nothing.
+    typeInto(find<QWidget>(page, "tcpPaste"), QStringLiteral("X 1301.2 Y -50.1"));
+    CHECK(feedback->text().contains(QStringLiteral("is not a TCP position")));
+    QTest::keyClick(focused(page), Qt::Key_Return);
+    CHECK(feedback->text().contains(QStringLiteral("X 1295.78 Y -46.49 Z 1042.74")));
+    CHECK(c.session().samples.size() == 2);
+    typeInto(find<QWidget>(page, "tcpPaste"), QString());
+
+    // The base origin is refused; the same pose as sample 2 needs a second Enter.
+    typeTcp(page, QStringLiteral("0"), QStringLiteral("0"), QStringLiteral("0"));
+    CHECK(feedback->text().contains(QStringLiteral("0, 0, 0")));
+    typeTcp(page, QStringLiteral("1310.4"), QStringLiteral("-20"), QStringLiteral("990.125"));
+    CHECK(feedback->text().contains(QStringLiteral("same as sample 2")));
+    CHECK(c.session().samples.size() == 2);
+    QTest::keyClick(focused(page), Qt::Key_Return);
+    REQUIRE(feedback->text().startsWith(QStringLiteral("Captured sample 3")));
+
+    // A typo that is no number is refused with what is wrong.
+    typeTcp(page, QStringLiteral("1320.0"), QStringLiteral("-2O"), QStringLiteral("1000"));
+    CHECK(feedback->text().contains(QStringLiteral("\"-2O\", which is not a number")));
+    CHECK(c.session().samples.size() == 3);
+
+    // Sample 3 (the repeated pose) is deleted; the next capture is 4, not 3 again.
+    auto* table = find<QTableWidget>(page, "samplesTable");
+    REQUIRE(table->rowCount() == 3);
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, {},
+                      table->visualItemRect(table->item(2, 0)).center());
+    QTest::mouseClick(find<QPushButton>(page, "deleteButton"), Qt::LeftButton);
+    CHECK(feedback->text().contains(QStringLiteral("Sample 3 of point 1")));
+    wire(QStringLiteral("700"));
+    typeTcp(page, QStringLiteral("1250.5"), QStringLiteral("80.75"), QStringLiteral("1100"));
+    REQUIRE(feedback->text().startsWith(QStringLiteral("Captured sample 4")));
+
+    // Another robot: its fields start empty, and Undo delete restores sample 3 where it was.
+    auto* robots = find<QComboBox>(page, "teachRobot");
+    robots->setFocus();
+    QTest::keyClick(robots, Qt::Key_Down);
+    REQUIRE(w.teachPage()->robot() != robot);
+    CHECK(find<QLineEdit>(page, "tcpX")->text().isEmpty());
+    QTest::mouseClick(find<QPushButton>(page, "undoButton"), Qt::LeftButton);
+    CHECK(feedback->text().contains(QStringLiteral("Sample 3 of point 1 for ") +
+                                    QString::fromStdString(robot)));
+    CHECK(c.samples(w.teachPage()->robot(), 1).empty());
+    screenshot(&w, QStringLiteral("9-teach-typed"));
+  }
+  // After a restart the database holds exactly what the operator saw, and the session opens where
+  // the operator stopped.
+  std::vector<session::Sample> deleted;
+  const auto stored = storedSamples(data.path(), id, &deleted);
+  CHECK(deleted.empty());
+  REQUIRE(stored.size() == 4);
+  const std::string robot = stored.front().robot;
+  checkStored(stored, robot, 1,
+              {{1, 1301.2, -50.1, 1042.7, 612.5},
+               {2, 1310.4, -20, 990.125, 640.25},
+               {3, 1310.4, -20, 990.125, 640.25},
+               {4, 1250.5, 80.75, 1100, 700}});
+  SessionController c(data.path());
+  WizardWindow w(&c);
+  w.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  auto* list = find<QTableWidget>(&w, "sessionsTable");
+  REQUIRE(list->rowCount() == 1);
+  QTest::mouseClick(list->viewport(), Qt::LeftButton, {}, list->visualItemRect(list->item(0, 0)).center());
+  QTest::mouseClick(find<QPushButton>(&w, "openSessionButton"), Qt::LeftButton);
+  REQUIRE(w.step() == WizardWindow::Teach);
+  CHECK(w.teachPage()->robot() == robot);
+  CHECK(w.teachPage()->point() == 1);
+  CHECK(find<QTableWidget>(w.teachPage(), "samplesTable")->rowCount() == 4);
 }
