@@ -19,7 +19,10 @@ const char* kSensorUsage =
     "  wirecal-cli sensor read (--tcp HOST:PORT | --rtu DEVICE --baud N --parity N|E|O --stop 1|2)\n"
     "                    [--unit ID] [--function 3|4] [--register ADDR] [--type u16|s16|u32|s32|float32]\n"
     "                    [--word-order ABCD|CDAB|BADC|DCBA] [--scale S] [--offset MM] [--samples N]\n"
-    "                    [--interval-ms MS] [--timeout-ms MS] [--retries N] [--preset NAME] [--json]\n";
+    "                    [--interval-ms MS] [--timeout-ms MS] [--retries N] [--min-mm MM] [--max-mm MM]\n"
+    "                    [--preset NAME] [--json]\n"
+    "  A reading that is NaN, infinite or outside the plausible range (--min-mm .. --max-mm, default\n"
+    "  0 .. 10000 mm) is an error of kind \"implausible\", not a sample.\n";
 
 namespace {
 
@@ -50,10 +53,10 @@ QString q(const std::string& s) {
 
 int sensorRead(const std::vector<std::string>& argv) {
   std::string error;
-  auto args = parse(argv,
-                    {"--tcp", "--rtu", "--baud", "--parity", "--stop", "--data-bits", "--unit", "--function",
-                     "--register", "--type", "--word-order", "--scale", "--offset", "--samples",
-                     "--interval-ms", "--timeout-ms", "--retries", "--preset"},
+  auto args = parse(argv, {"--tcp",        "--rtu",     "--baud",     "--parity",   "--stop",
+                           "--data-bits",  "--unit",    "--function", "--register", "--type",
+                           "--word-order", "--scale",   "--offset",   "--samples",  "--interval-ms",
+                           "--timeout-ms", "--retries", "--min-mm",   "--max-mm",   "--preset"},
                     {"--json"}, error);
   if (!args) return bad(error);
   auto& v = args->values;
@@ -128,6 +131,8 @@ int sensorRead(const std::vector<std::string>& argv) {
     return bad("--timeout-ms must be 10-60000");
   if (v.count("--retries") && !integer(v["--retries"], c.retries, 0, 10))
     return bad("--retries must be 0-10");
+  if (v.count("--min-mm") && !number(v["--min-mm"], c.min_mm)) return bad("--min-mm must be a number (mm)");
+  if (v.count("--max-mm") && !number(v["--max-mm"], c.max_mm)) return bad("--max-mm must be a number (mm)");
   if (const std::string e = c.validate(); !e.empty()) return bad(e);
   const bool json = args->has("--json");
 
@@ -163,6 +168,11 @@ int sensorRead(const std::vector<std::string>& argv) {
     const auto r = sensor->read(f);
     if (!r) {
       addError(f);
+      continue;
+    }
+    // A NaN would be printed as null, and a length no wire can have is not a sample either.
+    if (const sensor::Fault implausible = sensor::plausibilityFault(r->length_mm, c)) {
+      addError(implausible);
       continue;
     }
     ++read;

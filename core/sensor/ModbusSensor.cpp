@@ -5,6 +5,8 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 
 #include "sensor/WireSensor.h"
@@ -307,6 +309,28 @@ Fault classifyModbusError(int err, const SensorConfig& c) {
       f.message = "communication with " + where + " failed: " + modbus_strerror(err);
   }
   return f;
+}
+
+Fault plausibilityFault(double length_mm, const SensorConfig& c) {
+  char buf[240];
+  if (std::isnan(length_mm) || std::isinf(length_mm)) {
+    std::snprintf(buf, sizeof buf,
+                  "the sensor answered %s instead of a length: check the data type and the word order",
+                  std::isnan(length_mm) ? "NaN (not a number)"
+                  : length_mm > 0       ? "+infinity"
+                                        : "-infinity");
+    return {FaultKind::Implausible, buf, 0};
+  }
+  if (length_mm >= c.min_mm && length_mm <= c.max_mm) return {};
+  // %g keeps a value such as 3.4e38 (a float32 word read in the wrong order) to one line.
+  std::snprintf(buf, sizeof buf,
+                std::abs(length_mm) < 1e9
+                    ? "implausible reading %.2f mm (allowed %.0f to %.0f mm): check the data type, word "
+                      "order, scale and offset, or the plausible range"
+                    : "implausible reading %.4g mm (allowed %.0f to %.0f mm): check the data type, word "
+                      "order, scale and offset, or the plausible range",
+                length_mm, c.min_mm, c.max_mm);
+  return {FaultKind::Implausible, buf, 0};
 }
 
 std::unique_ptr<WireSensor> makeModbusSensor(const SensorConfig& config) {

@@ -162,16 +162,10 @@ void SensorPoller::handleReading(Reading r, SensorUpdate& update) {
   status_.state = PollState::Ok;
   // Plausibility: range, then a jump from the previous reading (plausible or not, so that a real
   // fast move is accepted from its second reading on, while a single spike is not).
-  std::string implausible;
+  std::string implausible = plausibilityFault(r.length_mm, config_).message;
   char buf[200];
-  if (!std::isfinite(r.length_mm) || r.length_mm < config_.min_mm || r.length_mm > config_.max_mm) {
-    std::snprintf(buf, sizeof buf,
-                  "implausible reading %.2f mm (allowed %.0f to %.0f mm): check the data type, word order "
-                  "and scale",
-                  r.length_mm, config_.min_mm, config_.max_mm);
-    implausible = buf;
-  } else if (config_.max_jump_mm > 0 && previous_raw_ &&
-             std::abs(r.length_mm - previous_raw_->length_mm) > config_.max_jump_mm) {
+  if (implausible.empty() && config_.max_jump_mm > 0 && previous_raw_ &&
+      std::abs(r.length_mm - previous_raw_->length_mm) > config_.max_jump_mm) {
     std::snprintf(buf, sizeof buf, "implausible jump of %.1f mm between two readings (more than %.1f mm)",
                   r.length_mm - previous_raw_->length_mm, config_.max_jump_mm);
     implausible = buf;
@@ -295,7 +289,9 @@ Capture SensorPoller::capture(bool require_steady) const {
   std::lock_guard lock(mutex_);
   Capture c;
   char buf[200];
-  if (status_.state != PollState::Ok || (status_.fault && status_.fault.kind != FaultKind::Implausible)) {
+  // Every current fault refuses, an implausible value too: its window is empty, and waiting for
+  // readings does not help while the sensor keeps answering NaN or a length outside the range.
+  if (status_.state != PollState::Ok || status_.fault) {
     c.error = "cannot capture: " +
               (status_.fault ? status_.fault.message : std::string("the sensor is not reading"));
     c.refusal = status_.fault ? CaptureRefusal::Fault : CaptureRefusal::NotReading;
@@ -341,6 +337,14 @@ Capture SensorPoller::capture(bool require_steady) const {
     if (std::abs(window_[i].length_mm - c.length_mm) < std::abs(window_[best].length_mm - c.length_mm))
       best = i;
   c.reading = window_[best];
+  // The window holds plausible readings only, so this holds unless that rule is broken: a capture is
+  // never an implausible length.
+  if (const Fault f = plausibilityFault(c.length_mm, config_)) {
+    c.error = "cannot capture: " + f.message;
+    c.refusal = CaptureRefusal::Fault;
+    c.fault = f;
+    return c;
+  }
   c.ok = true;
   return c;
 }

@@ -65,4 +65,11 @@ std::unique_ptr<WireSensor> makeModbusSensor(const SensorConfig& config);
 // Classifies an errno value from libmodbus into a fault with an operator message.
 Fault classifyModbusError(int err, const SensorConfig& config);
 
+// The range rule of a wire length, the one every reader applies (the poller, `sensor read`, a
+// capture's median): NaN, an infinity or a length outside [config.min_mm, config.max_mm] is an
+// Implausible fault whose message names the value and the allowed range; kind None otherwise. A wrong
+// data type, word order or scale shows up here first. (The jump rule needs the previous reading and
+// lives in the poller.)
+Fault plausibilityFault(double length_mm, const SensorConfig& config);
+
 }  // namespace wirecal::sensor

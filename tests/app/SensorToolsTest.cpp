@@ -129,6 +129,81 @@ TEST_CASE("sensor read reads an independent Modbus server (pymodbus) with other 
             .toDouble() == Approx(987.654).margin(1e-9));
 }
 
+TEST_CASE("sensor read: NaN, infinity and lengths outside the plausible range are implausible errors",
+          "[sensor-tools]") {
+  if (!fs::exists("/usr/bin/python3") || runCommand("/usr/bin/python3 -c 'import pymodbus.server'").code != 0)
+    FAIL("python3-pymodbus is missing: run packaging/install-deps.sh");
+  // An independent server answering the float32 words of each value, as a sensor read with the wrong
+  // data type or word order (or a broken one) does.
+  const auto [value, words] = GENERATE(table<std::string, std::string>(
+      {{"nan", "7FC0 0000"}, {"inf", "7F80 0000"}, {"-1000", "C47A 0000"}, {"3.4e38", "7F7F C99E"}}));
+  INFO("the sensor answers " << value);
+  const std::string p = std::to_string(freePort());
+  ChildProcess server;
+  REQUIRE(server.start(
+      {"/usr/bin/python3", std::string(WIRECAL_TEST_SOURCE_DIR) + "/modbus_server.py", p, value}, true));
+  REQUIRE(server.waitFor("ready", 10s));
+  CommandResult r;
+  // The server binds after printing: wait until it accepts a connection.
+  for (int i = 0; i < 50; ++i) {
+    r = runCommand(kCli + " sensor read --tcp 127.0.0.1:" + p + " --samples 2 --interval-ms 10 --json");
+    if (r.out.find("connection-refused") == std::string::npos) break;
+    std::this_thread::sleep_for(100ms);
+  }
+  CHECK(r.code == 1);
+  CHECK(r.out.find("null") == std::string::npos);
+  const QJsonObject o = parseJson(r.out);
+  CHECK(o[QStringLiteral("samples")].toArray().isEmpty());
+  const QJsonArray errors = o[QStringLiteral("errors")].toArray();
+  REQUIRE(errors.size() == 2);
+  for (const auto& e : errors) {
+    CHECK(e.toObject()[QStringLiteral("kind")].toString() == QStringLiteral("implausible"));
+    CHECK_THAT(e.toObject()[QStringLiteral("message")].toString().toStdString(),
+               Catch::Contains("data type") && Catch::Contains("word order"));
+  }
+  // Without --json the message reaches stderr, and no line of samples is printed.
+  r = runCommand(kCli + " sensor read --tcp 127.0.0.1:" + p);
+  CHECK(r.code == 1);
+  CHECK_THAT(r.out, Catch::Contains("wirecal-cli: sensor read: ") && !Catch::Contains(words));
+  // A wider range does not make a non-number or -1000 mm plausible.
+  r = runCommand(kCli + " sensor read --tcp 127.0.0.1:" + p + " --max-mm 1e30 --json");
+  CHECK(r.code == 1);
+  CHECK(
+      parseJson(r.out)[QStringLiteral("errors")].toArray()[0].toObject()[QStringLiteral("kind")].toString() ==
+      QStringLiteral("implausible"));
+}
+
+TEST_CASE("sensor read: the plausible range is set with --min-mm and --max-mm", "[sensor-tools]") {
+  ChildProcess sim;
+  const std::string p = std::to_string(startSim(sim, {"--length", "12000"}));
+  // 12 m is beyond the default range of 0-10 m ...
+  auto r = runCommand(kCli + " sensor read --tcp 127.0.0.1:" + p + " --json");
+  CHECK(r.code == 1);
+  QJsonObject o = parseJson(r.out);
+  CHECK(o[QStringLiteral("samples")].toArray().isEmpty());
+  REQUIRE(o[QStringLiteral("errors")].toArray().size() == 1);
+  const QJsonObject e = o[QStringLiteral("errors")].toArray()[0].toObject();
+  CHECK(e[QStringLiteral("kind")].toString() == QStringLiteral("implausible"));
+  CHECK_THAT(e[QStringLiteral("message")].toString().toStdString(),
+             Catch::Contains("12000.00 mm") && Catch::Contains("0 to 10000 mm"));
+  // ... and read once the range is the sensor's measuring range.
+  r = runCommand(kCli + " sensor read --tcp 127.0.0.1:" + p + " --max-mm 15000 --json");
+  CHECK(r.code == 0);
+  o = parseJson(r.out);
+  REQUIRE(o[QStringLiteral("samples")].toArray().size() == 1);
+  CHECK(o[QStringLiteral("samples")].toArray()[0].toObject()[QStringLiteral("length_mm")].toDouble() ==
+        12000);
+  r = runCommand(kCli + " sensor read --tcp 127.0.0.1:" + p + " --min-mm 12500 --max-mm 15000 --json");
+  CHECK(r.code == 1);
+  // A range the settings refuse is bad usage.
+  r = runCommand(kCli + " sensor read --tcp 127.0.0.1:" + p + " --min-mm 500 --max-mm 100");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains("min < max"));
+  r = runCommand(kCli + " sensor read --tcp 127.0.0.1:" + p + " --max-mm many");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains("--max-mm"));
+}
+
 TEST_CASE("A dead sensor address fails within 3 s with a clear message and exit code 1", "[sensor-tools]") {
   SECTION("a device that accepts the connection and never answers") {
     const int s = socket(AF_INET, SOCK_STREAM, 0);

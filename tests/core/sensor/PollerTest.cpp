@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <mutex>
 #include <random>
 #include <thread>
@@ -45,7 +46,9 @@ class ScriptedSensor : public WireSensor {
     Reading r;
     r.length_mm = *v;
     r.raw_value = *v;
-    const auto bits = static_cast<uint32_t>(std::llround(*v * 1000));
+    // Raw words that follow the value; a NaN or a huge value gets the words of a float32 NaN.
+    const bool representable = std::isfinite(*v) && std::abs(*v) < 4e6;
+    const auto bits = representable ? static_cast<uint32_t>(std::llround(*v * 1000)) : 0x7FC00000u;
     r.raw = {static_cast<uint16_t>(bits >> 16), static_cast<uint16_t>(bits & 0xFFFF)};
     f = {};
     return r;
@@ -144,6 +147,64 @@ TEST_CASE("Poller: a single spike is rejected as implausible, a real step is acc
       waitUntil([&] { return p.state().last && p.state().last->length_mm > 1400 && p.state().steady; }, 2s));
   CHECK(p.capture().length_mm == Approx(1500).margin(0.05));
   p.stop();
+}
+
+TEST_CASE("Poller: NaN, infinities and lengths outside the range are implausible, never captured",
+          "[sensor][poller]") {
+  using limits = std::numeric_limits<double>;
+  const double bad =
+      GENERATE(limits::quiet_NaN(), limits::infinity(), -limits::infinity(), -1000.0, 3.4e38, 10000.5);
+  INFO("the sensor answers " << bad);
+  std::atomic<bool> broken{false};
+  auto sensor = std::make_unique<ScriptedSensor>(
+      [&](int call, Fault&) -> std::optional<double> { return broken ? bad : 1000.0 + 0.01 * (call % 3); });
+  SensorConfig c = fastConfig();
+  c.max_jump_mm = 0;  // the range alone decides
+  SensorPoller p(std::move(sensor), c);
+  p.start();
+  REQUIRE(waitUntil([&] { return p.capture().ok; }, 2s));
+  broken = true;
+  REQUIRE(waitUntil([&] { return p.state().fault.kind == FaultKind::Implausible; }, 2s));
+  // The sensor keeps answering the value: every capture is refused as a fault, however long one waits.
+  std::this_thread::sleep_for(100ms);
+  const SensorStatus st = p.state();
+  CHECK(st.fault.kind == FaultKind::Implausible);
+  CHECK_THAT(st.fault.message, Catch::Contains("data type") && Catch::Contains("word order"));
+  CHECK(st.last->length_mm == Approx(1000).margin(0.05));  // the last plausible reading, never the value
+  for (bool require_steady : {true, false}) {
+    const Capture cap = p.capture(require_steady);
+    CHECK_FALSE(cap.ok);
+    CHECK(cap.refusal == CaptureRefusal::Fault);
+    CHECK(cap.fault.kind == FaultKind::Implausible);
+    CHECK_THAT(cap.error, Catch::Contains("cannot capture") && Catch::Contains(st.fault.message));
+  }
+  broken = false;
+  REQUIRE(waitUntil([&] { return p.capture().ok; }, 2s));
+  CHECK(p.capture().length_mm == Approx(1000).margin(0.05));
+  p.stop();
+}
+
+TEST_CASE("Plausibility: the range rule names the value and the range", "[sensor][poller]") {
+  SensorConfig c;
+  c.min_mm = 100;
+  c.max_mm = 5000;
+  CHECK_FALSE(plausibilityFault(100, c));
+  CHECK_FALSE(plausibilityFault(5000, c));
+  CHECK_FALSE(plausibilityFault(2500.5, c));
+  for (double v : {99.99, 5000.01, -1000.0, 3.4e38, -3.4e38}) {
+    INFO(v);
+    const Fault f = plausibilityFault(v, c);
+    CHECK(f.kind == FaultKind::Implausible);
+    CHECK_THAT(f.message, Catch::Contains("100 to 5000 mm"));
+    CHECK(f.message.size() < 200);  // 3.4e38 is not printed with 39 digits
+  }
+  CHECK_THAT(plausibilityFault(-1000, c).message, Catch::Contains("-1000.00 mm"));
+  CHECK_THAT(plausibilityFault(3.4e38, c).message, Catch::Contains("3.4e+38 mm"));
+  CHECK_THAT(plausibilityFault(std::numeric_limits<double>::quiet_NaN(), c).message, Catch::Contains("NaN"));
+  CHECK_THAT(plausibilityFault(std::numeric_limits<double>::infinity(), c).message,
+             Catch::Contains("+infinity"));
+  CHECK_THAT(plausibilityFault(-std::numeric_limits<double>::infinity(), c).message,
+             Catch::Contains("-infinity"));
 }
 
 TEST_CASE("Poller: identical raw words after the robot moved mark the sensor stale", "[sensor][poller]") {
