@@ -51,7 +51,9 @@ void LiveReadout::show(const sensor::SensorStatus& s, bool running) {
     detail_->setText(tr("The sensor is not connected: set it up and test the connection on the Setup page."));
     return;
   }
-  if (s.last && s.state == sensor::PollState::Ok)
+  // While the sensor answers an implausible value (NaN, out of range), the last plausible one is not
+  // what it reads now: no number, only the fault.
+  if (s.last && s.state == sensor::PollState::Ok && s.fault.kind != sensor::FaultKind::Implausible)
     value_->setText(tr("%1 mm").arg(QLocale().toString(s.last->length_mm, 'f', 2)));
   else
     value_->setText(tr("--"));
