@@ -8,6 +8,8 @@
 #include <QSqlError>
 #include <QSqlQuery>
 #include <QStandardPaths>
+#include <QStorageInfo>
+#include <QUrl>
 #include <QUuid>
 #include <QVariant>
 #include <cmath>
@@ -74,18 +76,168 @@ const std::vector<std::vector<const char*>> kMigrations = {
     },
 };
 
+// SQLite's primary result codes (sqlite3.h), so that the store needs Qt SQL only.
+constexpr int kSqlitePerm = 3, kSqliteBusy = 5, kSqliteLocked = 6, kSqliteReadOnly = 8, kSqliteIoErr = 10,
+              kSqliteCorrupt = 11, kSqliteFull = 13, kSqliteCantOpen = 14, kSqliteNotADb = 26;
+// How long a connection waits for another's lock (many processes importing at once) before Busy.
+constexpr int kBusyTimeoutMs = 10000;
+// Less free space than this on the disk of a database that fails with an I/O error: the disk is full.
+constexpr qint64 kFullBelowBytes = 1 << 20;
+
+// What the file system says about a database file and its folder.
+struct Place {
+  bool exists = false;  // the file exists (maybe empty)
+  qint64 size = 0;
+  bool file_writable = true;  // for this user (root ignores permissions, not a read-only mount)
+  bool dir_exists = true;
+  bool dir_writable = true;  // SQLite makes its -wal and -shm files there
+  bool medium_read_only = false;
+  qint64 bytes_available = -1;  // on the folder's disk, -1 when unknown
+  bool wal_empty = true;        // no -wal file, or an empty one: everything is in the main file
+};
+
+Place placeOf(const QString& path) {
+  const QFileInfo fi(path);
+  Place p;
+  p.exists = fi.exists();
+  p.size = p.exists ? fi.size() : 0;
+  p.file_writable = !p.exists || fi.isWritable();
+  const QFileInfo dir(fi.absolutePath());
+  p.dir_exists = dir.isDir();
+  p.dir_writable = p.dir_exists && dir.isWritable();
+  const QStorageInfo storage(fi.absolutePath());
+  p.medium_read_only = storage.isValid() && storage.isReadOnly();
+  p.bytes_available = storage.isValid() ? storage.bytesAvailable() : -1;
+  const QFileInfo wal(path + QStringLiteral("-wal"));
+  p.wal_empty = !wal.exists() || wal.size() == 0;
+  return p;
+}
+
+// The class of an error, made precise with the file system where SQLite's code cannot tell (a
+// read-only folder and a full disk both end as CANTOPEN or an I/O error).
+DbProblem problemAt(int code, const Place& place) {
+  const DbProblem p = classifySqliteError(code);
+  if (p != DbProblem::Io && p != DbProblem::ReadOnly) return p;
+  if (place.medium_read_only || p == DbProblem::ReadOnly) return DbProblem::ReadOnly;
+  if (place.bytes_available >= 0 && place.bytes_available < kFullBelowBytes) return DbProblem::NoSpace;
+  if (!place.dir_writable || !place.file_writable) return DbProblem::ReadOnly;
+  return DbProblem::Io;
+}
+
+int sqliteCode(const QSqlError& e) {
+  bool ok = false;
+  const int code = e.nativeErrorCode().toInt(&ok);
+  return ok ? code : -1;
+}
+
+// What is wrong and what to do, for each class: one place for these sentences.
+std::string problemText(DbProblem p, const Place& place, const std::string& detail) {
+  switch (p) {
+    case DbProblem::ReadOnly:
+      if (place.medium_read_only)
+        return "the database is on a read-only medium: copy it to a writable folder or use --db";
+      return "the database file or its folder is read-only: make both writable, copy the database to a "
+             "writable folder or use --db";
+    case DbProblem::NoSpace:
+      return std::string("no space left on the disk of the database") +
+             (place.size > 0 ? " (the database itself is intact)" : "") + ": free some space or use --db";
+    case DbProblem::Busy:
+      return "the database is busy: another program has held it for more than " +
+             std::to_string(kBusyTimeoutMs / 1000) + " s; try again when it is done";
+    case DbProblem::Damaged:
+      return "the database is damaged (" + detail +
+             "); it was left untouched: restore a backup or use another file with --db";
+    case DbProblem::None:
+    case DbProblem::Io:
+    case DbProblem::Other:
+      break;
+  }
+  return "cannot use the database (" + detail + "): check the disk and the file, or use --db";
+}
+
+struct Schema {
+  bool ok = false;
+  bool has_meta = false, has_other = false;
+  int version = 0;
+  QSqlError error;
+};
+
+Schema inspect(const QSqlDatabase& db) {
+  Schema r;
+  {
+    QSqlQuery tables(db);
+    if (!tables.exec(QStringLiteral("SELECT name FROM sqlite_master WHERE type = 'table'"))) {
+      r.error = tables.lastError();
+      return r;
+    }
+    while (tables.next()) {
+      const QString name = tables.value(0).toString();
+      if (name == QLatin1String("wirecal_meta"))
+        r.has_meta = true;
+      else if (!name.startsWith(QLatin1String("sqlite_")))
+        r.has_other = true;
+    }
+  }
+  if (r.has_meta) {
+    QSqlQuery v(db);
+    if (!v.exec(QStringLiteral("SELECT value FROM wirecal_meta WHERE key = 'schema_version'"))) {
+      r.error = v.lastError();
+      return r;
+    }
+    if (v.next()) r.version = v.value(0).toInt();
+  }
+  r.ok = true;
+  return r;
+}
+
+enum class Mode { ReadWrite, ReadOnly, Immutable };
+
 }  // namespace
+
+DbProblem classifySqliteError(int code) {
+  switch (code & 0xFF) {  // the primary code of an extended one
+    case 0:
+      return DbProblem::None;
+    case kSqliteBusy:
+    case kSqliteLocked:
+      return DbProblem::Busy;
+    case kSqliteReadOnly:
+      return DbProblem::ReadOnly;
+    case kSqliteFull:
+      return DbProblem::NoSpace;
+    case kSqliteCorrupt:
+    case kSqliteNotADb:
+      return DbProblem::Damaged;
+    case kSqliteIoErr:
+    case kSqliteCantOpen:
+    case kSqlitePerm:
+      return DbProblem::Io;
+    default:
+      return DbProblem::Other;
+  }
+}
 
 struct Store::Impl {
   QString connection;
+  QString path;
+  std::string read_only_reason;  // empty when writable
   QSqlDatabase db() const { return QSqlDatabase::database(connection, false); }
+
+  // "database: what: ..." in SQLite's words, or what and the class's advice when it has one.
+  std::string failure(const std::string& what, const QSqlError& e) const {
+    const DbProblem p = problemAt(sqliteCode(e), placeOf(path));
+    const std::string prefix = what.empty() ? "" : what + ": ";
+    if (p == DbProblem::Io || p == DbProblem::Other || p == DbProblem::None)
+      return "database: " + prefix + e.text().toStdString();
+    return prefix + problemText(p, placeOf(path), e.text().toStdString());
+  }
 
   bool exec(const QString& sql, std::string* error) const {
     QSqlQuery query(db());
     if (!query.exec(sql)) {
-      if (error)
-        *error =
-            "database: " + query.lastError().text().toStdString() + " (" + sql.left(60).toStdString() + ")";
+      // The statement helps with SQLite's own words, not with an advice.
+      const std::string m = failure({}, query.lastError());
+      if (error) *error = m.rfind("database: ", 0) == 0 ? m + " (" + sql.left(60).toStdString() + ")" : m;
       return false;
     }
     return true;
@@ -110,7 +262,7 @@ struct Store::Impl {
           query.addBindValue(sample);
           query.addBindValue(when.empty() ? 0 : 1);
           if (!query.exec()) {
-            if (err) *err = "database: " + query.lastError().text().toStdString();
+            if (err) *err = failure({}, query.lastError());
             return false;
           }
           if (query.numRowsAffected() != 1) {
@@ -126,19 +278,28 @@ struct Store::Impl {
   }
   bool deleteRows(const char* table, const std::string& id, std::string* err);
 
+  // One transaction that takes the write lock at its start (BEGIN IMMEDIATE): a transaction that
+  // read first and then wrote could fail with SQLITE_BUSY at once when another process wrote in
+  // between, without the busy timeout helping.
   bool transaction(const std::function<bool(std::string*)>& body, std::string* error) {
-    QSqlDatabase d = db();
-    if (!d.transaction()) {
-      if (error) *error = "database: cannot start a transaction: " + d.lastError().text().toStdString();
+    if (!read_only_reason.empty()) {
+      if (error) *error = read_only_reason;
       return false;
     }
+    QSqlQuery begin(db());
+    if (!begin.exec(QStringLiteral("BEGIN IMMEDIATE"))) {
+      if (error) *error = failure("cannot start a transaction", begin.lastError());
+      return false;
+    }
+    auto rollback = [this] { QSqlQuery(db()).exec(QStringLiteral("ROLLBACK")); };
     if (!body(error)) {
-      d.rollback();
+      rollback();
       return false;
     }
-    if (!d.commit()) {
-      if (error) *error = "database: commit failed: " + d.lastError().text().toStdString();
-      d.rollback();
+    QSqlQuery commit(db());
+    if (!commit.exec(QStringLiteral("COMMIT"))) {
+      if (error) *error = failure("commit failed", commit.lastError());
+      rollback();
       return false;
     }
     return true;
@@ -168,10 +329,48 @@ struct Store::Impl {
           QVariant(q(s.timestamp)), QVariant(q(s.raw)), QVariant(notes), QVariant(q(deleted))})
       query.addBindValue(v);
     if (!query.exec()) {
-      if (error) *error = "database: cannot save a sample: " + query.lastError().text().toStdString();
+      if (error) *error = failure("cannot save a sample", query.lastError());
       return false;
     }
     return true;
+  }
+
+  // Brings the schema to this software's version in one BEGIN IMMEDIATE transaction. The version is
+  // read again under the write lock: another process may have created or upgraded the database since
+  // it was first read, and its tables must not be created twice.
+  bool migrate(std::string* error) {
+    return transaction(
+        [&](std::string* err) {
+          const Schema schema = inspect(db());
+          if (!schema.ok) {
+            if (err) *err = failure("cannot read the schema", schema.error);
+            return false;
+          }
+          if (schema.has_other && !schema.has_meta) {
+            if (err) *err = "not a WireCal database (it holds other tables); it was left untouched";
+            return false;
+          }
+          if (schema.version > kSchemaVersion) {
+            if (err)
+              *err = "written by a newer WireCal (schema " + std::to_string(schema.version) +
+                     ", this one knows " + std::to_string(kSchemaVersion) + "); update WireCal";
+            return false;
+          }
+          for (int from = schema.version; from < kSchemaVersion; ++from) {
+            for (const char* sql : kMigrations[static_cast<size_t>(from)])
+              if (!exec(QString::fromLatin1(sql), err)) return false;
+            QSqlQuery up(db());
+            up.prepare(QStringLiteral(
+                "INSERT OR REPLACE INTO wirecal_meta (key, value) VALUES ('schema_version', ?)"));
+            up.addBindValue(QString::number(from + 1));
+            if (!up.exec()) {
+              if (err) *err = failure({}, up.lastError());
+              return false;
+            }
+          }
+          return true;
+        },
+        error);
   }
 };
 
@@ -187,6 +386,10 @@ Store::~Store() {
 
 int Store::schemaVersion() {
   return kSchemaVersion;
+}
+
+std::string Store::readOnlyReason() const {
+  return d_->read_only_reason;
 }
 
 std::string Store::defaultDataDir() {
@@ -211,74 +414,116 @@ std::unique_ptr<Store> Store::open(const std::string& path, std::string* error) 
     if (error) *error = path + ": " + m;
     return nullptr;
   };
-  const QFileInfo fi(q(path));
+  const QString file = q(path);
+  const QFileInfo fi(file);
   if (fi.exists() && fi.size() > 0) {
-    QFile f(q(path));
+    QFile f(file);
     if (!f.open(QIODevice::ReadOnly)) return fail("cannot read the file: " + f.errorString().toStdString());
     if (f.read(16) != QByteArray("SQLite format 3\0", 16))
       return fail("not a WireCal database (not an SQLite file); it was left untouched");
   }
-  std::unique_ptr<Store> s(new Store);
-  s->d_->connection = QStringLiteral("wirecal-store-") + QUuid::createUuid().toString(QUuid::WithoutBraces);
-  {
+  const Place place = placeOf(file);
+  if (!place.exists) {
+    if (!place.dir_exists)
+      return fail("the folder " + fi.absolutePath().toStdString() +
+                  " does not exist: create it or choose another with --db");
+    if (place.medium_read_only || !place.dir_writable)
+      return fail(
+          std::string("cannot create the database: ") +
+          (place.medium_read_only ? "the folder is on a read-only medium" : "the folder is read-only") +
+          "; choose a writable folder with --db");
+  }
+
+  // A database that cannot be written is read without changing anything. Without write access to the
+  // folder SQLite cannot make the -shm file a WAL database needs even for reading: it is then opened
+  // as immutable, which is right when nobody can write it and nothing waits in a -wal file.
+  auto connect = [&](Mode mode) {
+    std::unique_ptr<Store> s(new Store);
+    s->d_->path = file;
+    s->d_->connection = QStringLiteral("wirecal-store-") + QUuid::createUuid().toString(QUuid::WithoutBraces);
     QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), s->d_->connection);
-    db.setDatabaseName(q(path));
-    if (!db.open()) return fail("cannot open the database: " + db.lastError().text().toStdString());
+    QString options = QStringLiteral("QSQLITE_BUSY_TIMEOUT=%1").arg(kBusyTimeoutMs);
+    if (mode == Mode::ReadWrite) {
+      db.setDatabaseName(file);
+    } else if (mode == Mode::ReadOnly) {
+      db.setDatabaseName(file);
+      options += QStringLiteral(";QSQLITE_OPEN_READONLY");
+    } else {
+      db.setDatabaseName(QUrl::fromLocalFile(fi.absoluteFilePath()).toString(QUrl::FullyEncoded) +
+                         QStringLiteral("?mode=ro&immutable=1"));
+      options += QStringLiteral(";QSQLITE_OPEN_READONLY;QSQLITE_OPEN_URI");
+    }
+    db.setConnectOptions(options);
+    db.open();
+    return s;
+  };
+  auto readOnlyMode = [&] {
+    return (!place.dir_writable || place.medium_read_only) && place.wal_empty ? Mode::Immutable
+                                                                              : Mode::ReadOnly;
+  };
+  std::string read_only_reason;
+  if (place.exists && (place.medium_read_only || !place.file_writable || !place.dir_writable))
+    read_only_reason = problemText(DbProblem::ReadOnly, place, {});
+  std::unique_ptr<Store> s = connect(read_only_reason.empty() ? Mode::ReadWrite : readOnlyMode());
+
+  // The integrity check is the first read: it also finds a folder or disk SQLite cannot work in.
+  QSqlError check_error;
+  QString check_result;
+  auto quickCheck = [&] {
+    const QSqlDatabase db = s->d_->db();
+    if (!db.isOpen()) {
+      check_error = db.lastError();
+      return false;
+    }
+    QSqlQuery check(db);
+    if (!check.exec(QStringLiteral("PRAGMA quick_check")) || !check.next()) {
+      check_error = check.lastError();
+      return false;
+    }
+    check_result = check.value(0).toString();
+    return true;
+  };
+  bool checked = quickCheck();
+  if (!checked && read_only_reason.empty() && place.exists && fi.size() > 0) {
+    // A healthy database on a disk too full for SQLite's shared-memory file (or on a medium that
+    // turned read-only): read it without that file, and say why nothing can be saved.
+    const DbProblem p = problemAt(sqliteCode(check_error), place);
+    if (p == DbProblem::NoSpace || p == DbProblem::ReadOnly) {
+      read_only_reason = problemText(p, place, {});
+      s.reset();
+      s = connect(place.wal_empty ? Mode::Immutable : Mode::ReadOnly);
+      checked = quickCheck();
+    }
   }
-  std::string e;
-  QSqlQuery check(s->d_->db());
-  if (!check.exec(QStringLiteral("PRAGMA quick_check")) || !check.next() ||
-      check.value(0).toString() != QLatin1String("ok"))
-    return fail("the database is damaged (" +
-                (check.lastError().isValid() ? check.lastError().text().toStdString()
-                                             : check.value(0).toString().toStdString()) +
-                "); it was left untouched: restore a backup or use another file with --db");
-  check.finish();
-  QSqlQuery tables(s->d_->db());
-  tables.exec(QStringLiteral("SELECT name FROM sqlite_master WHERE type = 'table'"));
-  bool has_meta = false, has_other = false;
-  while (tables.next()) {
-    const QString name = tables.value(0).toString();
-    if (name == QLatin1String("wirecal_meta"))
-      has_meta = true;
-    else if (!name.startsWith(QLatin1String("sqlite_")))
-      has_other = true;
-  }
-  tables.finish();
-  if (!has_meta && has_other)
+  if (!checked)
+    return fail(
+        problemText(problemAt(sqliteCode(check_error), place), place, check_error.text().toStdString()));
+  if (check_result != QLatin1String("ok"))
+    return fail(problemText(DbProblem::Damaged, place, check_result.toStdString()));
+
+  const Schema schema = inspect(s->d_->db());
+  if (!schema.ok)
+    return fail(
+        problemText(problemAt(sqliteCode(schema.error), place), place, schema.error.text().toStdString()));
+  if (!schema.has_meta && schema.has_other)
     return fail("not a WireCal database (it holds other tables); it was left untouched");
-  int version = 0;
-  if (has_meta) {
-    QSqlQuery v(s->d_->db());
-    if (v.exec(QStringLiteral("SELECT value FROM wirecal_meta WHERE key = 'schema_version'")) && v.next())
-      version = v.value(0).toInt();
-    v.finish();
-    if (version > kSchemaVersion)
-      return fail("written by a newer WireCal (schema " + std::to_string(version) + ", this one knows " +
-                  std::to_string(kSchemaVersion) + "); update WireCal");
+  if (schema.version > kSchemaVersion)
+    return fail("written by a newer WireCal (schema " + std::to_string(schema.version) + ", this one knows " +
+                std::to_string(kSchemaVersion) + "); update WireCal");
+  std::string e;
+  if (!s->d_->exec(QStringLiteral("PRAGMA foreign_keys = ON"), &e)) return fail(e);
+  if (!read_only_reason.empty()) {
+    if (schema.version == 0) return fail("the database is empty and cannot be set up: " + read_only_reason);
+    if (schema.version < kSchemaVersion)
+      return fail("the database (schema " + std::to_string(schema.version) + ") needs an upgrade to schema " +
+                  std::to_string(kSchemaVersion) + ", which cannot be saved: " + read_only_reason);
+    s->d_->read_only_reason = path + ": " + read_only_reason;
+    return s;
   }
   if (!s->d_->exec(QStringLiteral("PRAGMA journal_mode = WAL"), &e) ||
-      !s->d_->exec(QStringLiteral("PRAGMA foreign_keys = ON"), &e) ||
       !s->d_->exec(QStringLiteral("PRAGMA synchronous = FULL"), &e))
     return fail(e);
-  for (int from = version; from < kSchemaVersion; ++from) {
-    const bool ok = s->d_->transaction(
-        [&](std::string* err) {
-          for (const char* sql : kMigrations[static_cast<size_t>(from)])
-            if (!s->d_->exec(QString::fromLatin1(sql), err)) return false;
-          QSqlQuery up(s->d_->db());
-          up.prepare(QStringLiteral(
-              "INSERT OR REPLACE INTO wirecal_meta (key, value) VALUES ('schema_version', ?)"));
-          up.addBindValue(QString::number(from + 1));
-          if (!up.exec()) {
-            if (err) *err = up.lastError().text().toStdString();
-            return false;
-          }
-          return true;
-        },
-        &e);
-    if (!ok) return fail("cannot upgrade the database: " + e);
-  }
+  if (schema.version < kSchemaVersion && !s->d_->migrate(&e)) return fail("cannot set up the database: " + e);
   return s;
 }
 
@@ -294,7 +539,7 @@ bool Store::Impl::writeSetup(const session::Session& s, std::string* err) {
         s.reference, s.status.empty() ? std::string("teaching") : s.status, s.sensor})
     query.addBindValue(q(v));
   if (!query.exec()) {
-    if (err) *err = "database: cannot save the session: " + query.lastError().text().toStdString();
+    if (err) *err = failure("cannot save the session", query.lastError());
     return false;
   }
   if (!deleteRows("robots", s.id, err) || !deleteRows("points", s.id, err)) return false;
@@ -306,7 +551,7 @@ bool Store::Impl::writeSetup(const session::Session& s, std::string* err) {
     r.addBindValue(q(s.robots[i].name));
     r.addBindValue(q(s.robots[i].brand));
     if (!r.exec()) {
-      if (err) *err = "database: " + r.lastError().text().toStdString();
+      if (err) *err = failure({}, r.lastError());
       return false;
     }
   }
@@ -321,7 +566,7 @@ bool Store::Impl::writeSetup(const session::Session& s, std::string* err) {
       r.addBindValue(p.nominal_G_mm ? QVariant((*p.nominal_G_mm)[k]) : QVariant());
     r.addBindValue(q(p.instruction));
     if (!r.exec()) {
-      if (err) *err = "database: " + r.lastError().text().toStdString();
+      if (err) *err = failure({}, r.lastError());
       return false;
     }
   }
@@ -333,7 +578,7 @@ bool Store::Impl::deleteRows(const char* table, const std::string& id, std::stri
   del.prepare(QStringLiteral("DELETE FROM %1 WHERE session_id = ?").arg(QLatin1String(table)));
   del.addBindValue(q(id));
   if (!del.exec()) {
-    if (err) *err = "database: " + del.lastError().text().toStdString();
+    if (err) *err = failure({}, del.lastError());
     return false;
   }
   return true;
@@ -551,7 +796,7 @@ std::optional<session::Session> Store::startRevision(const std::string& id, std:
   link.addBindValue(q(id));
   link.addBindValue(q(s->id));
   if (!link.exec()) {
-    if (error) *error = "database: " + link.lastError().text().toStdString();
+    if (error) *error = d_->failure({}, link.lastError());
     return std::nullopt;
   }
   return s;
@@ -569,7 +814,7 @@ bool Store::recordResult(const std::string& id, const ResultRecord& r, std::stri
              {id, session::nowIso8601(), r.method, r.options_json, r.software, r.input_hash, r.json})
           query.addBindValue(q(v));
         if (!query.exec()) {
-          if (err) *err = "database: cannot record the result: " + query.lastError().text().toStdString();
+          if (err) *err = d_->failure("cannot record the result", query.lastError());
           return false;
         }
         return true;
@@ -590,7 +835,7 @@ bool Store::recordExport(const std::string& id, const ExportRecord& e, std::stri
                                  QString::fromLatin1(hash), q(e.operator_name)})
           query.addBindValue(v);
         if (!query.exec()) {
-          if (err) *err = "database: cannot record the export: " + query.lastError().text().toStdString();
+          if (err) *err = d_->failure("cannot record the export", query.lastError());
           return false;
         }
         QSqlQuery st(d_->db());

@@ -42,16 +42,41 @@ struct SessionFilter {
   std::string text, cell, robot, operator_name, from_day, to_day;
 };
 
+// Why SQLite failed, in classes that call for different advice. Only Damaged ever advises restoring a
+// backup: a read-only medium or a full disk holds a healthy database.
+enum class DbProblem {
+  None,
+  ReadOnly,  // the medium, the file or its folder cannot be written
+  NoSpace,   // the disk is full
+  Busy,      // another connection holds a lock longer than the busy timeout
+  Damaged,   // the file is corrupt or not a database
+  Io,        // an I/O or open error whose cause only the file system can tell (read-only? full?)
+  Other,
+};
+// The class of an SQLite result code, primary or extended (as QSqlError::nativeErrorCode() gives it
+// for the QSQLITE driver): BUSY and LOCKED are Busy, READONLY* ReadOnly, FULL NoSpace, CORRUPT and
+// NOTADB Damaged, IOERR*, CANTOPEN and PERM Io; 0 (OK) is None.
+DbProblem classifySqliteError(int code);
+
 class Store {
  public:
   // Opens (creating when absent) the database at path. Refuses, without touching the file, anything
   // that is not a WireCal database or is newer than this software; nullptr with `error` then.
+  // Safe when many processes open (and create or upgrade) the same database at once: the schema is
+  // set up in one BEGIN IMMEDIATE transaction, and a busy database is waited for up to 10 s.
+  // A database that exists but cannot be written (a read-only medium, file or folder) is opened
+  // read-only, and so is one on a full disk where SQLite cannot set up its shared memory: reading
+  // works, every change fails with readOnlyReason(). Errors name the cause and what to do ("read-only",
+  // "no space left", "damaged ... restore a backup" only for a damaged file).
   static std::unique_ptr<Store> open(const std::string& path, std::string* error);
   ~Store();
   Store(const Store&) = delete;
   Store& operator=(const Store&) = delete;
 
   static int schemaVersion();  // of this software
+  // Empty when changes can be saved; else why not (read-only, or no space left), in the words the
+  // write methods' errors use.
+  std::string readOnlyReason() const;
   // Where the wizard keeps its sessions by default: $WIRECAL_DATA_DIR, else "sessions" in the
   // application data folder (~/.local/share/WireCal/WireCal on Linux). The caller sets the
   // organisation and application name to "WireCal" first, as the wizard and the command line do.

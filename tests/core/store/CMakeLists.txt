@@ -1,3 +1,5 @@
 wirecal_add_test(test_store core.store
   SOURCES StoreTest.cpp StoreEditorTest.cpp
   LIBS WireCal::store WireCal::test_support Qt6::Sql)
+# The concurrency, read-only and full-disk cases run the command line as users do.
+add_dependencies(test_store wirecal-cli)

@@ -1,20 +1,37 @@
 // The SQLite store: lossless sessions, one transaction per change, revisions after export, and
-// refusal (without touching the file) of foreign, damaged and newer databases.
+// refusal (without touching the file) of foreign, damaged and newer databases; many processes creating
+// one database at once; healthy databases on read-only media and full disks told apart from damaged
+// ones.
 
 #include <catch2/catch.hpp>
 
+#include <sys/mount.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <QCryptographicHash>
 #include <QFile>
 #include <QSqlDatabase>
+#include <QSqlError>
 #include <QSqlQuery>
+
+#include <atomic>
+#include <barrier>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "session/SessionFile.h"
 #include "store/Store.h"
+#include "support/Process.h"
 #include "support/TempDir.h"
 
 using namespace wirecal;
+using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
 namespace {
@@ -91,6 +108,97 @@ std::string md5(const fs::path& p) {
   REQUIRE(f.open(QIODevice::ReadOnly));
   return QCryptographicHash::hash(f.readAll(), QCryptographicHash::Md5).toHex().toStdString();
 }
+
+const std::string kCli = WIRECAL_CLI_PATH;
+
+// A one-sample measurement CSV in `dir`.
+std::string smallCsv(const fs::path& dir) {
+  const auto p = dir / "one.csv";
+  std::ofstream(p) << "robot,point,sample,wire_length_mm,x_mm,y_mm,z_mm\nA,1,1,500,1,2,3\n";
+  return p.string();
+}
+
+// A read-only view of a folder, as a read-only medium shows it: a read-only bind mount when this
+// process may mount (root ignores file permissions), else the folder and its files made read-only
+// for this user with chmod. ok() is false (with why()) when neither makes the folder read-only.
+class ReadOnlyView {
+ public:
+  explicit ReadOnlyView(const fs::path& source) : source_(source) {
+    if (geteuid() == 0) {
+      path_ = source.string() + "-ro";
+      fs::create_directories(path_);
+      if (::mount(source.c_str(), path_.c_str(), nullptr, MS_BIND, nullptr) == 0 &&
+          ::mount(nullptr, path_.c_str(), nullptr, MS_BIND | MS_REMOUNT | MS_RDONLY, nullptr) == 0) {
+        mounted_ = true;
+      } else {
+        ::umount2(path_.c_str(), MNT_DETACH);
+        why_ = std::string("cannot make a read-only bind mount as root: ") + std::strerror(errno);
+        return;
+      }
+    } else {
+      path_ = source;
+      for (const auto& e : fs::directory_iterator(source))
+        fs::permissions(e.path(), fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write,
+                        fs::perm_options::remove);
+      fs::permissions(source, fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write,
+                      fs::perm_options::remove);
+      chmodded_ = true;
+    }
+    ok_ = ::access((path_ / "probe").c_str(), F_OK) != 0 && !std::ofstream(path_ / "probe");
+    if (!ok_) why_ = "the folder is still writable";
+  }
+  ~ReadOnlyView() {
+    if (mounted_) ::umount2(path_.c_str(), MNT_DETACH);
+    if (chmodded_) {
+      fs::permissions(source_, fs::perms::owner_all, fs::perm_options::add);
+      for (const auto& e : fs::directory_iterator(source_))
+        fs::permissions(e.path(), fs::perms::owner_write, fs::perm_options::add);
+    }
+  }
+  ReadOnlyView(const ReadOnlyView&) = delete;
+  ReadOnlyView& operator=(const ReadOnlyView&) = delete;
+  bool ok() const { return ok_; }
+  const std::string& why() const { return why_; }
+  fs::path path() const { return path_; }
+
+ private:
+  fs::path source_, path_;
+  bool mounted_ = false, chmodded_ = false, ok_ = false;
+  std::string why_;
+};
+
+// A small tmpfs (root only): a disk that can be filled. ok() is false with why() otherwise.
+class SmallDisk {
+ public:
+  SmallDisk(const fs::path& dir, int kib) : dir_(dir) {
+    fs::create_directories(dir);
+    const std::string options = "size=" + std::to_string(kib) + "k";
+    mounted_ = geteuid() == 0 && ::mount("tmpfs", dir.c_str(), "tmpfs", 0, options.c_str()) == 0;
+    if (!mounted_)
+      why_ =
+          geteuid() != 0 ? "a small tmpfs needs root" : std::string("mount tmpfs: ") + std::strerror(errno);
+  }
+  ~SmallDisk() {
+    if (mounted_) ::umount2(dir_.c_str(), MNT_DETACH);
+  }
+  SmallDisk(const SmallDisk&) = delete;
+  SmallDisk& operator=(const SmallDisk&) = delete;
+  bool ok() const { return mounted_; }
+  const std::string& why() const { return why_; }
+  // Writes a file until the disk is full.
+  void fill() const {
+    std::ofstream out(dir_ / "filler", std::ios::binary);
+    const std::string block(4096, '\0');
+    while (out.write(block.data(), static_cast<std::streamsize>(block.size())) && out.flush()) {
+    }
+  }
+  void makeRoom() const { fs::remove(dir_ / "filler"); }
+
+ private:
+  fs::path dir_;
+  bool mounted_ = false;
+  std::string why_;
+};
 
 }  // namespace
 
@@ -330,4 +438,190 @@ TEST_CASE("Store: foreign, damaged and newer files are refused and left untouche
     CHECK_FALSE(store::Store::open(p.string(), &error));
     CHECK_THAT(error, Catch::Contains("newer WireCal"));
   }
+}
+
+TEST_CASE("Store: twenty imports into a database that does not exist yet all succeed", "[store]") {
+  // As users run them: twenty processes started at once, each creating the schema if it finds none.
+  const auto dir = freshDir();
+  const std::string db = (dir / "new.sqlite").string(), csv = smallCsv(dir);
+  constexpr int kProcesses = 20;
+  std::vector<std::unique_ptr<testing::ChildProcess>> children;
+  for (int i = 0; i < kProcesses; ++i) {
+    children.push_back(std::make_unique<testing::ChildProcess>());
+    REQUIRE(children.back()->start(
+        {kCli, "session", "import", "--db", db, "--input", csv, "--name", "import " + std::to_string(i)},
+        true));
+  }
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  int failed = 0;
+  for (auto& c : children) {
+    std::string out;
+    while (const auto line = c->readLine(std::chrono::duration_cast<std::chrono::milliseconds>(
+               std::max(deadline - std::chrono::steady_clock::now(), std::chrono::steady_clock::duration{}))))
+      out += *line + "\n";
+    const int status = c->stop(SIGKILL);  // it has closed its output: it is done, or overdue
+    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    if (!ok) {
+      ++failed;
+      UNSCOPED_INFO("a process failed: " << out);
+    }
+  }
+  CHECK(failed == 0);
+  std::string error;
+  const auto store = store::Store::open(db, &error);
+  REQUIRE(store);
+  CHECK(store->listSessions().size() == static_cast<size_t>(kProcesses - failed));
+}
+
+TEST_CASE("Store: threads opening one new database with their own connections all succeed", "[store]") {
+  const auto dir = freshDir();
+  const std::string db = (dir / "threads.sqlite").string();
+  constexpr int kThreads = 12;
+  std::barrier start(kThreads);
+  std::vector<std::string> errors(kThreads);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < kThreads; ++i)
+    threads.emplace_back([&, i] {
+      start.arrive_and_wait();
+      std::string error;
+      auto store = store::Store::open(db, &error);
+      if (store) {
+        auto s = demo();
+        s.id += "-" + std::to_string(i);
+        store->saveSession(s, &error);
+      }
+      errors[static_cast<size_t>(i)] = error;
+    });
+  for (auto& t : threads)
+    t.join();
+  for (const auto& e : errors)
+    CHECK(e.empty());
+  std::string error;
+  const auto store = store::Store::open(db, &error);
+  REQUIRE(store);
+  CHECK(store->listSessions().size() == kThreads);
+}
+
+TEST_CASE("Store: a healthy database on a read-only medium is read, and changes are refused as read-only",
+          "[store]") {
+  const auto dir = freshDir();
+  const auto source = dir / "medium";
+  fs::create_directories(source);
+  const std::string csv = smallCsv(dir);
+  auto r = testing::runCommand(kCli + " session import --db " + (source / "w.sqlite").string() + " --input " +
+                               csv + " --name 'on the medium'");
+  REQUIRE(r.code == 0);
+  REQUIRE_FALSE(fs::exists(source / "w.sqlite-wal"));  // closed cleanly: no -wal nor -shm to read with
+  ReadOnlyView view(source);
+  if (!view.ok()) {
+    WARN("skipped: no read-only folder can be made here (" << view.why() << ")");
+    return;
+  }
+  const std::string db = (view.path() / "w.sqlite").string();
+  const std::string before = md5(db);
+  // Reading commands work, as on any healthy database.
+  r = testing::runCommand(kCli + " sessions list --db " + db);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("on the medium") && !Catch::Contains("damaged"));
+  r = testing::runCommand(kCli + " sessions list --json --db " + db);
+  CHECK(r.code == 0);
+  const std::string id = r.out.substr(r.out.find("\"id\": \"") + 7, 20);
+  r = testing::runCommand(kCli + " session show --db " + db + " --id " + id);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("on the medium"));
+  // A change says why it cannot be saved, without calling the database damaged.
+  r = testing::runCommand(kCli + " session import --db " + db + " --input " + csv);
+  CHECK(r.code != 0);
+  CHECK_THAT(r.out, Catch::Contains("read-only") && Catch::Contains("to a writable folder") &&
+                        !Catch::Contains("damaged") && !Catch::Contains("backup"));
+  // A new database cannot be made there either, and the message says so.
+  r = testing::runCommand(kCli + " session import --db " + (view.path() / "new.sqlite").string() +
+                          " --input " + csv);
+  CHECK(r.code != 0);
+  CHECK_THAT(r.out, Catch::Contains("read-only") && !Catch::Contains("damaged"));
+  // Through the store itself.
+  std::string error;
+  auto store = store::Store::open(db, &error);
+  REQUIRE(store);
+  CHECK(store->listSessions().size() == 1);
+  CHECK(store->loadSession(id, &error));
+  CHECK_THAT(store->readOnlyReason(), Catch::Contains("read-only"));
+  CHECK_FALSE(store->saveSession(demo(), &error));
+  CHECK_THAT(error, Catch::Contains("read-only"));
+  store.reset();
+  CHECK(md5(db) == before);
+  CHECK_FALSE(fs::exists(view.path() / "new.sqlite"));
+}
+
+TEST_CASE("Store: a healthy database on a full disk is read, and changes say no space is left", "[store]") {
+  const auto dir = freshDir();
+  SmallDisk disk(dir / "disk", 512);
+  if (!disk.ok()) {
+    WARN("skipped: no small disk to fill here (" << disk.why() << ")");
+    return;
+  }
+  const std::string csv = smallCsv(dir);
+  const std::string db = (dir / "disk" / "w.sqlite").string();
+  auto r =
+      testing::runCommand(kCli + " session import --db " + db + " --input " + csv + " --name 'on the disk'");
+  REQUIRE(r.code == 0);
+  disk.fill();
+  const std::string before = md5(db);
+  r = testing::runCommand(kCli + " sessions list --db " + db);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Catch::Contains("on the disk") && !Catch::Contains("damaged"));
+  r = testing::runCommand(kCli + " session import --db " + db + " --input " + csv);
+  CHECK(r.code != 0);
+  CHECK_THAT(r.out,
+             Catch::Contains("no space left") && !Catch::Contains("damaged") && !Catch::Contains("backup"));
+  r = testing::runCommand(kCli + " session import --db " + (dir / "disk" / "new.sqlite").string() +
+                          " --input " + csv);
+  CHECK(r.code != 0);
+  CHECK_THAT(r.out, Catch::Contains("no space left") && !Catch::Contains("damaged"));
+  CHECK(md5(db) == before);
+  // With room again, the same database takes the import.
+  disk.makeRoom();
+  r = testing::runCommand(kCli + " session import --db " + db + " --input " + csv);
+  CHECK(r.code == 0);
+  std::string error;
+  auto store = store::Store::open(db, &error);
+  REQUIRE(store);
+  CHECK(store->listSessions().size() == 2);
+}
+
+TEST_CASE("Store: SQLite's result codes are told apart by what the operator must do", "[store]") {
+  using store::DbProblem;
+  CHECK(store::classifySqliteError(0) == DbProblem::None);
+  CHECK(store::classifySqliteError(5) == DbProblem::Busy);               // SQLITE_BUSY
+  CHECK(store::classifySqliteError(6) == DbProblem::Busy);               // SQLITE_LOCKED
+  CHECK(store::classifySqliteError(8) == DbProblem::ReadOnly);           // SQLITE_READONLY
+  CHECK(store::classifySqliteError(8 | 5 << 8) == DbProblem::ReadOnly);  // SQLITE_READONLY_CANTINIT
+  CHECK(store::classifySqliteError(13) == DbProblem::NoSpace);           // SQLITE_FULL
+  CHECK(store::classifySqliteError(11) == DbProblem::Damaged);           // SQLITE_CORRUPT
+  CHECK(store::classifySqliteError(26) == DbProblem::Damaged);           // SQLITE_NOTADB
+  CHECK(store::classifySqliteError(10) == DbProblem::Io);                // SQLITE_IOERR
+  CHECK(store::classifySqliteError(10 | 19 << 8) == DbProblem::Io);      // SQLITE_IOERR_SHMSIZE
+  CHECK(store::classifySqliteError(14) == DbProblem::Io);                // SQLITE_CANTOPEN
+  CHECK(store::classifySqliteError(1) == DbProblem::Other);              // SQLITE_ERROR
+  // The codes arrive as Qt's QSQLITE driver reports them: a write to a database opened read-only.
+  const auto dir = freshDir();
+  const auto p = dir / "ro.sqlite";
+  {
+    std::string error;
+    REQUIRE(store::Store::open(p.string(), &error));
+  }
+  {
+    auto db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("read-only"));
+    db.setDatabaseName(QString::fromStdString(p.string()));
+    db.setConnectOptions(QStringLiteral("QSQLITE_OPEN_READONLY"));
+    REQUIRE(db.open());
+    QSqlQuery w(db);
+    CHECK_FALSE(w.exec(QStringLiteral("INSERT INTO wirecal_meta (key, value) VALUES ('x', 'y')")));
+    CHECK(store::classifySqliteError(w.lastError().nativeErrorCode().toInt()) == DbProblem::ReadOnly);
+    QSqlQuery t(db);
+    CHECK_FALSE(t.exec(QStringLiteral("SELECT * FROM no_such_table")));
+    CHECK(store::classifySqliteError(t.lastError().nativeErrorCode().toInt()) == DbProblem::Other);
+    db.close();
+  }
+  QSqlDatabase::removeDatabase(QStringLiteral("read-only"));
 }
