@@ -9,9 +9,10 @@ add_library(wirecal_ui_wizard STATIC
   HistoryPage.cpp
   Language.cpp
   CoreText.cpp
+  Pendant.cpp
   SceneWidget.cpp
   WizardWindow.cpp
-  Pages.h SessionController.h SceneWidget.h WizardWindow.h Text.h Language.h CoreText.h)
+  Pages.h SessionController.h SceneWidget.h WizardWindow.h Text.h Language.h CoreText.h Pendant.h)
 add_library(WireCal::ui_wizard ALIAS wirecal_ui_wizard)
 set_target_properties(wirecal_ui_wizard PROPERTIES AUTOMOC ON)
 target_include_directories(wirecal_ui_wizard PUBLIC ${PROJECT_SOURCE_DIR})

@@ -23,6 +23,7 @@
 #include "ui/scene/SceneView.h"
 #include "ui/wizard/CoreText.h"
 #include "ui/wizard/Pages.h"
+#include "ui/wizard/Pendant.h"
 #include "ui/wizard/SceneWidget.h"
 
 namespace wirecal::ui {
@@ -76,7 +77,7 @@ ReviewPage::ReviewPage(SessionController* c, QWidget* parent) : QWidget(parent),
   summary_->setObjectName(QStringLiteral("reviewSummary"));
   points_ = new QTableWidget(0, 7, left);
   points_->setObjectName(QStringLiteral("reviewPoints"));
-  points_->setHorizontalHeaderLabels({tr("Robot"), tr("Point"), tr("Position (mm, robot frame)"),
+  points_->setHorizontalHeaderLabels({tr("Robot"), tr("Point"), tr("Position (mm, robot base frame)"),
                                       tr("RMS (mm)"), tr("sd (mm)"), tr("Used"), tr("Rejected samples")});
   points_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   points_->horizontalHeader()->setStretchLastSection(true);
@@ -114,11 +115,15 @@ ReviewPage::ReviewPage(SessionController* c, QWidget* parent) : QWidget(parent),
       c_->setPointOfUse(std::nullopt);
       return;
     }
-    if (const auto p = session::parseTcpText(t.toStdString())) {
-      c_->setPointOfUse(*p);
+    const auto p = session::parseTcp(t.toStdString());
+    if (p) {
+      c_->setPointOfUse(*p.value);
       point_of_use_->setStyleSheet(QString());
+      point_of_use_->setToolTip(QString());
     } else {
       point_of_use_->setStyleSheet(QStringLiteral("QLineEdit { background: #fee2e2; }"));
+      point_of_use_->setToolTip(tcpTextErrorText(p.error));
+      Q_EMIT c_->message(tr("Point of use: %1").arg(tcpTextErrorText(p.error)));
     }
   });
   connect(c_, &SessionController::solved, this, [this] {

@@ -16,6 +16,7 @@
 #include "session/TcpText.h"
 #include "ui/wizard/CoreText.h"
 #include "ui/wizard/Pages.h"
+#include "ui/wizard/Pendant.h"
 #include "ui/wizard/Text.h"
 
 namespace wirecal::ui {
@@ -69,12 +70,12 @@ SetupPage::SetupPage(SessionController* c, QWidget* parent) : QWidget(parent), c
   auto* refRow = new QFormLayout;
   reference_ = new QComboBox(robots);
   reference_->setObjectName(QStringLiteral("referenceRobot"));
-  refRow->addRow(tr("Reference robot (results are in its base frame)"), reference_);
+  refRow->addRow(tr("Reference robot (results are in its robot base frame)"), reference_);
   rl->addLayout(refRow);
   left->addWidget(robots);
 
-  auto* tool =
-      new QGroupBox(tr("Calibration tool: nominal cable exits in the tool frame G (optional, mm)"), inner);
+  auto* tool = new QGroupBox(
+      tr("Calibration tool: nominal cable exits in the calibration tool frame G (optional, mm)"), inner);
   auto* tf = new QFormLayout(tool);
   for (int k = 0; k < 3; ++k) {
     nominal_[k] = new QLineEdit(tool);
@@ -338,8 +339,11 @@ bool SetupPage::apply(QString* error) {
   for (int k = 0; k < 3; ++k) {
     const QString t = nominal_[k]->text().trimmed();
     if (t.isEmpty()) continue;
-    if (!session::parseTcpText(t.toStdString())) {
-      if (error) *error = tr("Point %1's nominal position is not x, y, z in mm: '%2'").arg(k + 1).arg(t);
+    if (const auto p = session::parseTcp(t.toStdString()); !p) {
+      if (error)
+        *error = tr("Point %1's nominal position '%2' is not x, y, z in mm: %3")
+                     .arg(k + 1)
+                     .arg(t, tcpTextErrorText(p.error));
       return false;
     }
   }
