@@ -613,9 +613,11 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Imp
     QString text, tip, name;
   };
   const Toggle toggles[] = {
-      {Layer::Robots, tr("Robots"), tr("Show the robots: bodies and base frames (X red, Y green, Z blue)"),
+      {Layer::Robots, tr("Robots"),
+       tr("Show the robots: bodies and robot base frames (X red, Y green, Z blue)"),
        QStringLiteral("robots")},
-      {Layer::ToolFrame, tr("Tool frame"), tr("Show the calibration tool's frame G"), QStringLiteral("tool")},
+      {Layer::ToolFrame, tr("Calibration tool frame"), tr("Show the calibration tool frame G"),
+       QStringLiteral("tool")},
       {Layer::Points, tr("Points"), tr("Show the calibration points (cable exits) P1, P2, P3"),
        QStringLiteral("points")},
       {Layer::TeachPoints, tr("Teach points"), tr("Show the teach points (the robot's TCP at each sample)"),
@@ -623,7 +625,7 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent), d_(std::make_unique<Imp
       {Layer::Wires, tr("Wires"),
        tr("Show the wires from teach point to calibration point, coloured by residual"),
        QStringLiteral("wires")},
-      {Layer::Labels, tr("Labels"), tr("Show the names of robots, tool frame and points"),
+      {Layer::Labels, tr("Labels"), tr("Show the names of robots, calibration tool frame and points"),
        QStringLiteral("labels")},
   };
   for (const auto& t : toggles) {

@@ -47,7 +47,7 @@ void LiveReadout::show(const sensor::SensorStatus& s, bool running) {
   };
   if (!running) {
     value_->setText(tr("--"));
-    pill(tr("SENSOR OFF"), "#6b7280");
+    pill(tr("NOT CONNECTED"), "#6b7280");
     detail_->setText(tr("The sensor is not connected: set it up and test the connection on the Setup page."));
     return;
   }
@@ -57,7 +57,7 @@ void LiveReadout::show(const sensor::SensorStatus& s, bool running) {
     value_->setText(tr("--"));
   switch (s.state) {
     case sensor::PollState::Stopped:
-      pill(tr("SENSOR OFF"), "#6b7280");
+      pill(tr("NOT CONNECTED"), "#6b7280");
       detail_->clear();
       return;
     case sensor::PollState::Connecting:

@@ -28,11 +28,11 @@ namespace {
 // The instructions a new session starts with, in the operator's language (stored as shown).
 const char* const kDefaultInstructions[3] = {
     QT_TRANSLATE_NOOP("SessionController",
-                      "Point 1: fit the cable exit to the upper position on the tool's Z axis"),
+                      "Point 1: mount the cable exit at the upper position on the calibration tool's Z axis"),
     QT_TRANSLATE_NOOP("SessionController",
-                      "Point 2: move the cable exit to the lower position on the tool's Z axis"),
+                      "Point 2: move the cable exit to the lower position on the calibration tool's Z axis"),
     QT_TRANSLATE_NOOP("SessionController",
-                      "Point 3: move the cable exit to the position on the tool's X axis"),
+                      "Point 3: move the cable exit to the position on the calibration tool's X axis"),
 };
 
 // The sensor settings as stored in the session (one preset object).

@@ -60,7 +60,8 @@ TeachPage::TeachPage(SessionController* c, QWidget* parent) : QWidget(parent), c
   auto* ll = new QVBoxLayout(left);
   live_ = new LiveReadout(left);
   ll->addWidget(live_);
-  auto* tcpBox = new QGroupBox(tr("TCP position from the pendant (robot base frame)"), left);
+  auto* tcpBox =
+      new QGroupBox(tr("TCP position from the pendant, in the robot base frame (not a user frame)"), left);
   auto* tf = new QFormLayout(tcpBox);
   const char* axes[3] = {"X", "Y", "Z"};
   for (int i = 0; i < 3; ++i) {
@@ -76,7 +77,8 @@ TeachPage::TeachPage(SessionController* c, QWidget* parent) : QWidget(parent), c
   paste_->setObjectName(QStringLiteral("tcpPaste"));
   paste_->setPlaceholderText(tr("or paste: X 1295.78 Y -46.49 Z 1042.74"));
   paste_->setToolTip(
-      tr("Accepts 'X 1295.78 Y -46.49 Z 1042.74', '[1295.78, -46.49, 1042.74]' and spreadsheet cells"));
+      tr("Accepts 'X 1295.78 Y -46.49 Z 1042.74' (also with decimal commas: 'X 1295,78 Y -46,49 Z 1042,74'), "
+         "'[1295.78, -46.49, 1042.74]' and spreadsheet cells"));
   tf->addRow(tr("Paste"), paste_);
   manual_label_ = new QLabel(tr("Wire length"), tcpBox);
   manual_ = new QDoubleSpinBox(tcpBox);
@@ -336,10 +338,10 @@ void TeachPage::refreshGuidance() {
     if (g && !g->fit_error.empty()) text += QLatin1Char('\n') + messageText(g->fit_message);
     // Placed by this robot's fitted points, the next pose can be suggested already.
     if (g && g->position_source == "robot's other points")
-      text +=
-          QLatin1Char('\n') +
-          tr("Next pose: about X %1, Y %2, Z %3 mm (robot frame), estimated from this robot's other points.")
-              .arg(mm(g->next_pose_mm.x(), 0), mm(g->next_pose_mm.y(), 0), mm(g->next_pose_mm.z(), 0));
+      text += QLatin1Char('\n') +
+              tr("Next pose: about X %1, Y %2, Z %3 mm (robot base frame), estimated from this robot's other "
+                 "points.")
+                  .arg(mm(g->next_pose_mm.x(), 0), mm(g->next_pose_mm.y(), 0), mm(g->next_pose_mm.z(), 0));
     guidance_->setText(text);
     return;
   }
@@ -357,7 +359,7 @@ void TeachPage::refreshGuidance() {
   else
     text += QLatin1Char(' ') + tr("Target reached.");
   text += QLatin1Char('\n') +
-          tr("Next pose: about X %1, Y %2, Z %3 mm (robot frame), direction from the exit "
+          tr("Next pose: about X %1, Y %2, Z %3 mm (robot base frame), direction from the exit "
              "(%4, %5, %6).")
               .arg(mm(g->next_pose_mm.x(), 0), mm(g->next_pose_mm.y(), 0), mm(g->next_pose_mm.z(), 0),
                    mm(g->next_direction.x()), mm(g->next_direction.y()), mm(g->next_direction.z()));
