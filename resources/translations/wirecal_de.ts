@@ -13,22 +13,22 @@
     </message>
     <message>
         <source>Cannot capture yet: %1 of %2 readings since the robot moved or the last fault; wait.</source>
-        <translation>Noch kein Erfassen möglich: %1 von %2 Messungen seit der letzten Roboterbewegung oder Störung; bitte warten.</translation>
+        <translation>Noch kein Erfassen möglich: %1 von %2 Messwerten seit der letzten Roboterbewegung oder Störung; bitte warten.</translation>
     </message>
     <message>
         <source>The reading is not steady (sd %1 mm, limit %2 mm): wait until the robot stands still.</source>
-        <translation>Der Messwert ist nicht stabil (sd %1 mm, Grenze %2 mm): Warten Sie, bis der Roboter stillsteht.</translation>
+        <translation>Der Messwert ist nicht stabil (Std.-Abw. %1 mm, Grenze %2 mm): Warten Sie, bis der Roboter stillsteht.</translation>
     </message>
 </context>
 <context>
     <name>CoreMessage</name>
     <message>
         <source>point %1: %2 usable samples, at least 4 are needed (teach more poses)</source>
-        <translation>Punkt %1: %2 verwendbare Messwerte, mindestens 4 sind nötig (teachen Sie weitere Posen)</translation>
+        <translation>Punkt %1: %2 verwendbare Messungen, mindestens 4 sind nötig (teachen Sie weitere Posen)</translation>
     </message>
     <message>
         <source>point %1: usable samples %2, at least 4 are needed; rejected as stale readings %3 (check that the sensor&apos;s value changes as the wire moves, then teach again)</source>
-        <translation>Punkt %1: verwendbare Messwerte %2, mindestens 4 sind nötig; als veraltete Messwerte verworfen %3 (prüfen Sie, ob sich der Sensorwert ändert, wenn sich das Seil bewegt, und teachen Sie erneut)</translation>
+        <translation>Punkt %1: verwendbare Messungen %2, mindestens 4 sind nötig; als veraltete Messwerte verworfen %3 (prüfen Sie, ob sich der Sensorwert ändert, wenn sich das Seil bewegt, und teachen Sie erneut)</translation>
     </message>
     <message>
         <source>point %1: the teach points do not determine the position</source>
@@ -36,27 +36,27 @@
     </message>
     <message>
         <source>point %1: the fit did not converge</source>
-        <translation>Punkt %1: Die Anpassung ist nicht konvergiert</translation>
+        <translation>Punkt %1: Die Ausgleichsrechnung ist nicht konvergiert</translation>
     </message>
     <message>
         <source>point %1: the teach points lie close to one plane (%2 mm thick over %3 mm): the point&apos;s distance along the plane normal is poorly determined (sd %4 mm); teach poses at different distances from that plane</source>
-        <translation>Punkt %1: Die Teach-Punkte liegen nahezu in einer Ebene (%2 mm dick bei %3 mm Ausdehnung): Der Abstand des Punkts entlang der Ebenennormalen ist schlecht bestimmt (sd %4 mm); teachen Sie Posen in unterschiedlichen Abständen von dieser Ebene</translation>
+        <translation>Punkt %1: Die Teach-Punkte liegen nahezu in einer Ebene (%2 mm dick bei %3 mm Ausdehnung): Der Abstand des Punkts entlang der Ebenennormalen ist schlecht bestimmt (Std.-Abw. %4 mm); teachen Sie Posen in unterschiedlichen Abständen von dieser Ebene</translation>
     </message>
     <message>
         <source>point %1: the teach points lie close to one plane (%2 mm thick over %3 mm): the point&apos;s distance along the plane normal is poorly determined (sd %4 mm) and a mirror solution fits the wire lengths as well; teach poses at different distances from that plane</source>
-        <translation>Punkt %1: Die Teach-Punkte liegen nahezu in einer Ebene (%2 mm dick bei %3 mm Ausdehnung): Der Abstand des Punkts entlang der Ebenennormalen ist schlecht bestimmt (sd %4 mm), und eine Spiegellösung passt ebenso gut zu den Seillängen; teachen Sie Posen in unterschiedlichen Abständen von dieser Ebene</translation>
+        <translation>Punkt %1: Die Teach-Punkte liegen nahezu in einer Ebene (%2 mm dick bei %3 mm Ausdehnung): Der Abstand des Punkts entlang der Ebenennormalen ist schlecht bestimmt (Std.-Abw. %4 mm), und eine Spiegellösung erklärt die Seillängen in der Ausgleichsrechnung ebenso gut; teachen Sie Posen in unterschiedlichen Abständen von dieser Ebene</translation>
     </message>
     <message>
         <source>point %1: the local fit failed; the position comes from the bounded global search</source>
-        <translation>Punkt %1: Die lokale Anpassung ist fehlgeschlagen; die Position stammt aus der begrenzten globalen Suche</translation>
+        <translation>Punkt %1: Die lokale Ausgleichsrechnung ist fehlgeschlagen; die Position stammt aus der begrenzten globalen Suche</translation>
     </message>
     <message>
         <source>calibration points 1 and 2 coincide: the tool&apos;s Z axis is undefined</source>
-        <translation>Die Kalibrierpunkte 1 und 2 fallen zusammen: Die Z-Achse des Werkzeugs ist nicht bestimmt</translation>
+        <translation>Die Kalibrierpunkte 1 und 2 fallen zusammen: Die Z-Achse des Kalibrierwerkzeugs ist nicht bestimmt</translation>
     </message>
     <message>
         <source>calibration point 3 lies on the line through points 1 and 2 (collinear points): the tool&apos;s X axis is undefined; point 3 must be off the Z axis</source>
-        <translation>Kalibrierpunkt 3 liegt auf der Geraden durch die Punkte 1 und 2 (kollineare Punkte): Die X-Achse des Werkzeugs ist nicht bestimmt; Punkt 3 muss abseits der Z-Achse liegen</translation>
+        <translation>Kalibrierpunkt 3 liegt auf der Geraden durch die Punkte 1 und 2 (kollineare Punkte): Die X-Achse des Kalibrierwerkzeugs ist nicht bestimmt; Punkt 3 muss abseits der Z-Achse liegen</translation>
     </message>
     <message>
         <source>calibration points coincide</source>
@@ -68,15 +68,15 @@
     </message>
     <message>
         <source>no tool frame: %1</source>
-        <translation>Kein Werkzeugkoordinatensystem: %1</translation>
+        <translation>Kein Kalibrierwerkzeug-KS: %1</translation>
     </message>
     <message>
         <source>no tool frame: it needs calibration points 1, 2 (on the tool&apos;s Z axis) and 3 (on its X axis); %1 measured point %2</source>
-        <translation>Kein Werkzeugkoordinatensystem: Es erfordert die Kalibrierpunkte 1, 2 (auf der Z-Achse des Werkzeugs) und 3 (auf seiner X-Achse); %1 hat Punkt %2 gemessen</translation>
+        <translation>Kein Kalibrierwerkzeug-KS: Es erfordert die Kalibrierpunkte 1, 2 (auf der Z-Achse des Kalibrierwerkzeugs) und 3 (auf seiner X-Achse); %1 hat Punkt %2 gemessen</translation>
     </message>
     <message>
         <source>no tool frame: it needs calibration points 1, 2 (on the tool&apos;s Z axis) and 3 (on its X axis); %1 measured points %2</source>
-        <translation>Kein Werkzeugkoordinatensystem: Es erfordert die Kalibrierpunkte 1, 2 (auf der Z-Achse des Werkzeugs) und 3 (auf seiner X-Achse); %1 hat die Punkte %2 gemessen</translation>
+        <translation>Kein Kalibrierwerkzeug-KS: Es erfordert die Kalibrierpunkte 1, 2 (auf der Z-Achse des Kalibrierwerkzeugs) und 3 (auf seiner X-Achse); %1 hat die Punkte %2 gemessen</translation>
     </message>
     <message>
         <source>registration: point lists differ in length</source>
@@ -96,19 +96,19 @@
     </message>
     <message>
         <source>joint solve: inconsistent problem sizes</source>
-        <translation>Gemeinsame Lösung: Inkonsistente Problemgrößen</translation>
+        <translation>Gemeinsame Berechnung: Inkonsistente Problemgrößen</translation>
     </message>
     <message>
         <source>joint solve: %1 wire lengths for %2 unknowns</source>
-        <translation>Gemeinsame Lösung: %1 Seillängen für %2 Unbekannte</translation>
+        <translation>Gemeinsame Berechnung: %1 Seillängen für %2 Unbekannte</translation>
     </message>
     <message>
         <source>joint solve: the data do not determine every unknown (the calibration points may be collinear)</source>
-        <translation>Gemeinsame Lösung: Die Daten bestimmen nicht alle Unbekannten (die Kalibrierpunkte sind möglicherweise kollinear)</translation>
+        <translation>Gemeinsame Berechnung: Die Daten bestimmen nicht alle Unbekannten (die Kalibrierpunkte sind möglicherweise kollinear)</translation>
     </message>
     <message>
         <source>joint solve diverged</source>
-        <translation>Die gemeinsame Lösung ist divergiert</translation>
+        <translation>Die gemeinsame Berechnung ist divergiert</translation>
     </message>
     <message>
         <source>invalid options: %1</source>
@@ -116,7 +116,7 @@
     </message>
     <message>
         <source>no samples: the input holds no robot</source>
-        <translation>Keine Messwerte: Die Eingabe enthält keinen Roboter</translation>
+        <translation>Keine Messungen: Die Eingabe enthält keinen Roboter</translation>
     </message>
     <message>
         <source>the reference robot is not in the input</source>
@@ -128,15 +128,15 @@
     </message>
     <message>
         <source>robot &apos;%1&apos; has no samples</source>
-        <translation>Roboter „%1“ hat keine Messwerte</translation>
+        <translation>Roboter „%1“ hat keine Messungen</translation>
     </message>
     <message>
         <source>robot &apos;%1&apos; point %2 sample %3: non-finite value</source>
-        <translation>Roboter „%1“, Punkt %2, Messwert %3: Wert ist nicht endlich</translation>
+        <translation>Roboter „%1“, Punkt %2, Messung %3: Wert ist nicht endlich</translation>
     </message>
     <message>
         <source>robot &apos;%1&apos; point %2 has %3 enabled samples; at least 4 are needed (10 or more recommended): teach more poses</source>
-        <translation>Roboter „%1“ hat an Punkt %2 %3 aktive Messwerte; mindestens 4 sind nötig (10 oder mehr empfohlen): Teachen Sie weitere Posen</translation>
+        <translation>Roboter „%1“ hat an Punkt %2 %3 aktive Messungen; mindestens 4 sind nötig (10 oder mehr empfohlen): Teachen Sie weitere Posen</translation>
     </message>
     <message>
         <source>solved %1 robot with frame method %2</source>
@@ -156,7 +156,7 @@
     </message>
     <message>
         <source>%1 point %2: mirror solution resolved only by the layout prior; teach poses at different distances from the teach plane, or give the nominal tool geometry</source>
-        <translation>%1, Punkt %2: Die Spiegellösung wurde nur anhand der erwarteten Anordnung entschieden; teachen Sie Posen in unterschiedlichen Abständen von der Teach-Ebene oder geben Sie die Nenngeometrie des Werkzeugs an</translation>
+        <translation>%1, Punkt %2: Die Spiegellösung wurde nur anhand der erwarteten Anordnung entschieden; teachen Sie Posen in unterschiedlichen Abständen von der Teach-Ebene oder geben Sie die Nenngeometrie des Kalibrierwerkzeugs an</translation>
     </message>
     <message>
         <source>frame method &apos;paper&apos;: eqs. (6), (8), (9) as printed; tool_frame and T_reference_robot are NOT rigid transforms (columns of length about 0.85); use only to compare with the paper&apos;s published numbers</source>
@@ -164,23 +164,23 @@
     </message>
     <message>
         <source>acceptance check failed: %1 point %2 validation sample %3 measured %4 mm, predicted %5 mm (allowed %6 mm): do not export; re-check the tool and re-teach that point</source>
-        <translation>Abnahmeprüfung fehlgeschlagen: %1, Punkt %2, Validierungsmesswert %3: gemessen %4 mm, berechnet %5 mm (zulässig %6 mm). Nicht exportieren; prüfen Sie das Werkzeug und teachen Sie diesen Punkt neu</translation>
+        <translation>Abnahmeprüfung fehlgeschlagen: %1, Punkt %2, Validierungsmessung %3: gemessen %4 mm, berechnet %5 mm (zulässig %6 mm). Nicht exportieren; prüfen Sie das Kalibrierwerkzeug und teachen Sie diesen Punkt neu</translation>
     </message>
     <message>
         <source>%1 point %2: rejected sample %3; check it, re-teach or re-enable it if it is right</source>
-        <translation>%1, Punkt %2: Messwert %3 verworfen; prüfen Sie ihn, teachen Sie neu oder aktivieren Sie ihn wieder, falls er stimmt</translation>
+        <translation>%1, Punkt %2: Messung %3 verworfen; prüfen Sie sie, teachen Sie neu oder aktivieren Sie sie wieder, falls sie stimmt</translation>
     </message>
     <message>
         <source>%1 point %2: rejected samples %3; check them, re-teach or re-enable them if they are right</source>
-        <translation>%1, Punkt %2: Messwerte %3 verworfen; prüfen Sie sie, teachen Sie neu oder aktivieren Sie sie wieder, falls sie stimmen</translation>
+        <translation>%1, Punkt %2: Messungen %3 verworfen; prüfen Sie sie, teachen Sie neu oder aktivieren Sie sie wieder, falls sie stimmen</translation>
     </message>
     <message>
         <source>%1 point %2: rejected sample %3 (stale reading, repeats the previous value: %4); check it, re-teach or re-enable it if it is right</source>
-        <translation>%1, Punkt %2: Messwert %3 verworfen (veralteter Messwert, wiederholt den vorigen Wert: %4); prüfen Sie ihn, teachen Sie neu oder aktivieren Sie ihn wieder, falls er stimmt</translation>
+        <translation>%1, Punkt %2: Messung %3 verworfen (veralteter Messwert, wiederholt den vorigen Wert: %4); prüfen Sie sie, teachen Sie neu oder aktivieren Sie sie wieder, falls sie stimmt</translation>
     </message>
     <message>
         <source>%1 point %2: rejected samples %3 (stale reading, repeats the previous value: %4); check them, re-teach or re-enable them if they are right</source>
-        <translation>%1, Punkt %2: Messwerte %3 verworfen (veralteter Messwert, wiederholt den vorigen Wert: %4); prüfen Sie sie, teachen Sie neu oder aktivieren Sie sie wieder, falls sie stimmen</translation>
+        <translation>%1, Punkt %2: Messungen %3 verworfen (veralteter Messwert, wiederholt den vorigen Wert: %4); prüfen Sie sie, teachen Sie neu oder aktivieren Sie sie wieder, falls sie stimmen</translation>
     </message>
     <message>
         <source>%1: %2</source>
@@ -193,19 +193,19 @@
     </message>
     <message>
         <source>At the calibration tool the pose of %1 is known to %2 mm (1 sigma, r95 %3 mm); at %1&apos;s base origin, %4 mm from the tool, to %5 mm (r95 %6 mm).</source>
-        <translation>Am Kalibrierwerkzeug ist die Pose von %1 auf %2 mm genau bekannt (1 Sigma, r95 %3 mm); am Basisursprung von %1, %4 mm vom Werkzeug entfernt, auf %5 mm (r95 %6 mm).</translation>
+        <translation>Am Kalibrierwerkzeug ist die Pose von %1 auf %2 mm genau bekannt (1 Std.-Abw., r95 %3 mm); am Ursprung des Roboterfußes von %1, %4 mm vom Kalibrierwerkzeug entfernt, auf %5 mm (r95 %6 mm).</translation>
     </message>
     <message>
         <source>At the calibration tool the pose of %1 is known to %2 mm (1 sigma, r95 %3 mm); at the point of use, %4 mm from the tool, to %5 mm (r95 %6 mm).</source>
-        <translation>Am Kalibrierwerkzeug ist die Pose von %1 auf %2 mm genau bekannt (1 Sigma, r95 %3 mm); am Einsatzpunkt, %4 mm vom Werkzeug entfernt, auf %5 mm (r95 %6 mm).</translation>
+        <translation>Am Kalibrierwerkzeug ist die Pose von %1 auf %2 mm genau bekannt (1 Std.-Abw., r95 %3 mm); am Einsatzpunkt, %4 mm vom Kalibrierwerkzeug entfernt, auf %5 mm (r95 %6 mm).</translation>
     </message>
     <message>
         <source>The rotation uncertainty (%1 deg) times the lever arm of %2 mm from the tool to %3&apos;s base origin dominates: the calibration points span only %4 mm.</source>
-        <translation>Es überwiegt die Rotationsunsicherheit (%1°) mal dem Hebelarm von %2 mm vom Werkzeug zum Basisursprung von %3: Die Kalibrierpunkte spannen nur %4 mm auf.</translation>
+        <translation>Es überwiegt die Rotationsunsicherheit (%1°) mal dem Hebelarm von %2 mm vom Kalibrierwerkzeug zum Ursprung des Roboterfußes von %3: Die Kalibrierpunkte spannen nur %4 mm auf.</translation>
     </message>
     <message>
         <source>The rotation uncertainty (%1 deg) times the lever arm of %2 mm from the tool to the point of use dominates: the calibration points span only %3 mm.</source>
-        <translation>Es überwiegt die Rotationsunsicherheit (%1°) mal dem Hebelarm von %2 mm vom Werkzeug zum Einsatzpunkt: Die Kalibrierpunkte spannen nur %3 mm auf.</translation>
+        <translation>Es überwiegt die Rotationsunsicherheit (%1°) mal dem Hebelarm von %2 mm vom Kalibrierwerkzeug zum Einsatzpunkt: Die Kalibrierpunkte spannen nur %3 mm auf.</translation>
     </message>
     <message>
         <source>Spreading the calibration points twice as far apart (%1 mm) would bring it to about %2 mm; teaching twice as many poses to about %3 mm.</source>
@@ -217,7 +217,7 @@
     </message>
     <message>
         <source>point %1 has %2 usable samples; each half needs at least 4</source>
-        <translation>Punkt %1 hat %2 verwendbare Messwerte; jede Hälfte benötigt mindestens 4</translation>
+        <translation>Punkt %1 hat %2 verwendbare Messungen; jede Hälfte benötigt mindestens 4</translation>
     </message>
     <message>
         <source>half %1: %2</source>
@@ -229,7 +229,7 @@
     </message>
     <message>
         <source>samples %1-%2 vs %3-%4</source>
-        <translation>Messwerte %1–%2 gegen %3–%4</translation>
+        <translation>Messungen %1–%2 gegen %3–%4</translation>
     </message>
     <message>
         <source>no robot named &apos;%1&apos; in the result</source>
@@ -241,11 +241,11 @@
     </message>
     <message>
         <source>robot &apos;%1&apos; has no calibration tool frame</source>
-        <translation>Roboter „%1“ hat kein Kalibrierwerkzeug-Koordinatensystem</translation>
+        <translation>Roboter „%1“ hat kein Kalibrierwerkzeug-KS</translation>
     </message>
     <message>
         <source>robot &apos;%1&apos; has no calibration tool frame: %2</source>
-        <translation>Roboter „%1“ hat kein Kalibrierwerkzeug-Koordinatensystem: %2</translation>
+        <translation>Roboter „%1“ hat kein Kalibrierwerkzeug-KS: %2</translation>
     </message>
     <message>
         <source>robots &apos;%1&apos; and &apos;%2&apos; both need a pose in the result</source>
@@ -285,7 +285,7 @@
     </message>
     <message>
         <source>ABB system parameters MOC.cfg, ROBOT base frame (metres; u0 = w)</source>
-        <translation>ABB-Systemparameter MOC.cfg, ROBOT-Basiskoordinatensystem (Meter; u0 = w)</translation>
+        <translation>ABB-Systemparameter MOC.cfg, Roboterfuß-KS von ROBOT (base frame; Meter; u0 = w)</translation>
     </message>
     <message>
         <source>KUKA KRL FRAME (mm, deg; R = Rz(A) Ry(B) Rx(C), B in [-90, 90])</source>
@@ -321,6 +321,37 @@
     </message>
 </context>
 <context>
+    <name>Pendant</name>
+    <message>
+        <source>KUKA: select BASE 0 ($NULLFRAME, not a BASE of the cell) and the wire adapter as TOOL; the Cartesian actual position is then the TCP in the robot base (ROBROOT), where ROBROOT is WORLD.</source>
+        <translation>KUKA: Wählen Sie BASE 0 ($NULLFRAME, keine BASE der Zelle) und als TOOL die Werkzeugdaten des Seiladapters; die kartesische Istposition ist dann der TCP bezogen auf den Roboterfuß (ROBROOT), sofern ROBROOT gleich WORLD ist.</translation>
+    </message>
+    <message>
+        <source>ABB: in Jogging select Work object wobj0 and as Tool the wire adapter&apos;s tooldata; the position is then the TCP in the robot base frame (where the base frame is the world frame).</source>
+        <translation>ABB: Wählen Sie unter Handbetrieb das Werkobjekt wobj0 und die Werkzeugdaten (tooldata) des Seiladapters; die Position ist dann der TCP bezogen auf den Roboterfuß (sofern das Koordinatensystem des Roboterfußes das Weltkoordinatensystem ist).</translation>
+    </message>
+    <message>
+        <source>FANUC: select user frame 0 (UFRAME 0) and the wire adapter&apos;s UTOOL number; the position (POSITION, USER) is then the TCP in the robot base (World).</source>
+        <translation>FANUC: Wählen Sie Benutzerkoordinatensystem 0 (UFRAME 0) und die UTOOL-Nummer des Seiladapters; die Position (POSITION, USER) ist dann der TCP bezogen auf den Roboterfuß (World).</translation>
+    </message>
+    <message>
+        <source>Universal Robots: in the Move tab select Feature Base and as TCP the wire adapter&apos;s TCP; X, Y, Z are then the TCP in the robot base.</source>
+        <translation>Universal Robots: Wählen Sie im Tab Bewegen das Feature Basis (Base) und als TCP den TCP des Seiladapters; X, Y, Z sind dann der TCP bezogen auf den Roboterfuß.</translation>
+    </message>
+    <message>
+        <source>Yaskawa: show the current position in ROBOT coordinates (not USER or BASE) with the wire adapter&apos;s tool number: that is the TCP in the robot base.</source>
+        <translation>Yaskawa: Zeigen Sie die aktuelle Position in ROBOT-Koordinaten an (nicht USER oder BASE), mit der Werkzeugnummer des Seiladapters: Das ist der TCP bezogen auf den Roboterfuß.</translation>
+    </message>
+    <message>
+        <source>On the pendant, select the robot base frame (no user frame or work object) and the wire adapter&apos;s tool data: then the position shown is the TCP in the robot base frame.</source>
+        <translation>Wählen Sie am Handbediengerät den Roboterfuß als Bezug (kein Benutzerkoordinatensystem, kein Werkobjekt) und die Werkzeugdaten des Seiladapters: Dann ist die angezeigte Position der TCP bezogen auf den Roboterfuß.</translation>
+    </message>
+    <message>
+        <source>Staubli: jog in the World frame (not a user frame) with the wire adapter&apos;s tool selected: the position shown is then the TCP in the robot base.</source>
+        <translation>Stäubli: Verfahren Sie im Weltkoordinatensystem (World, kein Benutzerkoordinatensystem) mit den Werkzeugdaten des Seiladapters: Die angezeigte Position ist dann der TCP bezogen auf den Roboterfuß.</translation>
+    </message>
+</context>
+<context>
     <name>SampleStatus</name>
     <message>
         <source>used</source>
@@ -351,7 +382,7 @@
     </message>
     <message>
         <source>No reply from the sensor: check the unit id, the baud rate, the wiring and that the sensor is on.</source>
-        <translation>Keine Antwort vom Sensor: Prüfen Sie Geräte-ID, Baudrate, Verkabelung und ob der Sensor eingeschaltet ist.</translation>
+        <translation>Keine Antwort vom Sensor: Prüfen Sie Geräteadresse, Baudrate, Verkabelung und ob der Sensor eingeschaltet ist.</translation>
     </message>
     <message>
         <source>Corrupted reply: check the cable, the line termination and that the baud rate matches the sensor.</source>
@@ -359,7 +390,7 @@
     </message>
     <message>
         <source>A reply from another device: two devices on the line share the unit id.</source>
-        <translation>Antwort von einem anderen Gerät: Zwei Geräte am Bus haben dieselbe Geräte-ID.</translation>
+        <translation>Antwort von einem anderen Gerät: Zwei Geräte am Bus haben dieselbe Geräteadresse.</translation>
     </message>
     <message>
         <source>The sensor refused the request: check the register address and the function code.</source>
@@ -474,11 +505,11 @@
     </message>
     <message>
         <source>the steady window needs at least 2 readings</source>
-        <translation>das Ruhefenster braucht mindestens 2 Messwerte</translation>
+        <translation>das Stabilitätsfenster braucht mindestens 2 Messwerte</translation>
     </message>
     <message>
         <source>the steady threshold must be &gt; 0 mm</source>
-        <translation>die Ruheschwelle muss &gt; 0 mm sein</translation>
+        <translation>die Stabilitätsschwelle muss &gt; 0 mm sein</translation>
     </message>
     <message>
         <source>the capture window needs at least 1 reading</source>
@@ -492,16 +523,16 @@
 <context>
     <name>SessionController</name>
     <message>
-        <source>Point 1: fit the cable exit to the upper position on the tool&apos;s Z axis</source>
-        <translation>Punkt 1: Seilaustritt an die obere Position auf der Z-Achse des Werkzeugs setzen</translation>
+        <source>Point 1: mount the cable exit at the upper position on the calibration tool&apos;s Z axis</source>
+        <translation>Punkt 1: Seilaustritt an der oberen Position auf der Z-Achse des Kalibrierwerkzeugs montieren</translation>
     </message>
     <message>
-        <source>Point 2: move the cable exit to the lower position on the tool&apos;s Z axis</source>
-        <translation>Punkt 2: Seilaustritt an die untere Position auf der Z-Achse des Werkzeugs versetzen</translation>
+        <source>Point 2: move the cable exit to the lower position on the calibration tool&apos;s Z axis</source>
+        <translation>Punkt 2: Seilaustritt an die untere Position auf der Z-Achse des Kalibrierwerkzeugs versetzen</translation>
     </message>
     <message>
-        <source>Point 3: move the cable exit to the position on the tool&apos;s X axis</source>
-        <translation>Punkt 3: Seilaustritt an die Position auf der X-Achse des Werkzeugs versetzen</translation>
+        <source>Point 3: move the cable exit to the position on the calibration tool&apos;s X axis</source>
+        <translation>Punkt 3: Seilaustritt an die Position auf der X-Achse des Kalibrierwerkzeugs versetzen</translation>
     </message>
 </context>
 <context>
@@ -517,6 +548,37 @@
     <message>
         <source>exported</source>
         <translation>exportiert</translation>
+    </message>
+</context>
+<context>
+    <name>TcpText</name>
+    <message>
+        <source>No TCP position entered.</source>
+        <translation>Keine TCP-Position eingegeben.</translation>
+    </message>
+    <message>
+        <source>The text is too long for a TCP position (more than 1000 characters).</source>
+        <translation>Der Text ist für eine TCP-Position zu lang (mehr als 1000 Zeichen).</translation>
+    </message>
+    <message>
+        <source>A comma between digits can be a decimal comma or separate two numbers here: label the numbers (X 1295,78 Y -46,49 Z 1042,74), use decimal points or paste spreadsheet cells.</source>
+        <translation>Ein Komma zwischen Ziffern kann hier ein Dezimalkomma sein oder zwei Zahlen trennen: Beschriften Sie die Zahlen (X 1295,78 Y -46,49 Z 1042,74), verwenden Sie Dezimalpunkte oder fügen Sie Tabellenzellen ein.</translation>
+    </message>
+    <message>
+        <source>A number cannot be read (thousands separators as in 1,295.78 are not accepted).</source>
+        <translation>Eine Zahl ist nicht lesbar (Tausendertrennzeichen wie in 1.295,78 oder 1,295.78 werden nicht akzeptiert).</translation>
+    </message>
+    <message>
+        <source>This is not a TCP position.</source>
+        <translation>Das ist keine TCP-Position.</translation>
+    </message>
+    <message>
+        <source>A TCP position needs three numbers: X, Y and Z in mm.</source>
+        <translation>Eine TCP-Position braucht drei Zahlen: X, Y und Z in mm.</translation>
+    </message>
+    <message>
+        <source>Accepted: X 1295.78 Y -46.49 Z 1042.74 (also with decimal commas: X 1295,78 Y -46,49 Z 1042,74), [1295.78, -46.49, 1042.74], 1295.78 -46.49 1042.74 and spreadsheet cells separated by tabs or semicolons.</source>
+        <translation>Akzeptiert: X 1295,78 Y -46,49 Z 1042,74 (auch mit Dezimalpunkt: X 1295.78 Y -46.49 Z 1042.74), [1295.78, -46.49, 1042.74], 1295.78 -46.49 1042.74 und Tabellenzellen, getrennt durch Tabulatoren oder Semikolons.</translation>
     </message>
 </context>
 <context>
@@ -562,15 +624,15 @@
     </message>
     <message>
         <source>its base pose in the reference robot&apos;s frame</source>
-        <translation>seine Basispose im Koordinatensystem des Bezugsroboters</translation>
+        <translation>die Pose seines Roboterfußes im Koordinatensystem des Bezugsroboters</translation>
     </message>
     <message>
         <source>the calibration tool frame G as its work object / user frame</source>
-        <translation>das Kalibrierwerkzeug-Koordinatensystem G als Werkobjekt / Benutzerkoordinatensystem</translation>
+        <translation>das Kalibrierwerkzeug-KS G als Werkobjekt / Benutzerkoordinatensystem</translation>
     </message>
     <message>
         <source>robot %1&apos;s base as its user frame</source>
-        <translation>die Basis von Roboter %1 als Benutzerkoordinatensystem</translation>
+        <translation>den Roboterfuß von Roboter %1 als Benutzerkoordinatensystem</translation>
     </message>
     <message>
         <source>clipboard</source>
@@ -598,7 +660,7 @@
     </message>
     <message>
         <source>Blocked: the acceptance gate failed (validation samples do not agree with the result). Teach more or better poses, or state a reason to export anyway.</source>
-        <translation>Gesperrt: Die Abnahmeprüfung ist fehlgeschlagen (die Validierungsmesswerte stimmen nicht mit dem Ergebnis überein). Teachen Sie mehr oder bessere Posen, oder geben Sie eine Begründung an, um trotzdem zu exportieren.</translation>
+        <translation>Gesperrt: Die Abnahmeprüfung ist fehlgeschlagen (die Validierungsmessungen stimmen nicht mit dem Ergebnis überein). Teachen Sie mehr oder bessere Posen, oder geben Sie eine Begründung an, um trotzdem zu exportieren.</translation>
     </message>
     <message>
         <source>Read back from the text within %1 mm and %2 deg.</source>
@@ -669,11 +731,11 @@
     </message>
     <message>
         <source>Samples</source>
-        <translation>Messwerte</translation>
+        <translation>Messungen</translation>
     </message>
     <message>
         <source>Result (r95 at tool)</source>
-        <translation>Ergebnis (r95 am Werkzeug)</translation>
+        <translation>Ergebnis (r95 am Kalibrierwerkzeug)</translation>
     </message>
     <message>
         <source>Revises</source>
@@ -685,7 +747,7 @@
     </message>
     <message>
         <source>Review the selected session as it was stored: nothing can be changed.</source>
-        <translation>Die ausgewählte Sitzung so prüfen, wie sie gespeichert wurde: Es kann nichts geändert werden.</translation>
+        <translation>Die ausgewählte Sitzung so auswerten, wie sie gespeichert wurde: Es kann nichts geändert werden.</translation>
     </message>
     <message>
         <source>Re-&amp;solve with this version</source>
@@ -693,7 +755,7 @@
     </message>
     <message>
         <source>Solve the stored samples again with this version of WireCal and compare with the stored result.</source>
-        <translation>Die gespeicherten Messwerte mit dieser WireCal-Version neu berechnen und mit dem gespeicherten Ergebnis vergleichen.</translation>
+        <translation>Die gespeicherten Messungen mit dieser WireCal-Version neu berechnen und mit dem gespeicherten Ergebnis vergleichen.</translation>
     </message>
     <message>
         <source>&amp;Compare two</source>
@@ -701,7 +763,7 @@
     </message>
     <message>
         <source>Select two solved sessions: the difference of every robot&apos;s pose at the tool and the bases.</source>
-        <translation>Wählen Sie zwei berechnete Sitzungen aus: die Abweichung der Pose jedes Roboters am Werkzeug und an den Basen.</translation>
+        <translation>Wählen Sie zwei berechnete Sitzungen aus: die Abweichung der Pose jedes Roboters am Kalibrierwerkzeug und an den Roboterfüßen.</translation>
     </message>
     <message>
         <source>&amp;Report (PDF)...</source>
@@ -713,7 +775,7 @@
     </message>
     <message>
         <source>&lt;p&gt;Solving the stored samples again...&lt;/p&gt;</source>
-        <translation>&lt;p&gt;Die gespeicherten Messwerte werden neu berechnet...&lt;/p&gt;</translation>
+        <translation>&lt;p&gt;Die gespeicherten Messungen werden neu berechnet...&lt;/p&gt;</translation>
     </message>
     <message>
         <source>Save the calibration report</source>
@@ -764,7 +826,7 @@
     </message>
     <message>
         <source>&lt;table border=&apos;1&apos; cellpadding=&apos;4&apos;&gt;&lt;tr&gt;&lt;th&gt;Robot&lt;/th&gt;&lt;th&gt;at the tool (mm)&lt;/th&gt;&lt;th&gt;at the base (mm)&lt;/th&gt;&lt;th&gt;rotation (deg)&lt;/th&gt;&lt;th&gt;combined r95 at the tool (mm)&lt;/th&gt;&lt;th&gt;&lt;/th&gt;&lt;/tr&gt;</source>
-        <translation>&lt;table border=&apos;1&apos; cellpadding=&apos;4&apos;&gt;&lt;tr&gt;&lt;th&gt;Roboter&lt;/th&gt;&lt;th&gt;am Werkzeug (mm)&lt;/th&gt;&lt;th&gt;an der Basis (mm)&lt;/th&gt;&lt;th&gt;Rotation (°)&lt;/th&gt;&lt;th&gt;kombiniertes r95 am Werkzeug (mm)&lt;/th&gt;&lt;th&gt;&lt;/th&gt;&lt;/tr&gt;</translation>
+        <translation>&lt;table border=&apos;1&apos; cellpadding=&apos;4&apos;&gt;&lt;tr&gt;&lt;th&gt;Roboter&lt;/th&gt;&lt;th&gt;am Kalibrierwerkzeug (mm)&lt;/th&gt;&lt;th&gt;am Roboterfuß (mm)&lt;/th&gt;&lt;th&gt;Rotation (°)&lt;/th&gt;&lt;th&gt;kombiniertes r95 am Kalibrierwerkzeug (mm)&lt;/th&gt;&lt;th&gt;&lt;/th&gt;&lt;/tr&gt;</translation>
     </message>
     <message>
         <source>&lt;tr&gt;&lt;td&gt;%1&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;td&gt;%3&lt;/td&gt;&lt;td&gt;%4&lt;/td&gt;&lt;td&gt;%5&lt;/td&gt;&lt;td&gt;%6&lt;/td&gt;&lt;/tr&gt;</source>
@@ -792,15 +854,15 @@
     </message>
     <message>
         <source>the same samples</source>
-        <translation>denselben Messwerten</translation>
+        <translation>denselben Messungen</translation>
     </message>
     <message>
         <source>&lt;b&gt;samples that changed since&lt;/b&gt;</source>
-        <translation>&lt;b&gt;seitdem geänderten Messwerten&lt;/b&gt;</translation>
+        <translation>&lt;b&gt;seitdem geänderten Messungen&lt;/b&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;%1: differs by %2 mm at the tool, %3 mm at the base, %4 deg.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;%1: weicht um %2 mm am Werkzeug, %3 mm an der Basis und %4° ab.&lt;/p&gt;</translation>
+        <translation>&lt;p&gt;%1: weicht um %2 mm am Kalibrierwerkzeug, %3 mm am Roboterfuß und %4° ab.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>Drift: select a session or a cell</source>
@@ -808,7 +870,7 @@
     </message>
     <message>
         <source>Drift of %1 at the tool since its first calibration (mm)</source>
-        <translation>Drift der Zelle %1 am Werkzeug seit ihrer ersten Kalibrierung (mm)</translation>
+        <translation>Drift der Zelle %1 am Kalibrierwerkzeug seit ihrer ersten Kalibrierung (mm)</translation>
     </message>
     <message>
         <source>No solved calibration of %1 with a located robot yet</source>
@@ -828,10 +890,6 @@
     <message>
         <source>--</source>
         <translation>--</translation>
-    </message>
-    <message>
-        <source>SENSOR OFF</source>
-        <translation>SENSOR AUS</translation>
     </message>
     <message>
         <source>The sensor is not connected: set it up and test the connection on the Setup page.</source>
@@ -863,7 +921,7 @@
     </message>
     <message>
         <source>spread %1 mm over the last %2 readings</source>
-        <translation>Streuung %1 mm über die letzten %2 Messungen</translation>
+        <translation>Streuung %1 mm über die letzten %2 Messwerte</translation>
     </message>
     <message>
         <source>SETTLING: wait</source>
@@ -871,7 +929,7 @@
     </message>
     <message>
         <source>%1 of %2 readings since the robot moved</source>
-        <translation>%1 von %2 Messungen seit der Roboterbewegung</translation>
+        <translation>%1 von %2 Messwerten seit der Roboterbewegung</translation>
     </message>
     <message>
         <source>MOVING: wait</source>
@@ -896,6 +954,10 @@
     <message>
         <source>connecting to the sensor</source>
         <translation>Verbindung zum Sensor wird aufgebaut</translation>
+    </message>
+    <message>
+        <source>NOT CONNECTED</source>
+        <translation>NICHT VERBUNDEN</translation>
     </message>
 </context>
 <context>
@@ -929,16 +991,12 @@
         <translation>Punkt</translation>
     </message>
     <message>
-        <source>Position (mm, robot frame)</source>
-        <translation>Position (mm, Roboterkoordinatensystem)</translation>
-    </message>
-    <message>
         <source>RMS (mm)</source>
         <translation>RMS-Wert (mm)</translation>
     </message>
     <message>
         <source>sd (mm)</source>
-        <translation>sd (mm)</translation>
+        <translation>Std.-Abw. (mm)</translation>
     </message>
     <message>
         <source>Used</source>
@@ -946,7 +1004,7 @@
     </message>
     <message>
         <source>Rejected samples</source>
-        <translation>Verworfene Messwerte</translation>
+        <translation>Verworfene Messungen</translation>
     </message>
     <message>
         <source>Save the calibration report</source>
@@ -974,11 +1032,11 @@
     </message>
     <message>
         <source>&lt;p&gt;Nothing to review yet: every robot needs at least 4 samples at each of the three points.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;Noch nichts auszuwerten: Jeder Roboter benötigt mindestens 4 Messwerte an jedem der drei Punkte.&lt;/p&gt;</translation>
+        <translation>&lt;p&gt;Noch nichts auszuwerten: Jeder Roboter benötigt mindestens 4 Messungen an jedem der drei Punkte.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;h3&gt;Teaching is not complete&lt;/h3&gt;&lt;p&gt;%1&lt;/p&gt;&lt;p&gt;The points fitted so far are listed below.&lt;/p&gt;</source>
-        <translation>&lt;h3&gt;Das Teachen ist nicht abgeschlossen&lt;/h3&gt;&lt;p&gt;%1&lt;/p&gt;&lt;p&gt;Die bisher angepassten Punkte sind unten aufgeführt.&lt;/p&gt;</translation>
+        <translation>&lt;h3&gt;Das Teachen ist nicht abgeschlossen&lt;/h3&gt;&lt;p&gt;%1&lt;/p&gt;&lt;p&gt;Die Punkte der bisherigen Ausgleichsrechnung sind unten aufgeführt.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;h3 style=&apos;color:#b91c1c&apos;&gt;The calibration failed&lt;/h3&gt;&lt;p&gt;%1&lt;/p&gt;</source>
@@ -986,7 +1044,7 @@
     </message>
     <message>
         <source>&lt;h3&gt;Robot bases in the frame of %1&lt;/h3&gt;</source>
-        <translation>&lt;h3&gt;Roboterbasen im Koordinatensystem von %1&lt;/h3&gt;</translation>
+        <translation>&lt;h3&gt;Roboterfüße im Koordinatensystem von %1&lt;/h3&gt;</translation>
     </message>
     <message>
         <source>&lt;p&gt;&lt;b&gt;%1&lt;/b&gt;: not located.&lt;/p&gt;</source>
@@ -998,15 +1056,15 @@
     </message>
     <message>
         <source>1 sd: translation %1, %2, %3 mm; rotation %4, %5, %6 deg&lt;br&gt;</source>
-        <translation>1 sd: Translation %1, %2, %3 mm; Rotation %4, %5, %6°&lt;br&gt;</translation>
+        <translation>1 Std.-Abw.: Translation %1, %2, %3 mm; Rotation %4, %5, %6°&lt;br&gt;</translation>
     </message>
     <message>
         <source>Uncertainty: at the tool sd %1 mm (95 %: %2 mm); at the robot&apos;s base sd %3 mm (95 %: %4 mm)</source>
-        <translation>Unsicherheit: am Werkzeug sd %1 mm (95 %: %2 mm); an der Roboterbasis sd %3 mm (95 %: %4 mm)</translation>
+        <translation>Unsicherheit: am Kalibrierwerkzeug Std.-Abw. %1 mm (95 %: %2 mm); am Roboterfuß Std.-Abw. %3 mm (95 %: %4 mm)</translation>
     </message>
     <message>
         <source>; at the point of use sd %1 mm (95 %: %2 mm)</source>
-        <translation>; am Einsatzpunkt sd %1 mm (95 %: %2 mm)</translation>
+        <translation>; am Einsatzpunkt Std.-Abw. %1 mm (95 %: %2 mm)</translation>
     </message>
     <message>
         <source>&lt;h3&gt;Checks&lt;/h3&gt;&lt;ul&gt;</source>
@@ -1026,11 +1084,11 @@
     </message>
     <message>
         <source>&lt;li&gt;Acceptance gate: no validation samples (mark some captures as validation to check the result independently)&lt;/li&gt;</source>
-        <translation>&lt;li&gt;Abnahmeprüfung: keine Validierungsmesswerte (markieren Sie einige Erfassungen als Validierung, um das Ergebnis unabhängig zu prüfen)&lt;/li&gt;</translation>
+        <translation>&lt;li&gt;Abnahmeprüfung: keine Validierungsmessungen (markieren Sie einige Erfassungen als Validierung, um das Ergebnis unabhängig zu prüfen)&lt;/li&gt;</translation>
     </message>
     <message>
         <source>&lt;li&gt;Acceptance gate: %1 of %2 validation samples within their threshold: &lt;b&gt;%3&lt;/b&gt;&lt;/li&gt;</source>
-        <translation>&lt;li&gt;Abnahmeprüfung: %1 von %2 Validierungsmesswerten innerhalb ihres Grenzwerts: &lt;b&gt;%3&lt;/b&gt;&lt;/li&gt;</translation>
+        <translation>&lt;li&gt;Abnahmeprüfung: %1 von %2 Validierungsmessungen innerhalb ihres Grenzwerts: &lt;b&gt;%3&lt;/b&gt;&lt;/li&gt;</translation>
     </message>
     <message>
         <source>passed</source>
@@ -1046,7 +1104,7 @@
     </message>
     <message>
         <source>Residual per sample (mm)</source>
-        <translation>Residuum je Messwert (mm)</translation>
+        <translation>Residuum je Messung (mm)</translation>
     </message>
     <message>
         <source>rejected</source>
@@ -1054,7 +1112,15 @@
     </message>
     <message>
         <source>sample</source>
-        <translation>Messwert</translation>
+        <translation>Messung</translation>
+    </message>
+    <message>
+        <source>Position (mm, robot base frame)</source>
+        <translation>Position (mm, Roboterfuß-KS)</translation>
+    </message>
+    <message>
+        <source>Point of use: %1</source>
+        <translation>Einsatzpunkt: %1</translation>
     </message>
 </context>
 <context>
@@ -1068,18 +1134,6 @@
         <translation>Roboter</translation>
     </message>
     <message>
-        <source>Show the robots: bodies and base frames (X red, Y green, Z blue)</source>
-        <translation>Roboter anzeigen: Körper und Basiskoordinatensysteme (X rot, Y grün, Z blau)</translation>
-    </message>
-    <message>
-        <source>Tool frame</source>
-        <translation>Werkzeug-KS</translation>
-    </message>
-    <message>
-        <source>Show the calibration tool&apos;s frame G</source>
-        <translation>Koordinatensystem G des Kalibrierwerkzeugs anzeigen</translation>
-    </message>
-    <message>
         <source>Points</source>
         <translation>Punkte</translation>
     </message>
@@ -1089,11 +1143,11 @@
     </message>
     <message>
         <source>Teach points</source>
-        <translation>Teachpunkte</translation>
+        <translation>Teach-Punkte</translation>
     </message>
     <message>
         <source>Show the teach points (the robot&apos;s TCP at each sample)</source>
-        <translation>Teach-Punkte anzeigen (TCP des Roboters bei jedem Messwert)</translation>
+        <translation>Teach-Punkte anzeigen (TCP des Roboters bei jeder Messung)</translation>
     </message>
     <message>
         <source>Wires</source>
@@ -1106,10 +1160,6 @@
     <message>
         <source>Labels</source>
         <translation>Namen</translation>
-    </message>
-    <message>
-        <source>Show the names of robots, tool frame and points</source>
-        <translation>Namen von Robotern, Werkzeugkoordinatensystem und Punkten anzeigen</translation>
     </message>
     <message>
         <source>Reset view</source>
@@ -1169,6 +1219,22 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
         <source>%1 (not located yet)</source>
         <translation>%1 (noch nicht lokalisiert)</translation>
     </message>
+    <message>
+        <source>Show the robots: bodies and robot base frames (X red, Y green, Z blue)</source>
+        <translation>Roboter anzeigen: Körper und Koordinatensysteme der Roboterfüße (X rot, Y grün, Z blau)</translation>
+    </message>
+    <message>
+        <source>Show the calibration tool frame G</source>
+        <translation>Kalibrierwerkzeug-KS G anzeigen</translation>
+    </message>
+    <message>
+        <source>Show the names of robots, calibration tool frame and points</source>
+        <translation>Namen von Robotern, Kalibrierwerkzeug-KS und Punkten anzeigen</translation>
+    </message>
+    <message>
+        <source>Frame G</source>
+        <translation>KS G</translation>
+    </message>
 </context>
 <context>
     <name>wirecal::ui::SessionController</name>
@@ -1214,7 +1280,7 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
     </message>
     <message>
         <source>This session is open read-only: start a new revision to add samples.</source>
-        <translation>Diese Sitzung ist schreibgeschützt geöffnet: Legen Sie eine neue Revision an, um Messwerte hinzuzufügen.</translation>
+        <translation>Diese Sitzung ist schreibgeschützt geöffnet: Legen Sie eine neue Revision an, um Messungen hinzuzufügen.</translation>
     </message>
     <message>
         <source>Unknown robot %1.</source>
@@ -1234,7 +1300,7 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
     </message>
     <message>
         <source>Captured sample %1 of point %2 for %3: %4 mm</source>
-        <translation>Messwert %1 von Punkt %2 für %3 erfasst: %4 mm</translation>
+        <translation>Messung %1 von Punkt %2 für %3 erfasst: %4 mm</translation>
     </message>
     <message>
         <source>Could not record the result: %1</source>
@@ -1302,14 +1368,6 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
     <message>
         <source>&amp;Remove robot</source>
         <translation>Roboter &amp;entfernen</translation>
-    </message>
-    <message>
-        <source>Reference robot (results are in its base frame)</source>
-        <translation>Bezugsroboter (Ergebnisse im Koordinatensystem seiner Basis)</translation>
-    </message>
-    <message>
-        <source>Calibration tool: nominal cable exits in the tool frame G (optional, mm)</source>
-        <translation>Kalibrierwerkzeug: Nennpositionen der Seilaustritte im Werkzeugkoordinatensystem G (optional, mm)</translation>
     </message>
     <message>
         <source>x, y, z in mm, e.g. %1</source>
@@ -1381,7 +1439,7 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
     </message>
     <message>
         <source>Unit id</source>
-        <translation>Geräte-ID</translation>
+        <translation>Geräteadresse</translation>
     </message>
     <message>
         <source>Function</source>
@@ -1464,10 +1522,6 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
         <translation>Zwei Roboter heißen %1: Geben Sie jedem eine eindeutige Bezeichnung.</translation>
     </message>
     <message>
-        <source>Point %1&apos;s nominal position is not x, y, z in mm: &apos;%2&apos;</source>
-        <translation>Die Nennposition von Punkt %1 ist nicht im Format x, y, z in mm: &apos;%2&apos;</translation>
-    </message>
-    <message>
         <source>The demo simulator runs only in a demo session: start one from the Start page.</source>
         <translation>Der Demo-Simulator läuft nur in einer Demo-Sitzung: Starten Sie eine auf der Startseite.</translation>
     </message>
@@ -1475,12 +1529,24 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
         <source>Sensor settings: %1</source>
         <translation>Sensoreinstellungen: %1</translation>
     </message>
+    <message>
+        <source>Reference robot (results are in its robot base frame)</source>
+        <translation>Bezugsroboter (Ergebnisse im Koordinatensystem seines Roboterfußes)</translation>
+    </message>
+    <message>
+        <source>Calibration tool: nominal cable exits in the calibration tool frame G (optional, mm)</source>
+        <translation>Kalibrierwerkzeug: Nennpositionen der Seilaustritte im Kalibrierwerkzeug-KS G (optional, mm)</translation>
+    </message>
+    <message>
+        <source>Point %1&apos;s nominal position &apos;%2&apos; is not x, y, z in mm: %3</source>
+        <translation>Die Nennposition von Punkt %1 „%2“ ist nicht x, y, z in mm: %3</translation>
+    </message>
 </context>
 <context>
     <name>wirecal::ui::StartPage</name>
     <message>
         <source>&lt;h2&gt;Calibrate robots against each other&lt;/h2&gt;&lt;p&gt;Teach every robot&apos;s TCP to ten or more poses around each of the three cable-exit positions of the calibration tool while WireCal reads the wire length. WireCal then finds where every robot&apos;s base is.&lt;/p&gt;</source>
-        <translation>&lt;h2&gt;Roboter gegeneinander kalibrieren&lt;/h2&gt;&lt;p&gt;Teachen Sie den TCP jedes Roboters auf zehn oder mehr Posen um jede der drei Seilaustrittspositionen des Kalibrierwerkzeugs, während WireCal die Seillänge liest. WireCal ermittelt daraus die Lage der Basis jedes Roboters.&lt;/p&gt;</translation>
+        <translation>&lt;h2&gt;Roboter gegeneinander kalibrieren&lt;/h2&gt;&lt;p&gt;Teachen Sie den TCP jedes Roboters auf zehn oder mehr Posen um jede der drei Seilaustrittspositionen des Kalibrierwerkzeugs, während WireCal die Seillänge liest. WireCal ermittelt daraus die Lage des Roboterfußes jedes Roboters.&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&amp;New calibration</source>
@@ -1524,7 +1590,7 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
     </message>
     <message>
         <source>Samples</source>
-        <translation>Messwerte</translation>
+        <translation>Messungen</translation>
     </message>
     <message>
         <source>&amp;Resume / open selected</source>
@@ -1560,11 +1626,11 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
     </message>
     <message>
         <source>This session was exported to the robots. Review it read-only, or start a revision: a new session with the same samples, linked to this one, that you can change.</source>
-        <translation>Diese Sitzung wurde an die Roboter exportiert. Prüfen Sie sie schreibgeschützt, oder legen Sie eine Revision an: eine neue Sitzung mit denselben Messwerten, die mit dieser verknüpft ist und die Sie ändern können.</translation>
+        <translation>Diese Sitzung wurde an die Roboter exportiert. Öffnen Sie sie schreibgeschützt zur Auswertung, oder legen Sie eine Revision an: eine neue Sitzung mit denselben Messungen, die mit dieser verknüpft ist und die Sie ändern können.</translation>
     </message>
     <message>
         <source>&amp;Review read-only</source>
-        <translation>&amp;Schreibgeschützt prüfen</translation>
+        <translation>Schreibgeschützt &amp;auswerten</translation>
     </message>
     <message>
         <source>Start a &amp;revision</source>
@@ -1594,20 +1660,12 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
         <translation>Roboter</translation>
     </message>
     <message>
-        <source>TCP position from the pendant (robot base frame)</source>
-        <translation>TCP vom Handbediengerät (Basis-KS des Roboters)</translation>
-    </message>
-    <message>
         <source> mm</source>
         <translation> mm</translation>
     </message>
     <message>
         <source>or paste: X 1295.78 Y -46.49 Z 1042.74</source>
-        <translation>oder einfügen: X 1295.78 Y -46.49 Z 1042.74</translation>
-    </message>
-    <message>
-        <source>Accepts &apos;X 1295.78 Y -46.49 Z 1042.74&apos;, &apos;[1295.78, -46.49, 1042.74]&apos; and spreadsheet cells</source>
-        <translation>Akzeptiert &apos;X 1295.78 Y -46.49 Z 1042.74&apos;, &apos;[1295.78, -46.49, 1042.74]&apos; und Tabellenzellen</translation>
+        <translation>oder einfügen: X 1295,78 Y -46,49 Z 1042,74</translation>
     </message>
     <message>
         <source>Paste</source>
@@ -1631,11 +1689,11 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
     </message>
     <message>
         <source>&amp;Validation sample (held out)</source>
-        <translation>&amp;Validierungsmesswert (zurückgehalten)</translation>
+        <translation>&amp;Validierungsmessung (zurückgehalten)</translation>
     </message>
     <message>
         <source>A validation sample is left out of the fit; the acceptance gate compares its wire length with the one the result predicts</source>
-        <translation>Ein Validierungsmesswert wird bei der Ausgleichsrechnung nicht verwendet; die Abnahmeprüfung vergleicht seine Seillänge mit der vom Ergebnis vorhergesagten</translation>
+        <translation>Eine Validierungsmessung bleibt bei der Ausgleichsrechnung unberücksichtigt; die Abnahmeprüfung vergleicht ihre Seillänge mit der vom Ergebnis vorhergesagten</translation>
     </message>
     <message>
         <source>#</source>
@@ -1695,7 +1753,7 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
     </message>
     <message>
         <source>Sample %1 deleted. Undo brings it back.</source>
-        <translation>Messwert %1 gelöscht. Rückgängig stellt ihn wieder her.</translation>
+        <translation>Messung %1 gelöscht. Rückgängig stellt sie wieder her.</translation>
     </message>
     <message>
         <source>&lt;b&gt;%1&lt;/b&gt; &amp;mdash; then teach %2 to ten or more poses 300-950 mm from the cable exit, spread in all directions, and capture each while the value is steady.</source>
@@ -1703,11 +1761,11 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
     </message>
     <message>
         <source>Capture the median of the last readings (Enter)</source>
-        <translation>Median der letzten Messungen erfassen (Enter)</translation>
+        <translation>Median der letzten Messwerte erfassen (Enter)</translation>
     </message>
     <message>
         <source>Capture is disabled while the sensor is not reading</source>
-        <translation>Erfassen ist deaktiviert, solange der Sensor keine Werte liefert</translation>
+        <translation>Erfassen ist deaktiviert, solange der Sensor keine Messwerte liefert</translation>
     </message>
     <message>
         <source>Capture is not possible now: %1</source>
@@ -1727,19 +1785,15 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
     </message>
     <message>
         <source>%1 samples. At least 4 are needed for a first estimate, 10 or more for a good one.</source>
-        <translation>%1 Messwerte. Mindestens 4 sind für eine erste Schätzung nötig, 10 oder mehr für eine gute.</translation>
-    </message>
-    <message>
-        <source>Next pose: about X %1, Y %2, Z %3 mm (robot frame), estimated from this robot&apos;s other points.</source>
-        <translation>Nächste Pose: etwa X %1, Y %2, Z %3 mm (Roboterkoordinaten), geschätzt aus den anderen Punkten dieses Roboters.</translation>
+        <translation>%1 Messungen. Mindestens 4 sind für eine erste Schätzung nötig, 10 oder mehr für eine gute.</translation>
     </message>
     <message>
         <source>Point sd now %1 mm (target %2 mm).</source>
-        <translation>Punkt-sd jetzt %1 mm (Ziel %2 mm).</translation>
+        <translation>Std.-Abw. des Punkts jetzt %1 mm (Ziel %2 mm).</translation>
     </message>
     <message>
         <source>About %1 more samples needed.</source>
-        <translation>Noch etwa %1 Messwerte nötig.</translation>
+        <translation>Noch etwa %1 Messungen nötig.</translation>
     </message>
     <message>
         <source>Target reached; teach %1 more to have ten.</source>
@@ -1750,12 +1804,24 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
         <translation>Ziel erreicht.</translation>
     </message>
     <message>
-        <source>Next pose: about X %1, Y %2, Z %3 mm (robot frame), direction from the exit (%4, %5, %6).</source>
-        <translation>Nächste Pose: etwa X %1, Y %2, Z %3 mm (Roboterkoordinatensystem), Richtung vom Austritt (%4, %5, %6).</translation>
-    </message>
-    <message>
         <source>The teach points lie close to one plane: vary the height.</source>
         <translation>Die Teach-Punkte liegen nahe einer Ebene: Variieren Sie die Höhe.</translation>
+    </message>
+    <message>
+        <source>TCP position from the pendant, in the robot base frame (not a user frame)</source>
+        <translation>TCP vom Handbediengerät, bezogen auf den Roboterfuß (ROBROOT), kein Benutzer-KS</translation>
+    </message>
+    <message>
+        <source>Accepts &apos;X 1295.78 Y -46.49 Z 1042.74&apos; (also with decimal commas: &apos;X 1295,78 Y -46,49 Z 1042,74&apos;), &apos;[1295.78, -46.49, 1042.74]&apos; and spreadsheet cells</source>
+        <translation>Akzeptiert &apos;X 1295,78 Y -46,49 Z 1042,74&apos; (auch mit Dezimalpunkt: &apos;X 1295.78 Y -46.49 Z 1042.74&apos;), &apos;[1295.78, -46.49, 1042.74]&apos; und Tabellenzellen</translation>
+    </message>
+    <message>
+        <source>Next pose: about X %1, Y %2, Z %3 mm (robot base frame), estimated from this robot&apos;s other points.</source>
+        <translation>Nächste Pose: etwa X %1, Y %2, Z %3 mm (Roboterfuß-KS), geschätzt aus den anderen Punkten dieses Roboters.</translation>
+    </message>
+    <message>
+        <source>Next pose: about X %1, Y %2, Z %3 mm (robot base frame), direction from the exit (%4, %5, %6).</source>
+        <translation>Nächste Pose: etwa X %1, Y %2, Z %3 mm (Roboterfuß-KS), Richtung vom Seilaustritt (%4, %5, %6).</translation>
     </message>
 </context>
 <context>

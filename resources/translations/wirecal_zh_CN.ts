@@ -17,7 +17,7 @@
     </message>
     <message>
         <source>The reading is not steady (sd %1 mm, limit %2 mm): wait until the robot stands still.</source>
-        <translation>读数不稳定（sd %1 mm，限值 %2 mm）：请等待机器人静止。</translation>
+        <translation>读数不稳定（标准差 %1 mm，限值 %2 mm）：请等待机器人静止。</translation>
     </message>
 </context>
 <context>
@@ -40,11 +40,11 @@
     </message>
     <message>
         <source>point %1: the teach points lie close to one plane (%2 mm thick over %3 mm): the point&apos;s distance along the plane normal is poorly determined (sd %4 mm); teach poses at different distances from that plane</source>
-        <translation>标定点 %1：示教点几乎位于同一平面内（厚度 %2 mm，范围 %3 mm）：该点沿平面法线方向的距离难以确定（sd %4 mm）；请在距该平面不同距离处示教位姿</translation>
+        <translation>标定点 %1：示教点几乎位于同一平面内（厚度 %2 mm，范围 %3 mm）：该点沿平面法线方向的距离难以确定（标准差 %4 mm）；请在距该平面不同距离处示教位姿</translation>
     </message>
     <message>
         <source>point %1: the teach points lie close to one plane (%2 mm thick over %3 mm): the point&apos;s distance along the plane normal is poorly determined (sd %4 mm) and a mirror solution fits the wire lengths as well; teach poses at different distances from that plane</source>
-        <translation>标定点 %1：示教点几乎位于同一平面内（厚度 %2 mm，范围 %3 mm）：该点沿平面法线方向的距离难以确定（sd %4 mm），且镜像解同样符合拉线长度；请在距该平面不同距离处示教位姿</translation>
+        <translation>标定点 %1：示教点几乎位于同一平面内（厚度 %2 mm，范围 %3 mm）：该点沿平面法线方向的距离难以确定（标准差 %4 mm），且镜像解对拉线长度的拟合同样好；请在距该平面不同距离处示教位姿</translation>
     </message>
     <message>
         <source>point %1: the local fit failed; the position comes from the bounded global search</source>
@@ -52,11 +52,11 @@
     </message>
     <message>
         <source>calibration points 1 and 2 coincide: the tool&apos;s Z axis is undefined</source>
-        <translation>标定点 1 与 2 重合：工具的 Z 轴无法确定</translation>
+        <translation>标定点 1 与 2 重合：标定工具的 Z 轴无法确定</translation>
     </message>
     <message>
         <source>calibration point 3 lies on the line through points 1 and 2 (collinear points): the tool&apos;s X axis is undefined; point 3 must be off the Z axis</source>
-        <translation>标定点 3 位于过标定点 1 和 2 的直线上（三点共线）：工具的 X 轴无法确定；标定点 3 必须偏离 Z 轴</translation>
+        <translation>标定点 3 位于过标定点 1 和 2 的直线上（三点共线）：标定工具的 X 轴无法确定；标定点 3 必须偏离 Z 轴</translation>
     </message>
     <message>
         <source>calibration points coincide</source>
@@ -68,15 +68,15 @@
     </message>
     <message>
         <source>no tool frame: %1</source>
-        <translation>无工具坐标系：%1</translation>
+        <translation>无标定工具坐标系：%1</translation>
     </message>
     <message>
         <source>no tool frame: it needs calibration points 1, 2 (on the tool&apos;s Z axis) and 3 (on its X axis); %1 measured point %2</source>
-        <translation>无工具坐标系：需要标定点 1、2（位于工具 Z 轴上）和 3（位于其 X 轴上）；%1 仅测量了标定点 %2</translation>
+        <translation>无标定工具坐标系：需要标定点 1、2（位于标定工具 Z 轴上）和 3（位于其 X 轴上）；%1 仅测量了标定点 %2</translation>
     </message>
     <message>
         <source>no tool frame: it needs calibration points 1, 2 (on the tool&apos;s Z axis) and 3 (on its X axis); %1 measured points %2</source>
-        <translation>无工具坐标系：需要标定点 1、2（位于工具 Z 轴上）和 3（位于其 X 轴上）；%1 仅测量了标定点 %2</translation>
+        <translation>无标定工具坐标系：需要标定点 1、2（位于标定工具 Z 轴上）和 3（位于其 X 轴上）；%1 仅测量了标定点 %2</translation>
     </message>
     <message>
         <source>registration: point lists differ in length</source>
@@ -156,7 +156,7 @@
     </message>
     <message>
         <source>%1 point %2: mirror solution resolved only by the layout prior; teach poses at different distances from the teach plane, or give the nominal tool geometry</source>
-        <translation>%1 标定点 %2：镜像解仅依据布局先验判定；请在距示教平面不同距离处示教位姿，或提供工具的名义几何尺寸</translation>
+        <translation>%1 标定点 %2：镜像解仅依据布局先验判定；请在距示教平面不同距离处示教位姿，或提供标定工具的名义几何尺寸</translation>
     </message>
     <message>
         <source>frame method &apos;paper&apos;: eqs. (6), (8), (9) as printed; tool_frame and T_reference_robot are NOT rigid transforms (columns of length about 0.85); use only to compare with the paper&apos;s published numbers</source>
@@ -164,7 +164,7 @@
     </message>
     <message>
         <source>acceptance check failed: %1 point %2 validation sample %3 measured %4 mm, predicted %5 mm (allowed %6 mm): do not export; re-check the tool and re-teach that point</source>
-        <translation>验收检查未通过：%1 标定点 %2 验证样本 %3 测量值 %4 mm，预测值 %5 mm（允许 %6 mm）：请勿导出；请重新检查工具并重新示教该标定点</translation>
+        <translation>验收检查未通过：%1 标定点 %2 验证样本 %3 测量值 %4 mm，预测值 %5 mm（允许 %6 mm）：请勿导出；请重新检查标定工具并重新示教该标定点</translation>
     </message>
     <message>
         <source>%1 point %2: rejected sample %3; check it, re-teach or re-enable it if it is right</source>
@@ -193,19 +193,19 @@
     </message>
     <message>
         <source>At the calibration tool the pose of %1 is known to %2 mm (1 sigma, r95 %3 mm); at %1&apos;s base origin, %4 mm from the tool, to %5 mm (r95 %6 mm).</source>
-        <translation>在标定工具处，%1 的位姿精度为 %2 mm（1 sigma，r95 %3 mm）；在距工具 %4 mm 的 %1 基座原点处，精度为 %5 mm（r95 %6 mm）。</translation>
+        <translation>在标定工具处，%1 的位姿精度为 %2 mm（1 倍标准差，r95 %3 mm）；在距标定工具 %4 mm 的 %1 基座原点处，精度为 %5 mm（r95 %6 mm）。</translation>
     </message>
     <message>
         <source>At the calibration tool the pose of %1 is known to %2 mm (1 sigma, r95 %3 mm); at the point of use, %4 mm from the tool, to %5 mm (r95 %6 mm).</source>
-        <translation>在标定工具处，%1 的位姿精度为 %2 mm（1 sigma，r95 %3 mm）；在距工具 %4 mm 的作业点处，精度为 %5 mm（r95 %6 mm）。</translation>
+        <translation>在标定工具处，%1 的位姿精度为 %2 mm（1 倍标准差，r95 %3 mm）；在距标定工具 %4 mm 的作业点处，精度为 %5 mm（r95 %6 mm）。</translation>
     </message>
     <message>
         <source>The rotation uncertainty (%1 deg) times the lever arm of %2 mm from the tool to %3&apos;s base origin dominates: the calibration points span only %4 mm.</source>
-        <translation>主要误差来自旋转不确定度（%1 度）乘以从工具到 %3 基座原点 %2 mm 的力臂：标定点的分布范围仅为 %4 mm。</translation>
+        <translation>主要误差来自旋转不确定度（%1 度）乘以从标定工具到 %3 基座原点 %2 mm 的力臂：标定点的分布范围仅为 %4 mm。</translation>
     </message>
     <message>
         <source>The rotation uncertainty (%1 deg) times the lever arm of %2 mm from the tool to the point of use dominates: the calibration points span only %3 mm.</source>
-        <translation>主要误差来自旋转不确定度（%1 度）乘以从工具到作业点 %2 mm 的力臂：标定点的分布范围仅为 %3 mm。</translation>
+        <translation>主要误差来自旋转不确定度（%1 度）乘以从标定工具到作业点 %2 mm 的力臂：标定点的分布范围仅为 %3 mm。</translation>
     </message>
     <message>
         <source>Spreading the calibration points twice as far apart (%1 mm) would bring it to about %2 mm; teaching twice as many poses to about %3 mm.</source>
@@ -321,6 +321,37 @@
     </message>
 </context>
 <context>
+    <name>Pendant</name>
+    <message>
+        <source>KUKA: select BASE 0 ($NULLFRAME, not a BASE of the cell) and the wire adapter as TOOL; the Cartesian actual position is then the TCP in the robot base (ROBROOT), where ROBROOT is WORLD.</source>
+        <translation>KUKA：选择 BASE 0（$NULLFRAME，不要选工作站中的某个 BASE），TOOL 选择拉线适配器的工具数据；此时笛卡尔实际位置即为机器人基座（ROBROOT）中的 TCP（前提是 ROBROOT 与 WORLD 重合）。</translation>
+    </message>
+    <message>
+        <source>ABB: in Jogging select Work object wobj0 and as Tool the wire adapter&apos;s tooldata; the position is then the TCP in the robot base frame (where the base frame is the world frame).</source>
+        <translation>ABB：在手动操纵中将工件坐标系选为 wobj0，并选择拉线适配器的工具数据 (tooldata)；此时位置即为机器人基座坐标系中的 TCP（前提是基座坐标系与大地坐标系重合）。</translation>
+    </message>
+    <message>
+        <source>FANUC: select user frame 0 (UFRAME 0) and the wire adapter&apos;s UTOOL number; the position (POSITION, USER) is then the TCP in the robot base (World).</source>
+        <translation>FANUC：选择用户坐标系 0（UFRAME 0）和拉线适配器的 UTOOL 号；此时位置（POSITION，USER）即为机器人基座（World）中的 TCP。</translation>
+    </message>
+    <message>
+        <source>Universal Robots: in the Move tab select Feature Base and as TCP the wire adapter&apos;s TCP; X, Y, Z are then the TCP in the robot base.</source>
+        <translation>Universal Robots：在“移动”选项卡中将特征选为“基座”（Base），TCP 选为拉线适配器的 TCP；此时 X、Y、Z 即为机器人基座中的 TCP。</translation>
+    </message>
+    <message>
+        <source>Yaskawa: show the current position in ROBOT coordinates (not USER or BASE) with the wire adapter&apos;s tool number: that is the TCP in the robot base.</source>
+        <translation>Yaskawa：以 ROBOT 坐标（机器人坐标系，不是 USER 或 BASE）显示当前位置，并使用拉线适配器的工具号：即为机器人基座中的 TCP。</translation>
+    </message>
+    <message>
+        <source>On the pendant, select the robot base frame (no user frame or work object) and the wire adapter&apos;s tool data: then the position shown is the TCP in the robot base frame.</source>
+        <translation>在示教器上选择机器人基座坐标系（不要选用户坐标系或工件坐标系），并选择拉线适配器的工具数据：此时显示的位置即为机器人基座坐标系中的 TCP。</translation>
+    </message>
+    <message>
+        <source>Staubli: jog in the World frame (not a user frame) with the wire adapter&apos;s tool selected: the position shown is then the TCP in the robot base.</source>
+        <translation>Staubli：在 World 坐标系（不是用户坐标系）中点动，并选择拉线适配器的工具数据：此时显示的位置即为机器人基座中的 TCP。</translation>
+    </message>
+</context>
+<context>
     <name>SampleStatus</name>
     <message>
         <source>used</source>
@@ -379,11 +410,11 @@
     </message>
     <message>
         <source>The sensor sent a malformed reply: check the register count and the word order.</source>
-        <translation>传感器发送了格式错误的应答：请检查寄存器数量和字顺序。</translation>
+        <translation>传感器发送了格式错误的应答：请检查寄存器数量和字序。</translation>
     </message>
     <message>
         <source>The value is outside the plausible range or jumped: check the scale, the offset and the wire.</source>
-        <translation>数值超出合理范围或发生跳变：请检查比例系数、零点偏移和拉线。</translation>
+        <translation>数值超出合理范围或发生跳变：请检查比例系数、偏移量和拉线。</translation>
     </message>
     <message>
         <source>The value has not changed while the robot moved: the sensor may be frozen; check it.</source>
@@ -492,16 +523,16 @@
 <context>
     <name>SessionController</name>
     <message>
-        <source>Point 1: fit the cable exit to the upper position on the tool&apos;s Z axis</source>
-        <translation>标定点 1：将出线口装在工具 Z 轴上的上方位置</translation>
+        <source>Point 1: mount the cable exit at the upper position on the calibration tool&apos;s Z axis</source>
+        <translation>标定点 1：将出线口安装在标定工具 Z 轴上的上方位置</translation>
     </message>
     <message>
-        <source>Point 2: move the cable exit to the lower position on the tool&apos;s Z axis</source>
-        <translation>标定点 2：将出线口移到工具 Z 轴上的下方位置</translation>
+        <source>Point 2: move the cable exit to the lower position on the calibration tool&apos;s Z axis</source>
+        <translation>标定点 2：将出线口移到标定工具 Z 轴上的下方位置</translation>
     </message>
     <message>
-        <source>Point 3: move the cable exit to the position on the tool&apos;s X axis</source>
-        <translation>标定点 3：将出线口移到工具 X 轴上的位置</translation>
+        <source>Point 3: move the cable exit to the position on the calibration tool&apos;s X axis</source>
+        <translation>标定点 3：将出线口移到标定工具 X 轴上的位置</translation>
     </message>
 </context>
 <context>
@@ -517,6 +548,37 @@
     <message>
         <source>exported</source>
         <translation>已导出</translation>
+    </message>
+</context>
+<context>
+    <name>TcpText</name>
+    <message>
+        <source>No TCP position entered.</source>
+        <translation>未输入 TCP 位置。</translation>
+    </message>
+    <message>
+        <source>The text is too long for a TCP position (more than 1000 characters).</source>
+        <translation>文本过长，不是 TCP 位置（超过 1000 个字符）。</translation>
+    </message>
+    <message>
+        <source>A comma between digits can be a decimal comma or separate two numbers here: label the numbers (X 1295,78 Y -46,49 Z 1042,74), use decimal points or paste spreadsheet cells.</source>
+        <translation>此处数字之间的逗号既可能是小数逗号，也可能分隔两个数：请为数值加上标签（X 1295,78 Y -46,49 Z 1042,74）、改用小数点或粘贴电子表格单元格。</translation>
+    </message>
+    <message>
+        <source>A number cannot be read (thousands separators as in 1,295.78 are not accepted).</source>
+        <translation>无法读取某个数值（不接受千位分隔符，如 1,295.78）。</translation>
+    </message>
+    <message>
+        <source>This is not a TCP position.</source>
+        <translation>这不是 TCP 位置。</translation>
+    </message>
+    <message>
+        <source>A TCP position needs three numbers: X, Y and Z in mm.</source>
+        <translation>TCP 位置需要三个数值：X、Y 和 Z，单位 mm。</translation>
+    </message>
+    <message>
+        <source>Accepted: X 1295.78 Y -46.49 Z 1042.74 (also with decimal commas: X 1295,78 Y -46,49 Z 1042,74), [1295.78, -46.49, 1042.74], 1295.78 -46.49 1042.74 and spreadsheet cells separated by tabs or semicolons.</source>
+        <translation>可接受的格式：X 1295.78 Y -46.49 Z 1042.74（也可使用小数逗号：X 1295,78 Y -46,49 Z 1042,74）、[1295.78, -46.49, 1042.74]、1295.78 -46.49 1042.74，以及以制表符或分号分隔的电子表格单元格。</translation>
     </message>
 </context>
 <context>
@@ -673,7 +735,7 @@
     </message>
     <message>
         <source>Result (r95 at tool)</source>
-        <translation>结果（工具处 r95）</translation>
+        <translation>结果（标定工具处 r95）</translation>
     </message>
     <message>
         <source>Revises</source>
@@ -685,7 +747,7 @@
     </message>
     <message>
         <source>Review the selected session as it was stored: nothing can be changed.</source>
-        <translation>按存储时的原样查看所选会话：不能进行任何更改。</translation>
+        <translation>按存储时的原样复核所选会话：不能进行任何更改。</translation>
     </message>
     <message>
         <source>Re-&amp;solve with this version</source>
@@ -701,7 +763,7 @@
     </message>
     <message>
         <source>Select two solved sessions: the difference of every robot&apos;s pose at the tool and the bases.</source>
-        <translation>选择两个已求解的会话：比较每台机器人在工具处和基座处的位姿差异。</translation>
+        <translation>选择两个已求解的会话：比较每台机器人在标定工具处和基座处的位姿差异。</translation>
     </message>
     <message>
         <source>&amp;Report (PDF)...</source>
@@ -763,7 +825,7 @@
     </message>
     <message>
         <source>&lt;table border=&apos;1&apos; cellpadding=&apos;4&apos;&gt;&lt;tr&gt;&lt;th&gt;Robot&lt;/th&gt;&lt;th&gt;at the tool (mm)&lt;/th&gt;&lt;th&gt;at the base (mm)&lt;/th&gt;&lt;th&gt;rotation (deg)&lt;/th&gt;&lt;th&gt;combined r95 at the tool (mm)&lt;/th&gt;&lt;th&gt;&lt;/th&gt;&lt;/tr&gt;</source>
-        <translation>&lt;table border=&apos;1&apos; cellpadding=&apos;4&apos;&gt;&lt;tr&gt;&lt;th&gt;机器人&lt;/th&gt;&lt;th&gt;工具处 (mm)&lt;/th&gt;&lt;th&gt;基座处 (mm)&lt;/th&gt;&lt;th&gt;旋转 (度)&lt;/th&gt;&lt;th&gt;工具处合成 r95 (mm)&lt;/th&gt;&lt;th&gt;&lt;/th&gt;&lt;/tr&gt;</translation>
+        <translation>&lt;table border=&apos;1&apos; cellpadding=&apos;4&apos;&gt;&lt;tr&gt;&lt;th&gt;机器人&lt;/th&gt;&lt;th&gt;标定工具处 (mm)&lt;/th&gt;&lt;th&gt;基座处 (mm)&lt;/th&gt;&lt;th&gt;旋转 (度)&lt;/th&gt;&lt;th&gt;标定工具处合成 r95 (mm)&lt;/th&gt;&lt;th&gt;&lt;/th&gt;&lt;/tr&gt;</translation>
     </message>
     <message>
         <source>&lt;tr&gt;&lt;td&gt;%1&lt;/td&gt;&lt;td&gt;%2&lt;/td&gt;&lt;td&gt;%3&lt;/td&gt;&lt;td&gt;%4&lt;/td&gt;&lt;td&gt;%5&lt;/td&gt;&lt;td&gt;%6&lt;/td&gt;&lt;/tr&gt;</source>
@@ -799,7 +861,7 @@
     </message>
     <message>
         <source>&lt;p&gt;%1: differs by %2 mm at the tool, %3 mm at the base, %4 deg.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;%1：工具处相差 %2 mm，基座处相差 %3 mm，旋转相差 %4 度。&lt;/p&gt;</translation>
+        <translation>&lt;p&gt;%1：标定工具处相差 %2 mm，基座处相差 %3 mm，旋转相差 %4 度。&lt;/p&gt;</translation>
     </message>
     <message>
         <source>Drift: select a session or a cell</source>
@@ -807,7 +869,7 @@
     </message>
     <message>
         <source>Drift of %1 at the tool since its first calibration (mm)</source>
-        <translation>%1 工具处自首次标定以来的漂移 (mm)</translation>
+        <translation>%1 标定工具处自首次标定以来的漂移 (mm)</translation>
     </message>
     <message>
         <source>No solved calibration of %1 with a located robot yet</source>
@@ -827,10 +889,6 @@
     <message>
         <source>--</source>
         <translation>--</translation>
-    </message>
-    <message>
-        <source>SENSOR OFF</source>
-        <translation>传感器未连接</translation>
     </message>
     <message>
         <source>The sensor is not connected: set it up and test the connection on the Setup page.</source>
@@ -896,6 +954,10 @@
         <source>connecting to the sensor</source>
         <translation>正在连接传感器</translation>
     </message>
+    <message>
+        <source>NOT CONNECTED</source>
+        <translation>未连接</translation>
+    </message>
 </context>
 <context>
     <name>wirecal::ui::ReviewPage</name>
@@ -928,16 +990,12 @@
         <translation>标定点</translation>
     </message>
     <message>
-        <source>Position (mm, robot frame)</source>
-        <translation>位置（mm，机器人坐标系）</translation>
-    </message>
-    <message>
         <source>RMS (mm)</source>
         <translation>均方根 RMS (mm)</translation>
     </message>
     <message>
         <source>sd (mm)</source>
-        <translation>标准差 sd (mm)</translation>
+        <translation>标准差 (mm)</translation>
     </message>
     <message>
         <source>Used</source>
@@ -973,7 +1031,7 @@
     </message>
     <message>
         <source>&lt;p&gt;Nothing to review yet: every robot needs at least 4 samples at each of the three points.&lt;/p&gt;</source>
-        <translation>&lt;p&gt;尚无可审查的内容：每台机器人在三个标定点上各需至少 4 个样本。&lt;/p&gt;</translation>
+        <translation>&lt;p&gt;尚无可复核的内容：每台机器人在三个标定点上各需至少 4 个样本。&lt;/p&gt;</translation>
     </message>
     <message>
         <source>&lt;h3&gt;Teaching is not complete&lt;/h3&gt;&lt;p&gt;%1&lt;/p&gt;&lt;p&gt;The points fitted so far are listed below.&lt;/p&gt;</source>
@@ -997,15 +1055,15 @@
     </message>
     <message>
         <source>1 sd: translation %1, %2, %3 mm; rotation %4, %5, %6 deg&lt;br&gt;</source>
-        <translation>1 sd：平移 %1, %2, %3 mm；旋转 %4, %5, %6 度&lt;br&gt;</translation>
+        <translation>1 倍标准差：平移 %1, %2, %3 mm；旋转 %4, %5, %6 度&lt;br&gt;</translation>
     </message>
     <message>
         <source>Uncertainty: at the tool sd %1 mm (95 %: %2 mm); at the robot&apos;s base sd %3 mm (95 %: %4 mm)</source>
-        <translation>不确定度：工具处 sd %1 mm（95%：%2 mm）；机器人基座处 sd %3 mm（95%：%4 mm）</translation>
+        <translation>不确定度：标定工具处标准差 %1 mm（95%：%2 mm）；机器人基座处标准差 %3 mm（95%：%4 mm）</translation>
     </message>
     <message>
         <source>; at the point of use sd %1 mm (95 %: %2 mm)</source>
-        <translation>；作业点处 sd %1 mm（95%：%2 mm）</translation>
+        <translation>；作业点处标准差 %1 mm（95%：%2 mm）</translation>
     </message>
     <message>
         <source>&lt;h3&gt;Checks&lt;/h3&gt;&lt;ul&gt;</source>
@@ -1055,6 +1113,14 @@
         <source>sample</source>
         <translation>样本</translation>
     </message>
+    <message>
+        <source>Position (mm, robot base frame)</source>
+        <translation>位置（mm，机器人基座坐标系）</translation>
+    </message>
+    <message>
+        <source>Point of use: %1</source>
+        <translation>作业点：%1</translation>
+    </message>
 </context>
 <context>
     <name>wirecal::ui::SceneView</name>
@@ -1065,18 +1131,6 @@
     <message>
         <source>Robots</source>
         <translation>机器人</translation>
-    </message>
-    <message>
-        <source>Show the robots: bodies and base frames (X red, Y green, Z blue)</source>
-        <translation>显示机器人：本体和基座坐标系（X 红，Y 绿，Z 蓝）</translation>
-    </message>
-    <message>
-        <source>Tool frame</source>
-        <translation>工具坐标系</translation>
-    </message>
-    <message>
-        <source>Show the calibration tool&apos;s frame G</source>
-        <translation>显示标定工具坐标系 G</translation>
     </message>
     <message>
         <source>Points</source>
@@ -1105,10 +1159,6 @@
     <message>
         <source>Labels</source>
         <translation>标签</translation>
-    </message>
-    <message>
-        <source>Show the names of robots, tool frame and points</source>
-        <translation>显示机器人、工具坐标系和标定点的名称</translation>
     </message>
     <message>
         <source>Reset view</source>
@@ -1167,6 +1217,22 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
     <message>
         <source>%1 (not located yet)</source>
         <translation>%1（尚未定位）</translation>
+    </message>
+    <message>
+        <source>Show the robots: bodies and robot base frames (X red, Y green, Z blue)</source>
+        <translation>显示机器人：本体和机器人基座坐标系（X 红，Y 绿，Z 蓝）</translation>
+    </message>
+    <message>
+        <source>Show the calibration tool frame G</source>
+        <translation>显示标定工具坐标系 G</translation>
+    </message>
+    <message>
+        <source>Show the names of robots, calibration tool frame and points</source>
+        <translation>显示机器人、标定工具坐标系和标定点的名称</translation>
+    </message>
+    <message>
+        <source>Frame G</source>
+        <translation>坐标系 G</translation>
     </message>
 </context>
 <context>
@@ -1241,7 +1307,7 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
     </message>
     <message>
         <source>Solve the calibration first (Review page).</source>
-        <translation>请先求解标定（审查页）。</translation>
+        <translation>请先求解标定（复核页）。</translation>
     </message>
     <message>
         <source>Could not record the export: %1</source>
@@ -1301,14 +1367,6 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
     <message>
         <source>&amp;Remove robot</source>
         <translation>移除机器人(&amp;R)</translation>
-    </message>
-    <message>
-        <source>Reference robot (results are in its base frame)</source>
-        <translation>参考机器人（结果以其基座坐标系表示）</translation>
-    </message>
-    <message>
-        <source>Calibration tool: nominal cable exits in the tool frame G (optional, mm)</source>
-        <translation>标定工具：工具坐标系 G 中的名义出线口位置（可选，mm）</translation>
     </message>
     <message>
         <source>x, y, z in mm, e.g. %1</source>
@@ -1463,16 +1521,24 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
         <translation>有两台机器人都命名为 %1：请为每台机器人指定唯一的名称。</translation>
     </message>
     <message>
-        <source>Point %1&apos;s nominal position is not x, y, z in mm: &apos;%2&apos;</source>
-        <translation>标定点 %1 的名义位置不是以 mm 为单位的 x, y, z：&apos;%2&apos;</translation>
-    </message>
-    <message>
         <source>The demo simulator runs only in a demo session: start one from the Start page.</source>
         <translation>演示模拟器仅在演示会话中运行：请从开始页启动演示。</translation>
     </message>
     <message>
         <source>Sensor settings: %1</source>
         <translation>传感器设置：%1</translation>
+    </message>
+    <message>
+        <source>Reference robot (results are in its robot base frame)</source>
+        <translation>参考机器人（结果以其机器人基座坐标系表示）</translation>
+    </message>
+    <message>
+        <source>Calibration tool: nominal cable exits in the calibration tool frame G (optional, mm)</source>
+        <translation>标定工具：标定工具坐标系 G 中的名义出线口位置（可选，mm）</translation>
+    </message>
+    <message>
+        <source>Point %1&apos;s nominal position &apos;%2&apos; is not x, y, z in mm: %3</source>
+        <translation>标定点 %1 的名义位置“%2”不是以 mm 为单位的 x, y, z：%3</translation>
     </message>
 </context>
 <context>
@@ -1559,11 +1625,11 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
     </message>
     <message>
         <source>This session was exported to the robots. Review it read-only, or start a revision: a new session with the same samples, linked to this one, that you can change.</source>
-        <translation>此会话已导出到机器人。可以只读方式审查，或开始新修订：即一个包含相同样本、与本会话关联且可以修改的新会话。</translation>
+        <translation>此会话已导出到机器人。可以只读方式复核，或开始新修订：即一个包含相同样本、与本会话关联且可以修改的新会话。</translation>
     </message>
     <message>
         <source>&amp;Review read-only</source>
-        <translation>只读审查(&amp;R)</translation>
+        <translation>只读复核(&amp;R)</translation>
     </message>
     <message>
         <source>Start a &amp;revision</source>
@@ -1593,20 +1659,12 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
         <translation>机器人</translation>
     </message>
     <message>
-        <source>TCP position from the pendant (robot base frame)</source>
-        <translation>示教器上的 TCP 位置（机器人基座坐标系）</translation>
-    </message>
-    <message>
         <source> mm</source>
         <translation> mm</translation>
     </message>
     <message>
         <source>or paste: X 1295.78 Y -46.49 Z 1042.74</source>
         <translation>或粘贴：X 1295.78 Y -46.49 Z 1042.74</translation>
-    </message>
-    <message>
-        <source>Accepts &apos;X 1295.78 Y -46.49 Z 1042.74&apos;, &apos;[1295.78, -46.49, 1042.74]&apos; and spreadsheet cells</source>
-        <translation>可接受 &apos;X 1295.78 Y -46.49 Z 1042.74&apos;、&apos;[1295.78, -46.49, 1042.74]&apos; 及电子表格单元格</translation>
     </message>
     <message>
         <source>Paste</source>
@@ -1729,12 +1787,8 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
         <translation>%1 个样本。初步估计至少需要 4 个，良好估计需要 10 个或更多。</translation>
     </message>
     <message>
-        <source>Next pose: about X %1, Y %2, Z %3 mm (robot frame), estimated from this robot&apos;s other points.</source>
-        <translation>下一个位姿：约 X %1，Y %2，Z %3 mm（机器人坐标系），根据该机器人的其他标定点估计。</translation>
-    </message>
-    <message>
         <source>Point sd now %1 mm (target %2 mm).</source>
-        <translation>当前标定点 sd 为 %1 mm（目标 %2 mm）。</translation>
+        <translation>当前标定点标准差为 %1 mm（目标 %2 mm）。</translation>
     </message>
     <message>
         <source>About %1 more samples needed.</source>
@@ -1749,12 +1803,24 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
         <translation>已达到目标。</translation>
     </message>
     <message>
-        <source>Next pose: about X %1, Y %2, Z %3 mm (robot frame), direction from the exit (%4, %5, %6).</source>
-        <translation>下一个位姿：约 X %1，Y %2，Z %3 mm（机器人坐标系），相对出线口的方向 (%4, %5, %6)。</translation>
-    </message>
-    <message>
         <source>The teach points lie close to one plane: vary the height.</source>
         <translation>示教点几乎位于同一平面内：请改变高度。</translation>
+    </message>
+    <message>
+        <source>TCP position from the pendant, in the robot base frame (not a user frame)</source>
+        <translation>示教器上的 TCP 位置（机器人基座坐标系，不是用户坐标系）</translation>
+    </message>
+    <message>
+        <source>Accepts &apos;X 1295.78 Y -46.49 Z 1042.74&apos; (also with decimal commas: &apos;X 1295,78 Y -46,49 Z 1042,74&apos;), &apos;[1295.78, -46.49, 1042.74]&apos; and spreadsheet cells</source>
+        <translation>可接受 &apos;X 1295.78 Y -46.49 Z 1042.74&apos;（也可使用小数逗号：&apos;X 1295,78 Y -46,49 Z 1042,74&apos;）、&apos;[1295.78, -46.49, 1042.74]&apos; 及电子表格单元格</translation>
+    </message>
+    <message>
+        <source>Next pose: about X %1, Y %2, Z %3 mm (robot base frame), estimated from this robot&apos;s other points.</source>
+        <translation>下一个位姿：约 X %1，Y %2，Z %3 mm（机器人基座坐标系），根据该机器人的其他标定点估计。</translation>
+    </message>
+    <message>
+        <source>Next pose: about X %1, Y %2, Z %3 mm (robot base frame), direction from the exit (%4, %5, %6).</source>
+        <translation>下一个位姿：约 X %1，Y %2，Z %3 mm（机器人基座坐标系），相对出线口的方向 (%4, %5, %6)。</translation>
     </message>
 </context>
 <context>
@@ -1792,7 +1858,7 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
     </message>
     <message>
         <source>4  Review</source>
-        <translation>4  审查</translation>
+        <translation>4  复核</translation>
     </message>
     <message>
         <source>5  Export</source>
