@@ -2,7 +2,7 @@
 add_executable(test_ui_wizard main.cpp WizardTest.cpp LanguageTest.cpp CoreTextTest.cpp)
 target_link_libraries(test_ui_wizard PRIVATE WireCal::ui_wizard WireCal::test_scene Catch2::Catch2 Qt6::Test WireCal::flags)
 target_compile_definitions(test_ui_wizard PRIVATE WIRECAL_ARTIFACT_DIR="${CMAKE_BINARY_DIR}/test-artifacts"
-  WIRECAL_GUI_PATH="$<TARGET_FILE:wirecal>")
+  WIRECAL_GUI_PATH="$<TARGET_FILE:wirecal>" WIRECAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(test_ui_wizard wirecal-sensor-sim wirecal)
 add_test(NAME "ui.wizard" COMMAND xvfb-run -a -s "-screen 0 1366x768x24" $<TARGET_FILE:test_ui_wizard>)
 set_tests_properties("ui.wizard" PROPERTIES LABELS ui.wizard TIMEOUT 600

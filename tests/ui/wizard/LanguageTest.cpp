@@ -14,6 +14,7 @@
 #include <QChartView>
 #include <QComboBox>
 #include <QDir>
+#include <QFile>
 #include <QGroupBox>
 #include <QHeaderView>
 #include <QLabel>
@@ -27,6 +28,7 @@
 #include <QTest>
 #include <QTextDocument>
 #include <QTextEdit>
+#include <QXmlStreamReader>
 #include <map>
 #include <set>
 
@@ -35,6 +37,7 @@
 #include "store/Store.h"
 #include "support/SyntheticScene.h"
 #include "ui/wizard/Language.h"
+#include "ui/wizard/Pendant.h"
 #include "ui/wizard/WizardWindow.h"
 
 using namespace wirecal;
@@ -242,7 +245,187 @@ bool needsTranslation(const QString& text) {
   return false;
 }
 
+// The glossary (resources/translations/glossary.tsv, explained in docs/glossary.md).
+struct Term {
+  QString english;
+  QRegularExpression source;                    // where an English source text means the term
+  std::map<QString, QRegularExpression> forms;  // by language: what its translation must contain
+};
+struct Avoid {
+  QString language;
+  QRegularExpression pattern;
+  QString instead;
+};
+struct Glossary {
+  std::vector<Term> terms;
+  std::vector<Avoid> avoid;
+};
+
+QRegularExpression pattern(const QString& p) {
+  QRegularExpression re(p);
+  INFO("glossary pattern " << p.toStdString() << ": " << re.errorString().toStdString());
+  REQUIRE(re.isValid());
+  return re;
+}
+
+Glossary readGlossary() {
+  QFile file(QStringLiteral(WIRECAL_SOURCE_DIR "/resources/translations/glossary.tsv"));
+  REQUIRE(file.open(QIODevice::ReadOnly | QIODevice::Text));
+  Glossary g;
+  for (const QString& line : QString::fromUtf8(file.readAll()).split(QLatin1Char('\n'))) {
+    if (line.isEmpty() || line.startsWith(QLatin1Char('#'))) continue;
+    const QStringList c = line.split(QLatin1Char('\t'));
+    INFO("glossary line: " << line.toStdString());
+    if (c[0] == QLatin1String("term")) {
+      REQUIRE(c.size() == 7);
+      auto form = [](const QString& term, const QString& forms) {
+        return pattern(forms.isEmpty() ? QRegularExpression::escape(term) : forms);
+      };
+      g.terms.push_back(
+          {c[1],
+           pattern(c[2]),
+           {{QStringLiteral("de"), form(c[3], c[4])}, {QStringLiteral("zh_CN"), form(c[5], c[6])}}});
+    } else {
+      REQUIRE(c[0] == QLatin1String("avoid"));
+      REQUIRE(c.size() == 4);
+      g.avoid.push_back({c[1] == QLatin1String("zh") ? QStringLiteral("zh_CN") : c[1], pattern(c[2]), c[3]});
+    }
+  }
+  return g;
+}
+
+struct TsMessage {
+  QString context, source;
+  QStringList translations;  // one, or one per plural form
+  bool finished = true;
+};
+
+std::vector<TsMessage> readTs(const QString& language) {
+  QFile f(QStringLiteral(WIRECAL_SOURCE_DIR "/resources/translations/wirecal_%1.ts").arg(language));
+  REQUIRE(f.open(QIODevice::ReadOnly));
+  QXmlStreamReader x(&f);
+  std::vector<TsMessage> out;
+  QString context;
+  while (!x.atEnd()) {
+    if (!x.readNextStartElement()) continue;
+    if (x.name() == QLatin1String("name")) {
+      context = x.readElementText();
+    } else if (x.name() == QLatin1String("message")) {
+      TsMessage m;
+      m.context = context;
+      while (x.readNextStartElement()) {
+        if (x.name() == QLatin1String("source")) {
+          m.source = x.readElementText();
+        } else if (x.name() == QLatin1String("translation")) {
+          const auto type = x.attributes().value(QLatin1String("type"));
+          m.finished =
+              type.isEmpty() || type == QLatin1String("vanished") || type == QLatin1String("obsolete");
+          QString text;
+          while (x.readNext() != QXmlStreamReader::EndElement || x.name() != QLatin1String("translation")) {
+            if (x.isCharacters()) text += x.text();
+            if (x.isStartElement() && x.name() == QLatin1String("numerusform"))
+              m.translations << x.readElementText();
+          }
+          if (m.translations.isEmpty()) m.translations << text;
+        } else {
+          x.skipCurrentElement();
+        }
+      }
+      out.push_back(m);
+    }
+  }
+  // Reading on after the root element ends reports a premature end; anything else is a broken file.
+  INFO("line " << x.lineNumber() << ": " << x.errorString().toStdString());
+  REQUIRE((!x.hasError() || x.error() == QXmlStreamReader::PrematureEndOfDocumentError));
+  return out;
+}
+
+// Without mnemonics: "&Review" is "Review"; "&amp;" and other entities stay.
+QString withoutMnemonics(QString text) {
+  static const QRegularExpression mnemonic(QStringLiteral("&(?![a-zA-Z]+;)"));
+  return text.remove(mnemonic);
+}
+
 }  // namespace
+
+TEST_CASE("German and Chinese follow the glossary in every string, English says calibration tool frame",
+          "[language][glossary]") {
+  const Glossary g = readGlossary();
+  REQUIRE(g.terms.size() > 40);
+  for (const char* code : {"de", "zh_CN"}) {
+    const QString language = QLatin1String(code);
+    const std::vector<TsMessage> messages = readTs(language);
+    REQUIRE(messages.size() > 400);
+    QStringList problems;
+    for (const TsMessage& m : messages) {
+      const QString source = withoutMnemonics(m.source);
+      if (!m.finished) problems << QStringLiteral("unfinished: ") + m.source;
+      for (const QString& raw : m.translations) {
+        const QString t = withoutMnemonics(raw);
+        if (t.trimmed().isEmpty() && !source.trimmed().isEmpty())
+          problems << QStringLiteral("empty: ") + m.source;
+        for (const Term& term : g.terms)
+          if (term.source.match(source).hasMatch() && !term.forms.at(language).match(t).hasMatch())
+            problems << QStringLiteral("'%1' needs the term for '%2' (%3): %4")
+                            .arg(m.source, term.english, term.forms.at(language).pattern(), raw);
+        for (const Avoid& a : g.avoid)
+          if (a.language == language && a.pattern.match(t).hasMatch())
+            problems << QStringLiteral("uses '%1' (write %2): %3").arg(a.pattern.pattern(), a.instead, raw);
+      }
+      // The English sources, once. Core's messages are worded by core (CoreTextTest): not checked here.
+      if (language == QLatin1String("de") && m.context != QLatin1String("CoreMessage"))
+        for (const Avoid& a : g.avoid)
+          if (a.language == QLatin1String("en") && a.pattern.match(source).hasMatch())
+            problems << QStringLiteral("English uses '%1' (write %2): %3")
+                            .arg(a.pattern.pattern(), a.instead, m.source);
+    }
+    INFO(code << ":\n" << problems.join(QLatin1Char('\n')).toStdString());
+    CHECK(problems.isEmpty());
+  }
+}
+
+TEST_CASE("The pendant hints and the TCP text's reasons are translated, English as core words it",
+          "[language][glossary]") {
+  using session::TcpTextError;
+  const TcpTextError errors[] = {TcpTextError::Empty,          TcpTextError::TooLong,
+                                 TcpTextError::AmbiguousComma, TcpTextError::NotANumber,
+                                 TcpTextError::NotAPosition,   TcpTextError::TooFewNumbers};
+  const char* brands[] = {"abb", "kuka", "fanuc", "ur", "staubli", "yaskawa", "", "other"};
+  installLanguage(qApp, QStringLiteral("en"));
+  std::map<std::string, QString> english;
+  for (const auto e : errors) {
+    CHECK(tcpTextErrorText(e).toStdString() == session::tcpTextErrorMessage(e));
+    CHECK(tcpTextErrorText(e).contains(QStringLiteral("X 1295,78 Y -46,49 Z 1042,74")));
+  }
+  CHECK(tcpTextErrorText(TcpTextError::None).isEmpty());
+  for (const char* b : brands)
+    english[b] = pendantFrameHint(b);
+  // Each brand in its own words; unknown brands get the general hint; the session's names in any case.
+  CHECK(english["kuka"].contains(QStringLiteral("BASE 0")));
+  CHECK(english["abb"].contains(QStringLiteral("wobj0")));
+  CHECK(english["fanuc"].contains(QStringLiteral("UFRAME 0")));
+  CHECK(english["ur"].contains(QStringLiteral("Base")));
+  CHECK(english["yaskawa"].contains(QStringLiteral("ROBOT")));
+  CHECK(english[""] == english["other"]);
+  CHECK(pendantFrameHint("KUKA") == english["kuka"]);
+  std::set<QString> distinct;
+  for (const auto& [b, text] : english)
+    distinct.insert(text);
+  CHECK(distinct.size() == 7);
+  for (const char* code : {"de", "zh_CN"}) {
+    INFO("language " << code);
+    REQUIRE(installLanguage(qApp, QLatin1String(code)) == QLatin1String(code));
+    for (const char* b : brands) {
+      INFO("brand '" << b << "'");
+      CHECK(pendantFrameHint(b) != english[b]);
+    }
+    for (const auto e : errors) {
+      INFO("error " << static_cast<int>(e));
+      CHECK(tcpTextErrorText(e).toStdString() != session::tcpTextErrorMessage(e));
+    }
+  }
+  installLanguage(qApp, QStringLiteral("en"));
+}
 
 TEST_CASE("The wizard in German and Chinese: no untranslated text on the main pages", "[gui][language]") {
   installLanguage(qApp, QStringLiteral("en"));
