@@ -113,6 +113,7 @@ class TeachPage : public QWidget {
   QComboBox* robot_;
   QLabel* instruction_;
   LiveReadout* live_;
+  QLabel* pendant_hint_;  // what to select on this robot's pendant so that it shows the base frame
   QLineEdit* tcp_[3];
   QLineEdit* paste_;
   std::pair<std::string, int> shown_;      // the robot and point the fields are for

@@ -20,6 +20,7 @@
 #include "session/TcpText.h"
 #include "ui/wizard/CoreText.h"
 #include "ui/wizard/Pages.h"
+#include "ui/wizard/Pendant.h"
 #include "ui/wizard/SceneWidget.h"
 #include "ui/wizard/Text.h"
 
@@ -75,6 +76,10 @@ TeachPage::TeachPage(SessionController* c, QWidget* parent) : QWidget(parent), c
   auto* tcpBox =
       new QGroupBox(tr("TCP position from the pendant, in the robot base frame (not a user frame)"), left);
   auto* tf = new QFormLayout(tcpBox);
+  pendant_hint_ = new QLabel(tcpBox);
+  pendant_hint_->setObjectName(QStringLiteral("pendantHint"));
+  pendant_hint_->setWordWrap(true);
+  tf->addRow(pendant_hint_);
   const char* axes[3] = {"X", "Y", "Z"};
   for (int i = 0; i < 3; ++i) {
     tcp_[i] = new QLineEdit(tcpBox);
@@ -268,6 +273,7 @@ void TeachPage::enter() {
     robot_->addItem(qs(r.name));
   if (!current.isEmpty()) robot_->setCurrentText(current);
   robot_->blockSignals(false);
+  if (const auto* r = s.findRobot(robot())) pendant_hint_->setText(pendantFrameHint(r->brand));
   // The fields hold one robot's TCP for one point: another robot or point starts them empty.
   if (robot() != shown_.first || point() != shown_.second) clearTcp();
   shown_ = {robot(), point()};
@@ -308,9 +314,9 @@ void TeachPage::showFeedback(const QString& text, bool ok) {
 }
 
 QString TeachPage::pasteRefusal() const {
-  return tr("The pasted text \"%1\" is not a TCP position. Paste it as 'X 1295.78 Y -46.49 Z 1042.74', as "
-            "'[1295.78, -46.49, 1042.74]' or as three spreadsheet cells, or clear it and type X, Y and Z.")
-      .arg(paste_->text().trimmed());
+  const auto parsed = session::parseTcp(paste_->text().toStdString());
+  return tr("The pasted text \"%1\" is not used: %2 Or clear it and type X, Y and Z.")
+      .arg(paste_->text().trimmed(), tcpTextErrorText(parsed.error));
 }
 
 std::optional<geometry::Vec3> TeachPage::typedTcp(QString* why) const {

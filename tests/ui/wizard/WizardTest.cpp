@@ -377,6 +377,8 @@ TEST_CASE("Resume: a session saved by one window opens in the next with every sa
   CHECK(c2.demoRunning());
   WizardWindow w2(&c2);
   w2.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&w2));
+  QApplication::setActiveWindow(&w2);  // Enter's shortcut needs the active window
   w2.resume();
   CHECK(w2.step() == WizardWindow::Teach);
   CHECK(w2.teachPage()->robot() == c2.session().samples.back().robot);
@@ -630,6 +632,8 @@ TEST_CASE("Teaching by keystrokes: the database holds exactly the samples the op
     QWidget* page = w.teachPage();
     auto* feedback = find<QLabel>(page, "captureFeedback");
     const std::string robot = w.teachPage()->robot();
+    // What to select on this robot's pendant (the first robot of a new session is an ABB).
+    CHECK(find<QLabel>(page, "pendantHint")->text().contains(QStringLiteral("wobj0")));
     auto wire = [&](const QString& mm) { typeInto(find<QWidget>(page, "manualLength"), mm); };
 
     // Two poses typed and captured with Enter right after Z: Z is the one typed, not the one before.
@@ -651,7 +655,8 @@ TEST_CASE("Teaching by keystrokes: the database holds exactly the samples the op
 
     // A paste without Z: refused, with the formats that are accepted, and Enter captures nothing.
     typeInto(find<QWidget>(page, "tcpPaste"), QStringLiteral("X 1301.2 Y -50.1"));
-    CHECK(feedback->text().contains(QStringLiteral("is not a TCP position")));
+    CHECK(feedback->text().contains(QStringLiteral("X 1301.2 Y -50.1\" is not used")));
+    CHECK(feedback->text().contains(QStringLiteral("three numbers")));
     QTest::keyClick(focused(page), Qt::Key_Return);
     CHECK(feedback->text().contains(QStringLiteral("X 1295.78 Y -46.49 Z 1042.74")));
     CHECK(c.session().samples.size() == 2);
@@ -688,6 +693,7 @@ TEST_CASE("Teaching by keystrokes: the database holds exactly the samples the op
     QTest::keyClick(robots, Qt::Key_Down);
     REQUIRE(w.teachPage()->robot() != robot);
     CHECK(find<QLineEdit>(page, "tcpX")->text().isEmpty());
+    CHECK(find<QLabel>(page, "pendantHint")->text().contains(QStringLiteral("BASE 0")));  // the KUKA
     QTest::mouseClick(find<QPushButton>(page, "undoButton"), Qt::LeftButton);
     CHECK(feedback->text().contains(QStringLiteral("Sample 3 of point 1 for ") +
                                     QString::fromStdString(robot)));
