@@ -51,6 +51,12 @@ std::string dbPath(const Args& a, std::string* whence) {
   return store::Store::defaultPath();
 }
 
+// The database as a file an output must not replace.
+std::vector<session::ProtectedFile> database(const Args& a) {
+  std::string whence;
+  return {{dbPath(a, &whence), "the session database"}};
+}
+
 bool dbExists(const std::string& path) {
   return QFileInfo::exists(QString::fromStdString(path));
 }
@@ -180,7 +186,8 @@ int sessionCommand(const std::string& verb, const std::vector<std::string>& argv
     if (verb == "export" && !args->values.count("--output"))
       return bad("session export: --output FILE is required");
     if (verb == "export") {
-      if (const auto why = session::cannotReplaceMessage(args->values["--output"]); !why.empty())
+      if (const auto why = session::cannotReplaceMessage(args->values["--output"], database(*args));
+          !why.empty())
         return bad("session export: " + why);
     }
     int code = kOk;
@@ -227,7 +234,8 @@ int sessionCommand(const std::string& verb, const std::vector<std::string>& argv
     if (!args) return bad("session report: " + error);
     if (!args->values.count("--id")) return bad("session report: --id ID is required");
     if (!args->values.count("--output")) return bad("session report: --output FILE.pdf is required");
-    if (const auto why = session::cannotReplaceMessage(args->values["--output"]); !why.empty())
+    if (const auto why = session::cannotReplaceMessage(args->values["--output"], database(*args));
+        !why.empty())
       return bad("session report: " + why);
     int code = kOk;
     auto store = openStore(*args, code);

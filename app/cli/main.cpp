@@ -265,7 +265,10 @@ int exportCommand(const std::vector<std::string>& argv) {
   if (!args) return usageError("export: " + error);
   auto& v = args->values;
   if (v.count("--output")) {
-    if (const auto why = wirecal::session::cannotReplaceMessage(v["--output"]); !why.empty()) {
+    std::vector<wirecal::session::ProtectedFile> inputs;
+    if (v.count("--input")) inputs.push_back({v["--input"], "the input"});
+    if (v.count("--transform")) inputs.push_back({v["--transform"], "the transform file"});
+    if (const auto why = wirecal::session::cannotReplaceMessage(v["--output"], inputs); !why.empty()) {
       std::cerr << "wirecal-cli: export: " << why << "\n";
       return kBadInput;
     }

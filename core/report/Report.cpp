@@ -1,5 +1,6 @@
 #include "report/Report.h"
 
+#include <QBuffer>
 #include <QFont>
 #include <QGuiApplication>
 #include <QImage>
@@ -9,7 +10,6 @@
 #include <QPainter>
 #include <QPainterPath>
 #include <QPdfWriter>
-#include <QSaveFile>
 #include <QTextDocument>
 #include <QUrl>
 #include <algorithm>
@@ -530,13 +530,12 @@ ReportOutcome writeReport(const ReportInput& in, const std::string& path) {
   doc.setHtml(h);
 
   if (out.error = session::cannotReplaceMessage(path); !out.error.empty()) return out;
-  QSaveFile file(qs(path));
-  if (!file.open(QIODevice::WriteOnly)) {
-    out.error = "cannot write " + path + ": " + file.errorString().toStdString();
-    return out;
-  }
+  // Made in memory, then written as every output is (each write checked, the old file kept on failure).
+  QByteArray bytes;
   {
-    QPdfWriter pdf(&file);
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    QPdfWriter pdf(&buffer);
     pdf.setPageSize(QPageSize(QPageSize::A4));
     pdf.setPageMargins(QMarginsF(0, 0, 0, 0));  // QTextDocument::print adds 2 cm on every side
     pdf.setResolution(300);
@@ -544,10 +543,9 @@ ReportOutcome writeReport(const ReportInput& in, const std::string& path) {
     pdf.setCreator(qs(software));
     doc.print(&pdf);
   }
-  if (!file.commit()) {
-    out.error = "cannot write " + path + ": " + file.errorString().toStdString();
+  if (!session::writeFileAtomic(path, std::string_view(bytes.constData(), static_cast<size_t>(bytes.size())),
+                                &out.error))
     return out;
-  }
   out.ok = true;
   return out;
 }

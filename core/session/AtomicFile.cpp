@@ -1,7 +1,13 @@
 #include "session/AtomicFile.h"
 
 #include <QSaveFile>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
+
+#ifdef Q_OS_UNIX
+#include <unistd.h>
+#endif
 
 namespace wirecal::session {
 
@@ -32,26 +38,53 @@ std::string notReplaceableReason(const std::string& path) {
   }
 }
 
-std::string cannotReplaceMessage(const std::string& path) {
-  const std::string why = notReplaceableReason(path);
-  return why.empty() ? why : "cannot write " + path + ": " + why;
+std::string cannotReplaceMessage(const std::string& path, const std::vector<ProtectedFile>& inputs) {
+  if (const std::string why = notReplaceableReason(path); !why.empty())
+    return "cannot write " + path + ": " + why;
+  for (const auto& in : inputs) {
+    std::error_code ec;  // equivalent() compares device and inode numbers, links followed
+    if (std::filesystem::equivalent(path, in.path, ec) && !ec)
+      return "cannot write " + path + ": it is the same file as " + in.role + " " + in.path +
+             ", which it would replace; choose another output file";
+  }
+  return {};
 }
 
-bool writeFileAtomic(const std::string& path, const std::string& content, std::string* error) {
-  QSaveFile f(QString::fromStdString(path));
-  auto fail = [&](const QString& why) {
-    if (error) *error = "cannot write " + path + ": " + why.toStdString();
-    f.cancelWriting();
-    return false;
-  };
+bool writeFileAtomic(const std::string& path, std::string_view content, std::string* error) {
   if (std::string why = cannotReplaceMessage(path); !why.empty()) {
     if (error) *error = std::move(why);
     return false;
   }
-  if (!f.open(QIODevice::WriteOnly)) return fail(f.errorString());
-  const QByteArray bytes = QByteArray::fromStdString(content);
-  if (f.write(bytes) != bytes.size()) return fail(f.errorString());
-  if (!f.commit()) return fail(f.errorString());
+  // Unbuffered: each write reaches the file system at once and reports its own failure. Buffered,
+  // a small text's only write happened in commit(), whose failure QSaveFile ignores: the target was
+  // replaced by an empty file on a full disk.
+  QSaveFile f(QString::fromStdString(path));
+  auto fail = [&](const std::string& why) {
+    if (error)
+      *error =
+          "cannot write " + path + ": " + (why.empty() ? "the write failed" : why) + " (nothing was changed)";
+    f.cancelWriting();
+    return false;
+  };
+  const auto qtReason = [&f] { return f.errorString().toStdString(); };
+  if (!f.open(QIODevice::WriteOnly | QIODevice::Unbuffered)) return fail(qtReason());
+  // A write may take part of the text (the disk fills up in the middle): the rest is written again,
+  // and the write that takes nothing says why.
+  const char* data = content.data();
+  qint64 left = static_cast<qint64>(content.size());
+  while (left > 0) {
+    const qint64 n = f.write(data, left);
+    if (n <= 0) return fail(qtReason());
+    data += n;
+    left -= n;
+  }
+  if (!f.flush()) return fail(qtReason());
+#ifdef Q_OS_UNIX
+  // On the disk before the rename, so that a crash leaves the old file or the new one; a file system
+  // that could not keep the data (a full disk with delayed allocation, a network share) says so here.
+  if (::fsync(f.handle()) != 0) return fail(std::strerror(errno));
+#endif
+  if (!f.commit()) return fail(qtReason());
   return true;
 }
 

@@ -21,3 +21,8 @@ wirecal_add_test(test_session_cli app.session
   SOURCES SessionCliTest.cpp
   LIBS WireCal::test_support WireCal::store WireCal::exporters Qt6::Core)
 add_dependencies(test_session_cli wirecal-cli)
+
+wirecal_add_test(test_files_cli app.files
+  SOURCES FilesCliTest.cpp
+  LIBS WireCal::test_support Qt6::Core)
+add_dependencies(test_files_cli wirecal-cli)
