@@ -19,7 +19,6 @@
 #include <QCryptographicHash>
 
 #include <fstream>
-#include <sstream>
 #include "Args.h"
 #include "Report.h"
 #include "SensorCommand.h"
@@ -31,6 +30,7 @@
 #include "exporters/Targets.h"
 #include "session/AtomicFile.h"
 #include "session/CsvImport.h"
+#include "session/CsvTable.h"
 #include "session/PoseCsvImport.h"
 #include "session/ResultJson.h"
 #include "session/SessionFile.h"
@@ -243,10 +243,11 @@ int tcp(const std::vector<std::string>& argv) {
 
 // The first 16 hex digits of the SHA-256 of a file: identifies the exact input of an export.
 std::string fileHash(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string data = ss.str();
+  std::ifstream in;
+  std::string data;
+  if (wirecal::session::openCsvFile(path, "measurement CSV or session", in) ||
+      wirecal::session::readCsvContent(in, data))
+    return "unknown";
   return QCryptographicHash::hash(QByteArrayView(data.data(), static_cast<qsizetype>(data.size())),
                                   QCryptographicHash::Sha256)
       .toHex()
@@ -288,14 +289,16 @@ int exportCommand(const std::vector<std::string>& argv) {
   wirecal::calib::CalibrationOptions options;  // of the solve, with --input
   if (v.count("--transform")) {
     const std::string path = v["--transform"];
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-      std::cerr << "wirecal-cli: export: cannot read " << path << "\n";
+    std::ifstream in;
+    std::string text;
+    auto bad = wirecal::session::openCsvFile(path, "transform", in);
+    if (!bad) bad = wirecal::session::readCsvContent(in, text);
+    if (bad) {
+      std::cerr << "wirecal-cli: export: " << wirecal::session::csvSourceName(path) << ": " << bad->message
+                << "\n";
       return kBadInput;
     }
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const auto m = ex::parseFrame(ss.str(), ex::Format::Json, &error);
+    const auto m = ex::parseFrame(text, ex::Format::Json, &error);
     if (!m) {
       std::cerr << "wirecal-cli: export: " << path << ": " << error << "\n";
       return kBadInput;

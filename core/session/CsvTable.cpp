@@ -218,8 +218,40 @@ std::variant<CsvTable, CsvError> readCsvTable(std::istream& in, const CsvFormat&
   return readCsvTable(content, format, check_header);
 }
 
+namespace {
+
+std::string mebibytes(std::uintmax_t bytes) {
+  return std::to_string((bytes + (std::uintmax_t{1} << 20) - 1) >> 20) + " MiB";
+}
+
+// "more than 256 MiB (the most an input may hold)"
+const std::string& tooLarge() {
+  static const std::string text = "more than " + mebibytes(kMaxInputBytes) + " (the most an input may hold)";
+  return text;
+}
+
+constexpr const char* kRightFile = "; check that it is the right file";
+
+}  // namespace
+
 std::optional<CsvError> readCsvContent(std::istream& in, std::string& content) {
-  content.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  // In blocks, never past the limit: a device or a pipe may not end.
+  content.clear();
+  constexpr std::size_t kBlock = std::size_t{1} << 20;
+  while (in) {
+    const std::size_t old = content.size();
+    if (old == kMaxInputBytes) {
+      if (in.peek() == std::char_traits<char>::eof()) break;
+      content.clear();
+      content.shrink_to_fit();
+      return CsvError{
+          0, "",
+          "the input holds " + tooLarge() + " or does not end (a device, an endless pipe)" + kRightFile};
+    }
+    content.resize(old + std::min<std::uintmax_t>(kBlock, kMaxInputBytes - old));
+    in.read(content.data() + old, static_cast<std::streamsize>(content.size() - old));
+    content.resize(old + static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) return CsvError{0, "", "reading the input failed; check the file and try again"};
   return std::nullopt;
 }
@@ -237,6 +269,12 @@ std::optional<CsvError> openCsvFile(const std::string& path, std::string_view ki
   if (!fs::exists(status)) return CsvError{0, "", "the file '" + path + "' does not exist; check the path"};
   if (fs::is_directory(status))
     return CsvError{0, "", "'" + path + "' is a folder, not a file; choose a " + std::string(kind) + " file"};
+  if (fs::is_regular_file(status)) {
+    const std::uintmax_t size = fs::file_size(p, ec);
+    if (!ec && size > kMaxInputBytes)
+      return CsvError{0, "",
+                      "the file '" + path + "' holds " + mebibytes(size) + ", " + tooLarge() + kRightFile};
+  }
   in.open(p, std::ios::binary);
   if (!in)
     return CsvError{0, "",

@@ -11,6 +11,7 @@
 // Errors are plain values naming the line and column; the importers add the source name.
 
 #include <cstddef>
+#include <cstdint>
 #include <fstream>
 #include <functional>
 #include <istream>
@@ -73,14 +74,22 @@ std::variant<CsvTable, CsvError> readCsvTable(std::string_view content, const Cs
 std::variant<CsvTable, CsvError> readCsvTable(std::istream& in, const CsvFormat& format,
                                               const CsvHeaderCheck& check_header = {});
 
-// Reads the rest of `in` into `content`; an error (line 0) when the stream fails.
+// The most an input (a measurement CSV, a pose CSV, a session or transform file) may hold: a million
+// samples are about 100 MiB of CSV, and the whole text is read into memory. Larger files are refused
+// before they are read; an input of unknown size (a device such as /dev/zero, a pipe) is read up to
+// this size and refused when it goes on.
+inline constexpr std::uintmax_t kMaxInputBytes = std::uintmax_t{256} << 20;
+
+// Reads the rest of `in` into `content`, at most kMaxInputBytes; an error (line 0) when the stream
+// fails or holds more.
 std::optional<CsvError> readCsvContent(std::istream& in, std::string& content);
 
 // The name used for a file in messages: its file name, or the path when it has none.
 std::string csvSourceName(const std::string& path);
 
-// Opens `path` for binary reading into `in`. Errors (line 0) for a missing path, a folder or an
-// unreadable file; `kind` completes "choose a <kind> file", e.g. "measurement CSV".
+// Opens `path` for binary reading into `in`. Errors (line 0) for a missing path, a folder, a file larger
+// than kMaxInputBytes or an unreadable file; `kind` completes "choose a <kind> file", e.g.
+// "measurement CSV".
 std::optional<CsvError> openCsvFile(const std::string& path, std::string_view kind, std::ifstream& in);
 
 // The "required column missing" error for the columns of `required` that the header lacks (nullopt when

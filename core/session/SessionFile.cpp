@@ -1,7 +1,6 @@
 #include "session/SessionFile.h"
 
 #include <QDateTime>
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -11,7 +10,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <set>
 #include <sstream>
 #include <string_view>
@@ -227,14 +225,17 @@ std::optional<Session> sessionFromJson(const std::string& json, std::string* err
 }
 
 std::optional<Session> readSessionFile(const std::string& path, std::string* error) {
-  QFile f(QString::fromStdString(path));
-  if (!f.open(QIODevice::ReadOnly)) {
-    if (error) *error = "cannot read " + path + ": " + f.errorString().toStdString();
+  std::ifstream in;
+  std::string content;
+  std::optional<CsvError> e = openCsvFile(path, "session", in);
+  if (!e) e = readCsvContent(in, content);
+  if (e) {
+    if (error) *error = "cannot read " + path + ": " + e->message;
     return std::nullopt;
   }
-  std::string e;
-  auto ss = sessionFromJson(f.readAll().toStdString(), &e);
-  if (!ss && error) *error = path + ": " + e;
+  std::string why;
+  auto ss = sessionFromJson(content, &why);
+  if (!ss && error) *error = path + ": " + why;
   return ss;
 }
 
@@ -244,8 +245,8 @@ ImportResult importInputFile(const std::string& path) {
   std::ifstream in;
   if (auto e = openCsvFile(path, "measurement CSV or session", in))
     return ImportError{source, e->line, e->column, e->message};
-  const std::string content{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) return ImportError{source, 0, "", "reading the file failed; check it and try again"};
+  std::string content;
+  if (auto e = readCsvContent(in, content)) return ImportError{source, e->line, e->column, e->message};
   std::string_view h(content);
   if (h.substr(0, 3) == "\xEF\xBB\xBF") h.remove_prefix(3);
   const size_t first = h.find_first_not_of(" \t\r\n");

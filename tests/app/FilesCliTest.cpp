@@ -1,7 +1,9 @@
 // wirecal-cli's files as a user meets them: a disk that fills up while writing, an output that is one of
-// the inputs.
+// the inputs, and inputs too large (or endless) to read.
 
 #include <catch2/catch.hpp>
+
+#include <algorithm>
 
 #include <filesystem>
 #include <fstream>
@@ -185,4 +187,37 @@ TEST_CASE("An output that is the same file as an input or the database is refuse
                             (dir / "out.src").string());
   CHECK(r.code == 0);
   CHECK_THAT(slurp(dir / "out.src"), Catch::Contains("FRAME"));
+}
+
+TEST_CASE("An input larger than 256 MiB, or endless, is refused without reading it whole", "[files]") {
+  const fs::path dir = wirecal::testing::freshTempDir("wirecal-files-large");
+  // A sparse file: 300 MiB long, no disk used. Refused by its size, before reading.
+  const fs::path big = dir / "big.csv";
+  put(big, "robot,point,sample,wire_length_mm,x_mm,y_mm,z_mm\n");
+  fs::resize_file(big, 300ull << 20);
+  // Endless inputs: a device and a pipe. Each run bounded in time and memory, so that reading one
+  // whole (the fault this guards against) fails the test instead of exhausting the machine.
+  const auto cli = [](const std::string& args) { return "timeout 120 " + kCli + " " + args; };
+  const fs::path db = dir / "a.sqlite";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {cli("solve --input " + big.string()), "big.csv"},
+      {cli("session import --db " + db.string() + " --input " + big.string()), "big.csv"},
+      {cli("tcp --convention kuka --input " + big.string()), "big.csv"},
+      {cli("export --transform " + big.string() + " --format kuka"), "big.csv"},
+      {cli("solve --input /dev/zero"), "zero"},
+      {cli("plan --input /dev/zero"), "zero"},
+      {cli("session import --db " + db.string() + " --input /dev/zero"), "zero"},
+      {cli("tcp --convention kuka --input /dev/zero"), "zero"},
+      {cli("export --transform /dev/zero --format kuka"), "zero"},
+      {"yes 2>/dev/null | " + cli("solve --input /dev/stdin"), "stdin"},
+  };
+  for (const auto& [command, name] : cases) {
+    INFO(command);
+    const auto r = runCommand("(ulimit -v 2000000; " + command + ")");
+    CHECK(r.code == 2);
+    CHECK_THAT(r.out, Catch::Contains(name) && Catch::Contains("more than 256 MiB"));
+    CHECK_THAT(r.out, !Catch::Contains("internal error"));
+  }
+  CHECK_THAT(runCommand(kCli + " solve --input " + big.string()).out, Catch::Contains("300 MiB"));
+  CHECK_FALSE(fs::exists(db));
 }
