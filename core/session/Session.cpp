@@ -5,6 +5,20 @@
 
 namespace wirecal::session {
 
+bool isSessionStatus(std::string_view status) {
+  return std::find(kSessionStatuses.begin(), kSessionStatuses.end(), status) != kSessionStatuses.end();
+}
+
+std::string sessionStatusNames() {
+  std::string names;
+  for (std::size_t i = 0; i < kSessionStatuses.size(); ++i)
+    names += std::string(i == 0                             ? ""
+                         : i + 1 == kSessionStatuses.size() ? " or "
+                                                            : ", ") +
+             std::string(kSessionStatuses[i]);
+  return names;
+}
+
 const Robot* Session::findRobot(const std::string& robot_name) const {
   for (const auto& r : robots)
     if (r.name == robot_name) return &r;

@@ -3,8 +3,10 @@
 // produces Samples, the wizard edits them, the store persists them, calib consumes them through
 // toProblem(). Plain value types; Qt Core is used only in the .cpp files of this layer.
 
+#include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -40,6 +42,12 @@ struct Sample {
   std::vector<std::pair<std::string, std::string>> notes;  // unknown CSV columns, kept verbatim
 };
 
+// The words a session's status may be, in the order a session goes through them.
+inline constexpr std::array<std::string_view, 3> kSessionStatuses = {"teaching", "solved", "exported"};
+bool isSessionStatus(std::string_view status);
+// "teaching, solved or exported", for messages.
+std::string sessionStatusNames();
+
 struct Session {
   std::string id;  // unique, stable across saves (the wizard makes one; imports may leave it empty)
   std::string name;
@@ -48,7 +56,7 @@ struct Session {
   std::string created;    // ISO 8601
   std::string reference;  // the reference robot's name; empty: the first robot
   std::string sensor;     // the sensor settings as a wirecal.sensor-presets/1 preset object (JSON), or empty
-  std::string status;     // "teaching", "solved" or "exported"
+  std::string status;     // "teaching", "solved" or "exported" (kSessionStatuses)
   std::vector<Robot> robots;             // in order of first appearance
   std::vector<CalibrationPoint> points;  // sorted by number
   std::vector<Sample> samples;           // in input order

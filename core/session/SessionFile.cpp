@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 #include <string_view>
@@ -64,6 +65,18 @@ std::string newSessionId() {
   return (t + QStringLiteral("-%1").arg(r, 4, 16, QLatin1Char('0'))).toStdString();
 }
 
+bool isSessionId(std::string_view id) {
+  constexpr std::string_view kForm = "99999999-999999-ffff";  // 9: a digit, f: a lower-case hex digit
+  if (id.size() != kForm.size()) return false;
+  for (std::size_t i = 0; i < id.size(); ++i) {
+    const char c = id[i];
+    const bool digit = c >= '0' && c <= '9';
+    if (kForm[i] == '-' ? c != '-' : kForm[i] == '9' ? !digit : !(digit || (c >= 'a' && c <= 'f')))
+      return false;
+  }
+  return true;
+}
+
 std::string sessionToJson(const Session& ss) {
   QJsonObject root;
   root[k("schema")] = QString::fromLatin1(kSchema);
@@ -111,6 +124,236 @@ std::string sessionToJson(const Session& ss) {
   return text(QJsonDocument(root), QJsonDocument::Indented);
 }
 
+namespace {
+
+// A JSON value as a message names it: "the number 0", "the text \"false\"", "null", "a list".
+std::string described(const QJsonValue& v) {
+  switch (v.type()) {
+    case QJsonValue::Undefined:
+      return "missing";
+    case QJsonValue::Null:
+      return "null";
+    case QJsonValue::Bool:
+      return v.toBool() ? "true" : "false";
+    case QJsonValue::Double:
+      return "the number " + v.toVariant().toString().toStdString();
+    case QJsonValue::String:
+      return "the text \"" + s(v) + "\"";
+    case QJsonValue::Array:
+      return "a list";
+    case QJsonValue::Object:
+      return "an object";
+  }
+  return "unknown";
+}
+
+// The fields of one JSON object (the file, a robot, a point, a sample), each read with its type
+// checked. A getter that finds a wrong type returns false and sets the error: "WHERE: KEY must be
+// WHAT, not VALUE". Optional fields may be absent; null is a wrong type (the writer never writes it).
+class Fields {
+ public:
+  Fields(QJsonObject object, std::string where, std::string* error)
+      : o_(std::move(object)), where_(std::move(where)), error_(error) {}
+  void setWhere(std::string where) { where_ = std::move(where); }
+  const std::string& where() const { return where_; }
+  QJsonValue operator[](const char* key) const { return o_[k(key)]; }
+  bool has(const char* key) const { return o_.contains(k(key)); }
+
+  bool fail(const std::string& message) const {
+    return failWhole((where_.empty() ? "" : where_ + ": ") + message);
+  }
+  // A sentence that names the place itself.
+  bool failWhole(const std::string& sentence) const {
+    if (error_) *error_ = sentence;
+    return false;
+  }
+  bool wrongType(const char* key, const char* what) const {
+    return fail(std::string(key) + " must be " + what + ", not " + described(o_[k(key)]));
+  }
+  // Text; absent is empty.
+  bool text(const char* key, std::string& out) const {
+    const QJsonValue v = o_[k(key)];
+    if (!v.isUndefined() && !v.isString()) return wrongType(key, "text (a JSON string)");
+    out = s(v);  // empty when absent
+    return true;
+  }
+  // true or false; absent keeps `out`.
+  bool flag(const char* key, bool& out) const {
+    const QJsonValue v = o_[k(key)];
+    if (v.isUndefined()) return true;
+    if (!v.isBool()) return wrongType(key, "true or false");
+    out = v.toBool();
+    return true;
+  }
+  // A whole number from 1 (a point, a sample number); required.
+  bool count(const char* key, int& out) const {
+    const QJsonValue v = o_[k(key)];
+    const double d = v.toDouble();
+    if (!v.isDouble() || !(d >= 1 && d <= std::numeric_limits<int>::max()) || std::floor(d) != d)
+      return wrongType(key, "a whole number >= 1");
+    out = static_cast<int>(d);
+    return true;
+  }
+  // A finite number; required.
+  bool number(const char* key, double& out) const {
+    const QJsonValue v = o_[k(key)];
+    if (!v.isDouble() || !std::isfinite(v.toDouble())) return wrongType(key, "a number");
+    out = v.toDouble();
+    return true;
+  }
+  // [x, y, z] in mm; required.
+  bool vec3(const char* key, Vec3& out) const {
+    const QJsonArray a = o_[k(key)].toArray();
+    bool ok = o_[k(key)].isArray() && a.size() == 3;
+    for (int i = 0; ok && i < 3; ++i) {
+      ok = a[i].isDouble() && std::isfinite(a[i].toDouble());
+      if (ok) out[i] = a[i].toDouble();
+    }
+    return ok || fail(std::string(key) + " must be [x, y, z] in mm");
+  }
+  // A list whose entries are objects; absent is empty.
+  bool objects(const char* key, std::vector<QJsonObject>& out) const {
+    out.clear();
+    const QJsonValue v = o_[k(key)];
+    if (v.isUndefined()) return true;
+    if (!v.isArray()) return wrongType(key, "a list ([...])");
+    const QJsonArray a = v.toArray();
+    for (qsizetype i = 0; i < a.size(); ++i) {
+      if (!a[i].isObject())
+        return fail(std::string(key) + " entry " + std::to_string(i + 1) +
+                    " must be an object ({...}), not " + described(a[i]));
+      out.push_back(a[i].toObject());
+    }
+    return true;
+  }
+
+ private:
+  QJsonObject o_;
+  std::string where_;
+  std::string* error_;
+};
+
+bool readRobots(const Fields& root, Session& ss, std::string* error) {
+  std::vector<QJsonObject> list;
+  if (!root.objects("robots", list)) return false;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    Fields f(list[i], "robot entry " + std::to_string(i + 1), error);
+    Robot r;
+    if (!f.text("name", r.name)) return false;
+    if (r.name.empty()) return f.fail("a robot has no name");
+    f.setWhere("robot '" + r.name + "'");
+    if (!f.text("brand", r.brand)) return false;
+    if (auto bad = robotNameProblem(r.name)) return f.fail(*bad);
+    if (ss.findRobot(r.name)) return f.failWhole("robot '" + r.name + "' appears twice");
+    ss.robots.push_back(r);
+  }
+  return true;
+}
+
+bool readPoints(const Fields& root, Session& ss, std::string* error) {
+  std::vector<QJsonObject> list;
+  if (!root.objects("points", list)) return false;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    Fields f(list[i], "calibration point entry " + std::to_string(i + 1), error);
+    CalibrationPoint p;
+    if (!f.count("number", p.number)) return false;
+    f.setWhere("calibration point " + std::to_string(p.number));
+    for (const auto& other : ss.points)
+      if (other.number == p.number) return f.failWhole(f.where() + " appears twice");
+    if (!f.text("instruction", p.instruction)) return false;
+    if (f.has("nominal_G_mm")) {
+      Vec3 n;
+      if (!f.vec3("nominal_G_mm", n)) return false;
+      p.nominal_G_mm = n;
+    }
+    ss.points.push_back(p);
+  }
+  return true;
+}
+
+// The notes in the order of their names as read. Qt orders an object's keys by the text it stored,
+// which is not always the name read back: a lone surrogate escape (\ud800-\udfff) becomes '?'.
+// Written again, such notes came back in another order, and two names that read alike cannot both
+// be written: such a file is refused.
+bool readNotes(const Fields& f, Sample& x) {
+  const QJsonValue v = f["notes"];
+  if (v.isUndefined()) return true;
+  if (!v.isObject()) return f.wrongType("notes", "an object of named texts ({\"comment\": \"...\"})");
+  const QJsonObject notes = v.toObject();
+  for (auto it = notes.begin(); it != notes.end(); ++it) {
+    if (!it.value().isString())
+      return f.fail("note '" + it.key().toStdString() + "' must be text (a JSON string), not " +
+                    described(it.value()));
+    x.notes.emplace_back(it.key().toStdString(), it.value().toString().toStdString());
+  }
+  std::sort(x.notes.begin(), x.notes.end());
+  for (std::size_t i = 1; i < x.notes.size(); ++i)
+    if (x.notes[i].first == x.notes[i - 1].first)
+      return f.fail("two notes are named '" + x.notes[i].first + "'");
+  return true;
+}
+
+bool readSample(Fields& f, const Session& ss, Sample& x) {
+  if (!f.text("robot", x.robot) || !f.count("point", x.point) || !f.count("sample", x.sample)) return false;
+  f.setWhere(f.where() + " (robot '" + x.robot + "', point " + std::to_string(x.point) + ", sample " +
+             std::to_string(x.sample) + ")");
+  if (!ss.findRobot(x.robot)) return f.fail("the robot is not in the session");
+  if (!f.number("wire_length_mm", x.wire_length_mm)) return false;
+  if (!(x.wire_length_mm > 0))
+    return f.fail("wire_length_mm must be > 0 (the wire's length in mm), not " +
+                  f["wire_length_mm"].toVariant().toString().toStdString());
+  if (!f.vec3("tcp_mm", x.tcp_mm)) return false;
+  // The checks of the measurement CSV: what one way in accepts, the other does.
+  if (beyondReach(x.wire_length_mm)) return f.fail(std::string("wire_length_mm ") + kBeyondReach);
+  for (int c = 0; c < 3; ++c)
+    if (beyondReach(x.tcp_mm[c])) return f.fail(std::string("tcp_mm ") + kBeyondReach);
+  if (!f.flag("enabled", x.enabled) || !f.flag("validation", x.validation) || !f.text("reason", x.reason) ||
+      !f.text("timestamp", x.timestamp) || !f.text("raw", x.raw))
+    return false;
+  if (!x.timestamp.empty() && !isIso8601(x.timestamp))
+    return f.fail("timestamp '" + x.timestamp + "' is not an ISO 8601 time (2026-12-13T21:15:30Z)");
+  if (!x.raw.empty() && !isHexWords(x.raw))
+    return f.fail("raw '" + x.raw + "' is not the sensor's register words in hex ('4416 1234')");
+  return readNotes(f, x);
+}
+
+bool readSamples(const Fields& root, Session& ss, std::string* error) {
+  std::vector<QJsonObject> list;
+  if (!root.objects("samples", list)) return false;
+  std::set<std::tuple<std::string, int, int>> numbers;  // (robot, point, sample) seen
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    Fields f(list[i], "sample " + std::to_string(i + 1), error);
+    Sample x;
+    if (!readSample(f, ss, x)) return false;
+    if (!numbers.insert({x.robot, x.point, x.sample}).second)
+      return f.fail("the sample number is used twice");
+    ss.samples.push_back(std::move(x));
+  }
+  return true;
+}
+
+// The session's own fields, checked as the wizard and the store make them.
+bool readHeader(const Fields& f, Session& ss) {
+  if (!f.text("id", ss.id) || !f.text("name", ss.name) || !f.text("cell", ss.cell) ||
+      !f.text("operator", ss.operator_name) || !f.text("created", ss.created) ||
+      !f.text("reference", ss.reference) || !f.text("status", ss.status))
+    return false;
+  if (!ss.id.empty() && !isSessionId(ss.id))
+    return f.fail("id '" + ss.id + "' is not a session id as WireCal makes them (date, time and four hex " +
+                  "digits, e.g. 20261213-211530-4f2a); export the session from WireCal again");
+  if (!ss.created.empty() && !isIso8601(ss.created))
+    return f.fail("created '" + ss.created + "' is not an ISO 8601 time (2026-12-13T21:15:30Z)");
+  if (!ss.status.empty() && !isSessionStatus(ss.status))
+    return f.fail("status '" + ss.status + "' is not one of " + sessionStatusNames());
+  const QJsonValue sensor = f["sensor"];
+  if (!sensor.isUndefined() && !sensor.isObject())
+    return f.wrongType("sensor", "an object (the sensor settings)");
+  if (sensor.isObject()) ss.sensor = text(QJsonDocument(sensor.toObject()), QJsonDocument::Compact);
+  return true;
+}
+
+}  // namespace
+
 std::optional<Session> sessionFromJson(const std::string& json, std::string* error) {
   auto fail = [error](const std::string& m) -> std::optional<Session> {
     if (error) *error = m;
@@ -130,96 +373,15 @@ std::optional<Session> sessionFromJson(const std::string& json, std::string* err
   if (root[k("schema")].toString() != QLatin1String(kSchema))
     return fail("not a session file: schema is '" + s(root[k("schema")]) + "', expected " + kSchema);
   Session ss;
-  ss.id = s(root[k("id")]);
-  ss.name = s(root[k("name")]);
-  ss.cell = s(root[k("cell")]);
-  ss.operator_name = s(root[k("operator")]);
-  ss.created = s(root[k("created")]);
-  ss.reference = s(root[k("reference")]);
-  ss.status = s(root[k("status")]);
-  if (root[k("sensor")].isObject())
-    ss.sensor = text(QJsonDocument(root[k("sensor")].toObject()), QJsonDocument::Compact);
-  auto readVec = [](const QJsonValue& v, Vec3& out) {
-    const QJsonArray a = v.toArray();
-    if (a.size() != 3) return false;
-    for (int i = 0; i < 3; ++i) {
-      if (!a[i].isDouble() || !std::isfinite(a[i].toDouble())) return false;
-      out[i] = a[i].toDouble();
-    }
-    return true;
-  };
-  for (const auto& v : root[k("robots")].toArray()) {
-    const QJsonObject o = v.toObject();
-    Robot r{s(o[k("name")]), s(o[k("brand")])};
-    if (r.name.empty()) return fail("a robot has no name");
-    if (auto bad = robotNameProblem(r.name)) return fail("robot '" + r.name + "': " + *bad);
-    if (ss.findRobot(r.name)) return fail("robot '" + r.name + "' appears twice");
-    ss.robots.push_back(r);
-  }
-  for (const auto& v : root[k("points")].toArray()) {
-    const QJsonObject o = v.toObject();
-    CalibrationPoint p;
-    p.number = o[k("number")].toInt();
-    if (p.number < 1) return fail("a calibration point has no valid number");
-    for (const auto& other : ss.points)
-      if (other.number == p.number)
-        return fail("calibration point " + std::to_string(p.number) + " appears twice");
-    p.instruction = s(o[k("instruction")]);
-    if (o.contains(k("nominal_G_mm"))) {
-      Vec3 n;
-      if (!readVec(o[k("nominal_G_mm")], n))
-        return fail("point " + std::to_string(p.number) + ": nominal_G_mm must be [x, y, z] in mm");
-      p.nominal_G_mm = n;
-    }
-    ss.points.push_back(p);
-  }
-  int index = 0;
-  std::set<std::tuple<std::string, int, int>> numbers;  // (robot, point, sample) seen
-  for (const auto& v : root[k("samples")].toArray()) {
-    ++index;
-    const QJsonObject o = v.toObject();
-    Sample x;
-    x.robot = s(o[k("robot")]);
-    x.point = o[k("point")].toInt();
-    x.sample = o[k("sample")].toInt();
-    const std::string where = "sample " + std::to_string(index) + " (robot '" + x.robot + "', point " +
-                              std::to_string(x.point) + ", sample " + std::to_string(x.sample) + ")";
-    if (!ss.findRobot(x.robot)) return fail(where + ": the robot is not in the session");
-    if (x.point < 1 || x.sample < 1) return fail(where + ": point and sample must be >= 1");
-    if (!o[k("wire_length_mm")].isDouble() || !std::isfinite(o[k("wire_length_mm")].toDouble()))
-      return fail(where + ": wire_length_mm must be a number");
-    x.wire_length_mm = o[k("wire_length_mm")].toDouble();
-    if (!(x.wire_length_mm > 0))
-      return fail(where + ": wire_length_mm must be > 0 (the wire's length in mm), not " +
-                  o[k("wire_length_mm")].toVariant().toString().toStdString());
-    if (!readVec(o[k("tcp_mm")], x.tcp_mm)) return fail(where + ": tcp_mm must be [x, y, z] in mm");
-    // The checks of the measurement CSV: what one way in accepts, the other does.
-    if (beyondReach(x.wire_length_mm)) return fail(where + ": wire_length_mm " + kBeyondReach);
-    for (int c = 0; c < 3; ++c)
-      if (beyondReach(x.tcp_mm[c])) return fail(where + ": tcp_mm " + kBeyondReach);
-    x.enabled = o[k("enabled")].toBool(true);
-    x.validation = o[k("validation")].toBool(false);
-    x.reason = s(o[k("reason")]);
-    x.timestamp = s(o[k("timestamp")]);
-    x.raw = s(o[k("raw")]);
-    if (!x.timestamp.empty() && !isIso8601(x.timestamp))
-      return fail(where + ": timestamp '" + x.timestamp + "' is not an ISO 8601 time (2026-12-13T21:15:30Z)");
-    if (!x.raw.empty() && !isHexWords(x.raw))
-      return fail(where + ": raw '" + x.raw + "' is not the sensor's register words in hex ('4416 1234')");
-    const QJsonObject notes = o[k("notes")].toObject();
-    for (auto it = notes.begin(); it != notes.end(); ++it)
-      x.notes.emplace_back(it.key().toStdString(), it.value().toString().toStdString());
-    // The notes in the order of their names as read. Qt orders an object's keys by the text it
-    // stored, which is not always the name read back: a lone surrogate escape (\ud800-\udfff)
-    // becomes '?'. Written again, such notes came back in another order, and two names that read
-    // alike cannot both be written: such a file is refused.
-    std::sort(x.notes.begin(), x.notes.end());
-    for (std::size_t i = 1; i < x.notes.size(); ++i)
-      if (x.notes[i].first == x.notes[i - 1].first)
-        return fail(where + ": two notes are named '" + x.notes[i].first + "'");
-    if (!numbers.insert({x.robot, x.point, x.sample}).second)
-      return fail(where + ": the sample number is used twice");
-    ss.samples.push_back(x);
+  const Fields f(root, "", error);
+  if (!readHeader(f, ss) || !readRobots(f, ss, error) || !readPoints(f, ss, error) ||
+      !readSamples(f, ss, error))
+    return std::nullopt;
+  if (!ss.reference.empty() && !ss.findRobot(ss.reference)) {
+    std::string names;
+    for (const auto& r : ss.robots)
+      names += (names.empty() ? "" : ", ") + r.name;
+    return fail("reference '" + ss.reference + "' is not a robot in the session (robots: " + names + ")");
   }
   return ss;
 }

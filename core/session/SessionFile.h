@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "session/CsvImport.h"
 #include "session/Session.h"
@@ -27,6 +28,9 @@ bool writeSessionFile(const std::string& path, const Session& session, std::stri
 
 // A new unique session id (time-based, e.g. "20261213-211530-4f2a").
 std::string newSessionId();
+// Whether `id` has the form newSessionId makes: 8 digits, '-', 6 digits, '-', 4 lower-case hex digits.
+// No other id is read from a file: an id names files and database rows ("../../etc/passwd" must not).
+bool isSessionId(std::string_view id);
 // The current UTC time as ISO 8601 ("2026-12-13T21:15:30Z").
 std::string nowIso8601();
 

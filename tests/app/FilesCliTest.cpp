@@ -1,12 +1,16 @@
 // wirecal-cli's files as a user meets them: a disk that fills up while writing, an output that is one of
-// the inputs, and inputs too large (or endless) to read.
+// the inputs, a session file with wrong types, and inputs too large (or endless) to read.
 
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -187,6 +191,97 @@ TEST_CASE("An output that is the same file as an input or the database is refuse
                             (dir / "out.src").string());
   CHECK(r.code == 0);
   CHECK_THAT(slurp(dir / "out.src"), Catch::Contains("FRAME"));
+}
+
+TEST_CASE("A session file with a wrong type or a stored field out of range is refused, named", "[files]") {
+  const fs::path dir = wirecal::testing::freshTempDir("wirecal-files-types");
+  const fs::path db = dir / "a.sqlite";
+  const std::string id = importCell(dir, db);
+  const fs::path good = dir / "good.wirecal.json";
+  REQUIRE(
+      runCommand(kCli + " session export --db " + db.string() + " --id " + id + " --output " + good.string())
+          .code == 0);
+  const QJsonObject root = QJsonDocument::fromJson(QByteArray::fromStdString(slurp(good))).object();
+  REQUIRE(root[QStringLiteral("samples")].toArray().size() > 3);
+  REQUIRE(runCommand(kCli + " solve --input " + good.string()).code == 0);
+
+  using Edit = std::function<void(QJsonObject&)>;
+  const auto sample = [](int i, const char* key, const QJsonValue& v) -> Edit {
+    return [=](QJsonObject& o) {
+      QJsonArray samples = o[QStringLiteral("samples")].toArray();
+      QJsonObject x = samples[i].toObject();
+      x[QLatin1String(key)] = v;
+      samples[i] = x;
+      o[QStringLiteral("samples")] = samples;
+    };
+  };
+  const auto field = [](const char* key, const QJsonValue& v) -> Edit {
+    return [=](QJsonObject& o) { o[QLatin1String(key)] = v; };
+  };
+  const auto point = [](const char* key, const QJsonValue& v) -> Edit {
+    return [=](QJsonObject& o) {
+      QJsonArray points = o[QStringLiteral("points")].toArray();
+      QJsonObject p = points[0].toObject();
+      p[QLatin1String(key)] = v;
+      points[0] = p;
+      o[QStringLiteral("points")] = points;
+    };
+  };
+  struct Case {
+    Edit edit;
+    std::vector<std::string> said;  // the field and where
+  };
+  const std::vector<Case> cases = {
+      {sample(2, "enabled", 0), {"sample 3", "enabled", "true or false"}},
+      {sample(2, "enabled", QStringLiteral("false")), {"sample 3", "enabled"}},
+      {sample(2, "enabled", QJsonValue::Null), {"sample 3", "enabled"}},
+      {sample(2, "validation", 1), {"sample 3", "validation", "true or false"}},
+      {sample(2, "point", 1.5), {"sample 3", "point", "whole number"}},
+      {sample(2, "sample", QStringLiteral("3")), {"sample 3", "sample"}},
+      {sample(2, "point", 1e12), {"sample 3", "point"}},
+      {sample(2, "robot", 1), {"sample 3", "robot"}},
+      {sample(2, "wire_length_mm", QStringLiteral("500")), {"sample 3", "wire_length_mm"}},
+      {sample(2, "reason", 7), {"sample 3", "reason"}},
+      {sample(2, "timestamp", 20261213), {"sample 3", "timestamp"}},
+      {sample(2, "raw", 4416), {"sample 3", "raw"}},
+      {sample(2, "notes", QJsonArray{1}), {"sample 3", "notes"}},
+      {sample(2, "notes", QJsonObject{{QStringLiteral("comment"), 5}}), {"sample 3", "note 'comment'"}},
+      {point("number", 1.5), {"point", "number", "whole number"}},
+      {point("instruction", false), {"point 1", "instruction"}},
+      {field("id", QStringLiteral("../../etc/passwd")), {"id", "../../etc/passwd", "20261213-211530-4f2a"}},
+      {field("id", 5), {"id"}},
+      {field("name", 5), {"name"}},
+      {field("cell", QJsonArray{}), {"cell"}},
+      {field("operator", true), {"operator"}},
+      {field("created", QStringLiteral("yesterday")), {"created", "ISO 8601"}},
+      {field("reference", QStringLiteral("NOPE")), {"reference", "NOPE", "not a robot"}},
+      {field("status", QStringLiteral("approved")), {"status", "approved", "teaching"}},
+      {field("sensor", QStringLiteral("modbus")), {"sensor"}},
+      {field("robots", QJsonObject{}), {"robots", "list"}},
+      {field("samples", 3), {"samples", "list"}},
+      {field("points", QJsonArray{7}), {"point", "object"}},
+  };
+  int n = 0;
+  for (const auto& c : cases) {
+    QJsonObject bad = root;
+    c.edit(bad);
+    const fs::path file = dir / ("bad" + std::to_string(n++) + ".json");
+    put(file, QJsonDocument(bad).toJson().toStdString());
+    std::string said;
+    for (const auto& s : c.said)
+      said += s + " | ";
+    INFO(file.filename().string() << ": " << said);
+    auto r = runCommand(kCli + " solve --input " + file.string());
+    CHECK(r.code == 2);
+    CHECK_THAT(r.out, Catch::Contains(file.filename().string()));
+    for (const auto& s : c.said)
+      CHECK_THAT(r.out, Catch::Contains(s));
+    // Nothing of it reaches a database.
+    const fs::path other = dir / "other.sqlite";
+    r = runCommand(kCli + " session import --db " + other.string() + " --input " + file.string());
+    CHECK(r.code == 2);
+    CHECK_FALSE(fs::exists(other));
+  }
 }
 
 TEST_CASE("An input larger than 256 MiB, or endless, is refused without reading it whole", "[files]") {
