@@ -77,6 +77,28 @@ bool isSessionId(std::string_view id) {
   return true;
 }
 
+namespace {
+
+QJsonObject sampleJson(const Sample& x) {
+  QJsonObject o{
+      {QStringLiteral("robot"), q(x.robot)},       {QStringLiteral("point"), x.point},
+      {QStringLiteral("sample"), x.sample},        {QStringLiteral("wire_length_mm"), x.wire_length_mm},
+      {QStringLiteral("tcp_mm"), vec(x.tcp_mm)},   {QStringLiteral("enabled"), x.enabled},
+      {QStringLiteral("validation"), x.validation}};
+  if (!x.reason.empty()) o[k("reason")] = q(x.reason);
+  if (!x.timestamp.empty()) o[k("timestamp")] = q(x.timestamp);
+  if (!x.raw.empty()) o[k("raw")] = q(x.raw);
+  if (!x.notes.empty()) {
+    QJsonObject n;
+    for (const auto& [key, value] : x.notes)
+      n[q(key)] = q(value);
+    o[k("notes")] = n;
+  }
+  return o;
+}
+
+}  // namespace
+
 std::string sessionToJson(const Session& ss) {
   QJsonObject root;
   root[k("schema")] = QString::fromLatin1(kSchema);
@@ -102,25 +124,13 @@ std::string sessionToJson(const Session& ss) {
     points.append(o);
   }
   root[k("points")] = points;
-  QJsonArray samples;
-  for (const auto& x : ss.samples) {
-    QJsonObject o{
-        {QStringLiteral("robot"), q(x.robot)},       {QStringLiteral("point"), x.point},
-        {QStringLiteral("sample"), x.sample},        {QStringLiteral("wire_length_mm"), x.wire_length_mm},
-        {QStringLiteral("tcp_mm"), vec(x.tcp_mm)},   {QStringLiteral("enabled"), x.enabled},
-        {QStringLiteral("validation"), x.validation}};
-    if (!x.reason.empty()) o[k("reason")] = q(x.reason);
-    if (!x.timestamp.empty()) o[k("timestamp")] = q(x.timestamp);
-    if (!x.raw.empty()) o[k("raw")] = q(x.raw);
-    if (!x.notes.empty()) {
-      QJsonObject n;
-      for (const auto& [key, value] : x.notes)
-        n[q(key)] = q(value);
-      o[k("notes")] = n;
-    }
-    samples.append(o);
-  }
+  QJsonArray samples, deleted;
+  for (const auto& x : ss.samples)
+    samples.append(sampleJson(x));
+  for (const auto& x : ss.deleted_samples)
+    deleted.append(sampleJson(x));
   root[k("samples")] = samples;
+  if (!deleted.isEmpty()) root[k("deleted_samples")] = deleted;
   return text(QJsonDocument(root), QJsonDocument::Indented);
 }
 
@@ -317,19 +327,24 @@ bool readSample(Fields& f, const Session& ss, Sample& x) {
   return readNotes(f, x);
 }
 
+// The samples in use and (optional) the deleted ones: one number per (robot, point, sample) in both.
 bool readSamples(const Fields& root, Session& ss, std::string* error) {
-  std::vector<QJsonObject> list;
-  if (!root.objects("samples", list)) return false;
   std::set<std::tuple<std::string, int, int>> numbers;  // (robot, point, sample) seen
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    Fields f(list[i], "sample " + std::to_string(i + 1), error);
-    Sample x;
-    if (!readSample(f, ss, x)) return false;
-    if (!numbers.insert({x.robot, x.point, x.sample}).second)
-      return f.fail("the sample number is used twice");
-    ss.samples.push_back(std::move(x));
-  }
-  return true;
+  const auto read = [&](const char* key, const char* what, std::vector<Sample>& out) {
+    std::vector<QJsonObject> list;
+    if (!root.objects(key, list)) return false;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      Fields f(list[i], what + std::to_string(i + 1), error);
+      Sample x;
+      if (!readSample(f, ss, x)) return false;
+      if (!numbers.insert({x.robot, x.point, x.sample}).second)
+        return f.fail("the sample number is used twice");
+      out.push_back(std::move(x));
+    }
+    return true;
+  };
+  return read("samples", "sample ", ss.samples) &&
+         read("deleted_samples", "deleted sample ", ss.deleted_samples);
 }
 
 // The session's own fields, checked as the wizard and the store make them.

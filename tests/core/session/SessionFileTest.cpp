@@ -281,3 +281,26 @@ TEST_CASE("Text that starts with U+FEFF survives the session file", "[session]")
   }
   CHECK(sessionToJson(*back) == sessionToJson(s));
 }
+
+TEST_CASE("Deleted samples survive the session file, and their numbers stay taken", "[session]") {
+  Session s = sample();
+  Sample gone = s.samples.back();
+  s.samples.pop_back();
+  gone.reason = "deleted pose";
+  s.deleted_samples.push_back(gone);
+  std::string error;
+  const auto back = sessionFromJson(sessionToJson(s), &error);
+  REQUIRE(back);
+  REQUIRE(back->deleted_samples.size() == 1);
+  CHECK(back->deleted_samples[0].sample == gone.sample);
+  CHECK(back->deleted_samples[0].tcp_mm == gone.tcp_mm);
+  CHECK(back->samples.size() == s.samples.size());
+  CHECK(sessionToJson(*back) == sessionToJson(s));
+  CHECK(sessionToJson(sample()).find("deleted_samples") == std::string::npos);  // absent when none
+  // A deleted sample and a sample in use with one number is no file WireCal writes.
+  s.deleted_samples[0].sample = s.samples.front().sample;
+  s.deleted_samples[0].robot = s.samples.front().robot;
+  s.deleted_samples[0].point = s.samples.front().point;
+  CHECK_FALSE(sessionFromJson(sessionToJson(s), &error));
+  CHECK_THAT(error, Catch::Contains("deleted sample 1") && Catch::Contains("used twice"));
+}
