@@ -95,17 +95,12 @@ int sessionsList(const std::vector<std::string>& argv) {
   std::string error;
   auto args = parse(argv, {"--db"}, {"--json"}, error);
   if (!args) return bad("sessions list: " + error);
-  // No database yet: no sessions (as before), said on stderr, and no empty database made.
-  std::vector<store::SessionRow> rows;
-  std::string whence;
-  if (const std::string path = dbPath(*args, &whence); !dbExists(path)) {
-    std::cerr << "wirecal-cli: there is no session database at " << path << " yet (" << whence << ")\n";
-  } else {
-    int code = kOk;
-    auto store = openStore(*args, code);
-    if (!store) return code;
-    rows = store->listSessions();
-  }
+  // A database that is not there is bad input, as for every reading command (a mistyped --db must not
+  // look like a database without sessions), and none is made.
+  int code = kOk;
+  auto store = openStore(*args, code);
+  if (!store) return code;
+  const std::vector<store::SessionRow> rows = store->listSessions();
   if (args->has("--json")) {
     QJsonArray list;
     for (const auto& r : rows) {

@@ -161,11 +161,11 @@ TEST_CASE("session import is all or nothing, and bad databases and ids get clear
     CHECK_THAT(r.out, Catch::Contains("there is no session database at " + db + " (check the path)"));
     CHECK_FALSE(fs::exists(db));
   }
-  // Listing a database not made yet: no sessions, as ever, and a note; still nothing created.
+  // Listing a database that is not there is bad input too (a mistyped --db is not an empty list), and
+  // still nothing is created.
   r = runCommand(kCli + " sessions list --json --db " + db);
-  CHECK(r.code == 0);
-  CHECK_THAT(r.out, Catch::Contains("there is no session database at " + db + " yet (check the path)"));
-  CHECK(json(r.out)[QStringLiteral("sessions")].toArray().isEmpty());
+  CHECK(r.code == 2);
+  CHECK_THAT(r.out, Catch::Contains("there is no session database at " + db + " (check the path)"));
   CHECK_FALSE(fs::exists(db));
   const std::string good = (dir / "good.csv").string();
   std::ofstream(good) << "robot,point,sample,wire_length_mm,x_mm,y_mm,z_mm\nA,1,1,500,1,2,3\n";
@@ -327,9 +327,9 @@ TEST_CASE("Without --db the command line uses the wizard's database", "[session-
   // The wizard's default: WireCal/WireCal/sessions/wirecal.sqlite in the user's data folder.
   const std::string env = "env -u WIRECAL_DB -u WIRECAL_DATA_DIR XDG_DATA_HOME=" + dir.string() + " ";
   auto r = runCommand(env + kCli + " sessions list");
-  CHECK(r.code == 0);
+  CHECK(r.code == 2);
   CHECK_THAT(r.out, Catch::Contains("there is no session database at " + dir.string() +
-                                    "/WireCal/WireCal/sessions/wirecal.sqlite yet (the wizard's default"));
+                                    "/WireCal/WireCal/sessions/wirecal.sqlite (the wizard's default"));
   CHECK_FALSE(fs::exists(dir / "WireCal"));
   r = runCommand(env + kCli + " session import --input " + kDual);
   REQUIRE(r.code == 0);
