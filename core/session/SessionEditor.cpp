@@ -181,12 +181,18 @@ EditOutcome SessionEditor::capture(Sample s) {
                 [this, &s](const Session& n, std::string* e) { return storage_->saveSample(n, s, e); });
 }
 
-EditOutcome SessionEditor::setEnabled(const SampleKey& key, bool enabled, const std::string& reason) {
+EditOutcome SessionEditor::beginSampleEdit(const SampleKey& key) {
   if (read_only_) return failed(EditStatus::ReadOnly, key);
   if (!find(key)) return failed(EditStatus::NoSuchSample, key);
   EditOutcome out;
   out.key = key;
-  if (!reviseIfExported(out)) return out;
+  reviseIfExported(out);
+  return out;
+}
+
+EditOutcome SessionEditor::setEnabled(const SampleKey& key, bool enabled, const std::string& reason) {
+  EditOutcome out = beginSampleEdit(key);
+  if (!out.ok()) return out;
   Session next = session_;
   auto it = findIn(next.samples, key);
   it->enabled = enabled;
@@ -198,11 +204,8 @@ EditOutcome SessionEditor::setEnabled(const SampleKey& key, bool enabled, const 
 }
 
 EditOutcome SessionEditor::remove(const SampleKey& key) {
-  if (read_only_) return failed(EditStatus::ReadOnly, key);
-  if (!find(key)) return failed(EditStatus::NoSuchSample, key);
-  EditOutcome out;
-  out.key = key;
-  if (!reviseIfExported(out)) return out;
+  EditOutcome out = beginSampleEdit(key);
+  if (!out.ok()) return out;
   Session next = session_;
   auto it = findIn(next.samples, key);
   const Sample gone = *it;

@@ -117,6 +117,8 @@ class SessionEditor {
 
  private:
   EditOutcome check(const std::string& robot, int point) const;
+  // Before a change of sample `key`: open for writing, the sample there, a revision if exported.
+  EditOutcome beginSampleEdit(const SampleKey& key);
   // Before a change to an exported session: switches to a new revision (filled into out).
   bool reviseIfExported(EditOutcome& out);
   // Persists a change made to `next` (a copy of the session) and adopts it once stored.

@@ -33,6 +33,22 @@ session::Sample at(const std::string& robot, int point, double x) {
   return s;
 }
 
+// A new database in a folder of its own, and an editor of a new session on it.
+struct Fixture {
+  std::filesystem::path dir = testing::freshTempDir("wirecal-store-editor");
+  std::string error;
+  std::unique_ptr<store::Store> store;
+  std::unique_ptr<store::StoreStorage> storage;
+  session::SessionEditor e;
+  Fixture() {
+    store = store::Store::open((dir / "wirecal.sqlite").string(), &error);
+    REQUIRE(store);
+    storage = std::make_unique<store::StoreStorage>(*store);
+    e = session::SessionEditor(storage.get());
+    e.reset(fresh(), false);
+  }
+};
+
 std::vector<int> numbers(const session::Session& s, const std::string& robot, int point) {
   std::vector<int> out;
   for (const auto& x : s.samples)
@@ -85,14 +101,11 @@ TEST_CASE("Store editor: captures, a delete, a restart and the next capture: no 
   CHECK(again->samples.front().reason == "bumped");
 }
 
-TEST_CASE("Store editor: undo after a restart of the editor brings the very sample back", "[store][editor]") {
-  const auto dir = testing::freshTempDir("wirecal-store-editor");
-  std::string error;
-  auto store = store::Store::open((dir / "wirecal.sqlite").string(), &error);
-  REQUIRE(store);
-  store::StoreStorage storage(*store);
-  session::SessionEditor e(&storage);
-  e.reset(fresh(), false);
+TEST_CASE("Store editor: undo brings the very sample back, with a capture in between", "[store][editor]") {
+  Fixture f;
+  auto& store = f.store;
+  auto& e = f.e;
+  auto& error = f.error;
   REQUIRE(e.capture(at("KUKA", 2, 5)).ok());
   REQUIRE(e.capture(at("KUKA", 2, 6)).ok());
   REQUIRE(e.remove({"KUKA", 2, 1}).ok());
@@ -111,13 +124,10 @@ TEST_CASE("Store editor: undo after a restart of the editor brings the very samp
 
 TEST_CASE("Store editor: a capture into an exported session starts a revision named as one",
           "[store][editor]") {
-  const auto dir = testing::freshTempDir("wirecal-store-editor");
-  std::string error;
-  auto store = store::Store::open((dir / "wirecal.sqlite").string(), &error);
-  REQUIRE(store);
-  store::StoreStorage storage(*store);
-  session::SessionEditor e(&storage);
-  e.reset(fresh(), false);
+  Fixture f;
+  auto& store = f.store;
+  auto& e = f.e;
+  auto& error = f.error;
   REQUIRE(e.capture(at("ABB", 1, 1)).ok());
   REQUIRE(e.remove({"ABB", 1, 1}).ok());
   REQUIRE(e.capture(at("ABB", 1, 2)).ok());
