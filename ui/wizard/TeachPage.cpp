@@ -302,10 +302,13 @@ void TeachPage::refreshSensor() {
   }
   const auto st = c_->sensorStatus();
   live_->show(st, c_->sensorRunning());
-  const bool ok = c_->sensorRunning() && st.state == sensor::PollState::Ok && !st.stale && st.last;
+  // An implausible value (NaN, out of range) is a fault even while the link is up: nothing to capture.
+  const bool faulty = st.fault.kind != sensor::FaultKind::None;
+  const bool ok = c_->sensorRunning() && st.state == sensor::PollState::Ok && !st.stale && st.last && !faulty;
   capture_->setEnabled(ok && !c_->readOnly());
-  capture_->setToolTip(ok ? tr("Capture the median of the last readings (Enter)")
-                          : tr("Capture is disabled while the sensor is not reading"));
+  capture_->setToolTip(ok       ? tr("Capture the median of the last readings (Enter)")
+                       : faulty ? faultText(st.fault)
+                                : tr("Capture is disabled while the sensor is not reading"));
 }
 
 void TeachPage::showFeedback(const QString& text, bool ok) {
