@@ -1247,22 +1247,6 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
         <translation>Für diese Sitzung gibt es kein gespeichertes Ergebnis zum Vergleich.</translation>
     </message>
     <message>
-        <source>Could not start a revision: %1</source>
-        <translation>Revision konnte nicht angelegt werden: %1</translation>
-    </message>
-    <message>
-        <source>Session %1 was exported: this change starts revision %2</source>
-        <translation>Sitzung %1 wurde exportiert: Diese Änderung legt Revision %2 an</translation>
-    </message>
-    <message>
-        <source>Could not save the session: %1</source>
-        <translation>Die Sitzung konnte nicht gespeichert werden: %1</translation>
-    </message>
-    <message>
-        <source>cannot write the demo scene to %1</source>
-        <translation>die Demo-Szene kann nicht nach %1 geschrieben werden</translation>
-    </message>
-    <message>
         <source>the demo is not running</source>
         <translation>die Demo läuft nicht</translation>
     </message>
@@ -1329,6 +1313,50 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
     <message>
         <source>The sensor reads %1 mm, but a wire length is greater than 0 mm: check the sensor&apos;s scale and offset in Setup, or draw the wire out.</source>
         <translation>Der Sensor zeigt %1 mm, eine Seillänge ist aber größer als 0 mm: Prüfen Sie Skalierung und Versatz des Sensors in der Einrichtung, oder ziehen Sie das Seil heraus.</translation>
+    </message>
+    <message>
+        <source>This session is open read-only: start a new revision to change it.</source>
+        <translation>Diese Sitzung ist schreibgeschützt geöffnet: Legen Sie eine neue Revision an, um sie zu ändern.</translation>
+    </message>
+    <message>
+        <source>There is no point %1 in this session.</source>
+        <translation>Diese Sitzung hat keinen Kalibrierpunkt %1.</translation>
+    </message>
+    <message>
+        <source>There is no sample %1 of point %2 for %3.</source>
+        <translation>Es gibt keine Messung %1 von Punkt %2 für %3.</translation>
+    </message>
+    <message>
+        <source>There is no delete to undo.</source>
+        <translation>Es gibt kein Löschen, das rückgängig gemacht werden kann.</translation>
+    </message>
+    <message>
+        <source>Could not save the change, so it was not made: %1</source>
+        <translation>Die Änderung konnte nicht gespeichert werden und wurde daher nicht vorgenommen: %1</translation>
+    </message>
+    <message>
+        <source>Session %1 was exported, so this change started a revision of it: &quot;%2&quot; (%3).</source>
+        <translation>Sitzung %1 wurde exportiert, daher hat diese Änderung eine Revision angelegt: „%2“ (%3).</translation>
+    </message>
+    <message>
+        <source>cannot write the demo scene to %1: %2</source>
+        <translation>Die Demo-Szene kann nicht nach %1 geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <source>This is a demo session, and its sensor simulator could not start: %1</source>
+        <translation>Dies ist eine Demo-Sitzung, und ihr Sensorsimulator konnte nicht starten: %1</translation>
+    </message>
+    <message>
+        <source>Session %1 was exported, so this capture started its revision &quot;%2&quot;.</source>
+        <translation>Sitzung %1 wurde exportiert, daher hat diese Aufnahme ihre Revision „%2“ angelegt.</translation>
+    </message>
+    <message>
+        <source>Sample %1 of point %2 for %3 deleted. Undo delete brings it back.</source>
+        <translation>Messung %1 von Punkt %2 für %3 gelöscht. „Löschen rückgängig“ holt sie zurück.</translation>
+    </message>
+    <message>
+        <source>Sample %1 of point %2 for %3 is back, as it was before the delete.</source>
+        <translation>Messung %1 von Punkt %2 für %3 ist wieder da, so wie vor dem Löschen.</translation>
     </message>
 </context>
 <context>
@@ -1752,10 +1780,6 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
         <translation>vom Bediener verworfen</translation>
     </message>
     <message>
-        <source>Sample %1 deleted. Undo brings it back.</source>
-        <translation>Messung %1 gelöscht. Rückgängig stellt sie wieder her.</translation>
-    </message>
-    <message>
         <source>&lt;b&gt;%1&lt;/b&gt; &amp;mdash; then teach %2 to ten or more poses 300-950 mm from the cable exit, spread in all directions, and capture each while the value is steady.</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; &amp;mdash; teachen Sie dann %2 auf zehn oder mehr Posen in 300-950 mm Abstand vom Seilaustritt, in alle Richtungen verteilt, und erfassen Sie jede, sobald der Wert stabil ist.</translation>
     </message>
@@ -1822,6 +1846,34 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
     <message>
         <source>Next pose: about X %1, Y %2, Z %3 mm (robot base frame), direction from the exit (%4, %5, %6).</source>
         <translation>Nächste Pose: etwa X %1, Y %2, Z %3 mm (Roboterfuß-KS), Richtung vom Seilaustritt (%4, %5, %6).</translation>
+    </message>
+    <message>
+        <source>%1 in mm, as the pendant shows it</source>
+        <translation>%1 in mm, wie vom Handbediengerät angezeigt</translation>
+    </message>
+    <message>
+        <source>%1 (mm)</source>
+        <translation>%1 (mm)</translation>
+    </message>
+    <message>
+        <source>The pasted text &quot;%1&quot; is not used: %2 Or clear it and type X, Y and Z.</source>
+        <translation>Der eingefügte Text „%1“ wird nicht verwendet: %2 Oder leeren Sie das Feld und tippen Sie X, Y und Z ein.</translation>
+    </message>
+    <message>
+        <source>Type the TCP&apos;s %1 from the pendant first (mm).</source>
+        <translation>Tippen Sie zuerst %1 des TCP vom Handbediengerät ein (mm).</translation>
+    </message>
+    <message>
+        <source>%1 is &quot;%2&quot;, which is not a number: correct it (for example %3).</source>
+        <translation>%1 ist „%2“, das ist keine Zahl: Korrigieren Sie es (zum Beispiel %3).</translation>
+    </message>
+    <message>
+        <source>The TCP is 0, 0, 0, the origin of the robot base, where no TCP can be: type the position the pendant shows.</source>
+        <translation>Der TCP ist 0, 0, 0, der Ursprung des Roboterfußes, wo kein TCP sein kann: Tippen Sie die Position ein, die das Handbediengerät anzeigt.</translation>
+    </message>
+    <message>
+        <source>This TCP is the same as sample %1&apos;s: move the robot to a new pose and type its TCP, or press Enter again to capture this pose once more.</source>
+        <translation>Dieser TCP ist derselbe wie der von Messung %1: Fahren Sie den Roboter in eine neue Pose und tippen Sie deren TCP ein, oder drücken Sie erneut Enter, um diese Pose noch einmal aufzunehmen.</translation>
     </message>
 </context>
 <context>

@@ -1246,22 +1246,6 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
         <translation>此会话没有可供比较的已存储结果。</translation>
     </message>
     <message>
-        <source>Could not start a revision: %1</source>
-        <translation>无法开始修订：%1</translation>
-    </message>
-    <message>
-        <source>Session %1 was exported: this change starts revision %2</source>
-        <translation>会话 %1 已导出：此更改将开始修订 %2</translation>
-    </message>
-    <message>
-        <source>Could not save the session: %1</source>
-        <translation>无法保存会话：%1</translation>
-    </message>
-    <message>
-        <source>cannot write the demo scene to %1</source>
-        <translation>无法将演示场景写入 %1</translation>
-    </message>
-    <message>
         <source>the demo is not running</source>
         <translation>演示未在运行</translation>
     </message>
@@ -1328,6 +1312,50 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
     <message>
         <source>The sensor reads %1 mm, but a wire length is greater than 0 mm: check the sensor&apos;s scale and offset in Setup, or draw the wire out.</source>
         <translation>传感器读数为 %1 mm，但拉线长度必须大于 0 mm：请在“设置”中检查传感器的比例系数和偏移量，或将拉线拉出。</translation>
+    </message>
+    <message>
+        <source>This session is open read-only: start a new revision to change it.</source>
+        <translation>此会话以只读方式打开：请开始新修订以进行修改。</translation>
+    </message>
+    <message>
+        <source>There is no point %1 in this session.</source>
+        <translation>此会话中没有标定点 %1。</translation>
+    </message>
+    <message>
+        <source>There is no sample %1 of point %2 for %3.</source>
+        <translation>%3 的标定点 %2 没有样本 %1。</translation>
+    </message>
+    <message>
+        <source>There is no delete to undo.</source>
+        <translation>没有可撤销的删除。</translation>
+    </message>
+    <message>
+        <source>Could not save the change, so it was not made: %1</source>
+        <translation>无法保存此更改，因此未执行该更改：%1</translation>
+    </message>
+    <message>
+        <source>Session %1 was exported, so this change started a revision of it: &quot;%2&quot; (%3).</source>
+        <translation>会话 %1 已导出，因此此更改开始了它的修订：“%2”（%3）。</translation>
+    </message>
+    <message>
+        <source>cannot write the demo scene to %1: %2</source>
+        <translation>无法将演示场景写入 %1：%2</translation>
+    </message>
+    <message>
+        <source>This is a demo session, and its sensor simulator could not start: %1</source>
+        <translation>这是演示会话，但其传感器模拟器无法启动：%1</translation>
+    </message>
+    <message>
+        <source>Session %1 was exported, so this capture started its revision &quot;%2&quot;.</source>
+        <translation>会话 %1 已导出，因此此次采集开始了它的修订“%2”。</translation>
+    </message>
+    <message>
+        <source>Sample %1 of point %2 for %3 deleted. Undo delete brings it back.</source>
+        <translation>已删除 %3 的标定点 %2 的样本 %1。“撤销删除”可将其恢复。</translation>
+    </message>
+    <message>
+        <source>Sample %1 of point %2 for %3 is back, as it was before the delete.</source>
+        <translation>%3 的标定点 %2 的样本 %1 已恢复，与删除前完全相同。</translation>
     </message>
 </context>
 <context>
@@ -1751,10 +1779,6 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
         <translation>已被操作员剔除</translation>
     </message>
     <message>
-        <source>Sample %1 deleted. Undo brings it back.</source>
-        <translation>样本 %1 已删除。撤销可将其恢复。</translation>
-    </message>
-    <message>
         <source>&lt;b&gt;%1&lt;/b&gt; &amp;mdash; then teach %2 to ten or more poses 300-950 mm from the cable exit, spread in all directions, and capture each while the value is steady.</source>
         <translation>&lt;b&gt;%1&lt;/b&gt; &amp;mdash; 然后将 %2 示教到距出线口 300-950 mm 的十个或更多位姿，向各个方向分散分布，并在数值稳定时逐个采集。</translation>
     </message>
@@ -1821,6 +1845,34 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
     <message>
         <source>Next pose: about X %1, Y %2, Z %3 mm (robot base frame), direction from the exit (%4, %5, %6).</source>
         <translation>下一个位姿：约 X %1，Y %2，Z %3 mm（机器人基座坐标系），相对出线口的方向 (%4, %5, %6)。</translation>
+    </message>
+    <message>
+        <source>%1 in mm, as the pendant shows it</source>
+        <translation>%1，单位 mm，按示教器显示</translation>
+    </message>
+    <message>
+        <source>%1 (mm)</source>
+        <translation>%1（mm）</translation>
+    </message>
+    <message>
+        <source>The pasted text &quot;%1&quot; is not used: %2 Or clear it and type X, Y and Z.</source>
+        <translation>粘贴的文本“%1”未被采用：%2 或者清空它并输入 X、Y 和 Z。</translation>
+    </message>
+    <message>
+        <source>Type the TCP&apos;s %1 from the pendant first (mm).</source>
+        <translation>请先输入示教器上显示的 TCP 的 %1（mm）。</translation>
+    </message>
+    <message>
+        <source>%1 is &quot;%2&quot;, which is not a number: correct it (for example %3).</source>
+        <translation>%1 为“%2”，这不是数字：请更正（例如 %3）。</translation>
+    </message>
+    <message>
+        <source>The TCP is 0, 0, 0, the origin of the robot base, where no TCP can be: type the position the pendant shows.</source>
+        <translation>TCP 为 0, 0, 0，即机器人基座的原点，TCP 不可能在此：请输入示教器显示的位置。</translation>
+    </message>
+    <message>
+        <source>This TCP is the same as sample %1&apos;s: move the robot to a new pose and type its TCP, or press Enter again to capture this pose once more.</source>
+        <translation>此 TCP 与样本 %1 的相同：请将机器人移到新位姿并输入其 TCP，或再次按 Enter 再采集一次此位姿。</translation>
     </message>
 </context>
 <context>
