@@ -1348,7 +1348,7 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
     </message>
     <message>
         <source>Session %1 was exported, so this capture started its revision &quot;%2&quot;.</source>
-        <translation>Sitzung %1 wurde exportiert, daher hat diese Aufnahme ihre Revision „%2“ angelegt.</translation>
+        <translation>Sitzung %1 wurde exportiert, daher hat diese Erfassung ihre Revision „%2“ angelegt.</translation>
     </message>
     <message>
         <source>Sample %1 of point %2 for %3 deleted. Undo delete brings it back.</source>
@@ -1873,7 +1873,7 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
     </message>
     <message>
         <source>This TCP is the same as sample %1&apos;s: move the robot to a new pose and type its TCP, or press Enter again to capture this pose once more.</source>
-        <translation>Dieser TCP ist derselbe wie der von Messung %1: Fahren Sie den Roboter in eine neue Pose und tippen Sie deren TCP ein, oder drücken Sie erneut Enter, um diese Pose noch einmal aufzunehmen.</translation>
+        <translation>Dieser TCP ist derselbe wie der von Messung %1: Fahren Sie den Roboter in eine neue Pose und tippen Sie deren TCP ein, oder drücken Sie erneut Enter, um diese Pose noch einmal zu erfassen.</translation>
     </message>
 </context>
 <context>

@@ -656,7 +656,7 @@ TEST_CASE("Teaching by keystrokes: the database holds exactly the samples the op
     // A paste without Z: refused, with the formats that are accepted, and Enter captures nothing.
     typeInto(find<QWidget>(page, "tcpPaste"), QStringLiteral("X 1301.2 Y -50.1"));
     CHECK(feedback->text().contains(QStringLiteral("X 1301.2 Y -50.1\" is not used")));
-    CHECK(feedback->text().contains(QStringLiteral("three numbers")));
+    CHECK(feedback->text().contains(QStringLiteral("This is not a TCP position.")));
     QTest::keyClick(focused(page), Qt::Key_Return);
     CHECK(feedback->text().contains(QStringLiteral("X 1295.78 Y -46.49 Z 1042.74")));
     CHECK(c.session().samples.size() == 2);
