@@ -19,6 +19,7 @@
 #include "support/SyntheticCell.h"
 #include "support/TempDir.h"
 
+using wirecal::testing::lastLine;
 using wirecal::testing::runCommand;
 namespace fs = std::filesystem;
 
@@ -37,14 +38,6 @@ std::string slurp(const fs::path& p) {
 
 void put(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary | std::ios::trunc) << text;
-}
-
-std::string lastLine(const std::string& out) {
-  std::istringstream in(out);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty() && line.rfind("imported", 0) != 0) last = line;
-  return last;
 }
 
 // A folder in which every write fails as on a full disk. Best: a small tmpfs filled up (ENOSPC, as

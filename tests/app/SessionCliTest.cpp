@@ -14,6 +14,7 @@
 #include "support/Process.h"
 #include "support/TempDir.h"
 
+using wirecal::testing::lastLine;
 using wirecal::testing::runCommand;
 namespace fs = std::filesystem;
 
@@ -23,14 +24,6 @@ const std::string kDual = std::string(WIRECAL_SHARED_DIR) + "/data/mao2023/dual_
 
 fs::path freshDir(const std::string& name) {
   return wirecal::testing::freshTempDir("wirecal-session-cli-" + name);
-}
-
-std::string lastLine(const std::string& out) {
-  std::istringstream in(out);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty() && line.rfind("imported", 0) != 0) last = line;
-  return last;
 }
 
 std::string slurp(const fs::path& p) {

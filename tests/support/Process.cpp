@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 #include <thread>
 
 namespace wirecal::testing {
@@ -133,6 +134,14 @@ CommandResult runCommand(const std::string& command) {
   const int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+std::string lastLine(const std::string& out) {
+  std::istringstream in(out);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty() && line.rfind("imported", 0) != 0) last = line;
+  return last;
 }
 
 }  // namespace wirecal::testing

@@ -56,4 +56,8 @@ struct CommandResult {
 };
 CommandResult runCommand(const std::string& command);
 
+// The last line of a command's output that says something (not empty, not an "imported ..." progress
+// line): the id `session import` prints, say.
+std::string lastLine(const std::string& out);
+
 }  // namespace wirecal::testing
