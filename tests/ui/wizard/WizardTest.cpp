@@ -725,3 +725,27 @@ TEST_CASE("Teaching by keystrokes: the database holds exactly the samples the op
   CHECK(w.teachPage()->point() == 1);
   CHECK(find<QTableWidget>(w.teachPage(), "samplesTable")->rowCount() == 4);
 }
+
+TEST_CASE("Teaching in German: a TCP typed with decimal commas is the TCP stored", "[gui]") {
+  const QLocale before;
+  QLocale::setDefault(QLocale(QLocale::German, QLocale::Germany));
+  QTemporaryDir data;
+  SessionController c(data.path());
+  WizardWindow w(&c);
+  w.show();
+  REQUIRE(QTest::qWaitForWindowExposed(&w));
+  QApplication::setActiveWindow(&w);
+  QTest::mouseClick(find<QPushButton>(&w, "newSessionButton"), Qt::LeftButton);
+  find<QComboBox>(&w, "sensorMode")->setCurrentIndex(2);
+  QTest::mouseClick(find<QPushButton>(&w, "nextButton"), Qt::LeftButton);
+  REQUIRE(w.step() == WizardWindow::Teach);
+  QWidget* page = w.teachPage();
+  typeInto(find<QWidget>(page, "manualLength"), QStringLiteral("612,5"));
+  typeTcp(page, QStringLiteral("1295,78"), QStringLiteral("-46,49"), QStringLiteral("1042.74"));
+  QLocale::setDefault(before);
+  INFO(find<QLabel>(page, "captureFeedback")->text().toStdString());
+  const auto stored = storedSamples(data.path(), c.session().id);
+  REQUIRE(stored.size() == 1);
+  CHECK(stored[0].tcp_mm == geometry::Vec3(1295.78, -46.49, 1042.74));  // a decimal point is read too
+  CHECK(stored[0].wire_length_mm == 612.5);
+}
