@@ -12,6 +12,57 @@
 
 namespace wirecal::calib {
 
+bool GuidanceOptions::isValid(std::string* error) const {
+  auto fail = [error](const char* why) {
+    if (error) *error = why;
+    return false;
+  };
+  auto finite = [](double v) { return std::isfinite(v); };
+  if (!(target_point_sd_mm > 0) || !finite(target_point_sd_mm)) return fail("the target sd must be > 0 mm");
+  if (min_reliable_samples < 4) return fail("a reliable estimate needs at least 4 samples in use");
+  if (min_usable_samples < min_reliable_samples)
+    return fail("the samples a point needs in use must be at least those of a reliable estimate");
+  if (!(shell_min_mm > 0) || !(shell_max_mm > shell_min_mm) || !finite(shell_max_mm))
+    return fail("the reach shell must satisfy 0 < shell_min_mm < shell_max_mm");
+  if (!(cone_half_angle_deg > 0 && cone_half_angle_deg <= 90))
+    return fail("the cone half angle must lie in (0, 90] deg");
+  if (!(min_elevation_deg > -90 && min_elevation_deg < 90))
+    return fail("the minimum elevation must lie in (-90, 90) deg");
+  if (min_base_z_mm && !finite(*min_base_z_mm)) return fail("the base plane limit must be finite");
+  if (!(max_step_mm > 0) || !finite(max_step_mm)) return fail("the step from the last pose must be > 0 mm");
+  if (!(suspect_sigma_factor > 1) || !finite(suspect_sigma_factor) || !(suspect_sigma_min_mm > 0))
+    return fail("the pending-rejection limits must be > 1 and > 0 mm");
+  if (max_extra_samples < 1) return fail("max_extra_samples must be at least 1");
+  return true;
+}
+
+const char* estimateStateName(EstimateState s) {
+  switch (s) {
+    case EstimateState::NotFitted:
+      return "not_fitted";
+    case EstimateState::TooFewSamples:
+      return "too_few_samples";
+    case EstimateState::RejectionPending:
+      return "rejection_pending";
+    case EstimateState::Reliable:
+      return "reliable";
+  }
+  return "reliable";
+}
+
+std::string bearingText(Vertical v, Lateral l) {
+  // [vertical + 1][lateral + 1]; lateral Right, Ahead, Left.
+  static const char* const kText[3][3] = {
+      {"below and to the right of the exit (seen from the robot)", "below the exit, toward the robot",
+       "below and to the left of the exit (seen from the robot)"},
+      {"to the right of the exit, at its height (seen from the robot)",
+       "in front of the exit, at its height, toward the robot",
+       "to the left of the exit, at its height (seen from the robot)"},
+      {"above and to the right of the exit (seen from the robot)", "above the exit, toward the robot",
+       "above and to the left of the exit (seen from the robot)"}};
+  return kText[static_cast<int>(v) + 1][static_cast<int>(l) + 1];
+}
+
 std::vector<Vec3> shellDirections(const Vec3& axis, double half_angle_deg, int count) {
   std::vector<Vec3> out;
   const double golden = geometry::kPi * (3.0 - std::sqrt(5.0));
@@ -56,32 +107,248 @@ Mat3 information(const Vec3& p, const std::vector<Vec3>& tcp) {
   return N;
 }
 
+// The reach frame of an exit at p (robot base frame): the horizontal direction toward the base and
+// the robot's left when it looks at the exit. Directly above or below the base, no side: the cone
+// is around +Z.
+struct ReachFrame {
+  Vec3 axis = Vec3::UnitZ();
+  Vec3 left = Vec3::Zero();
+};
+
+ReachFrame reachFrame(const Vec3& p) {
+  ReachFrame f;
+  const Vec3 h(-p.x(), -p.y(), 0);
+  if (h.norm() > 1) {
+    f.axis = h.normalized();
+    f.left = Vec3::UnitZ().cross(-f.axis);
+  }
+  return f;
+}
+
+bool directionAllowed(const ReachFrame& f, const Vec3& d, const GuidanceOptions& o) {
+  constexpr double kTol = 1e-9;
+  return d.dot(f.axis) >= std::cos(geometry::deg2rad(o.cone_half_angle_deg)) - kTol &&
+         d.z() >= std::sin(geometry::deg2rad(o.min_elevation_deg)) - kTol;
+}
+
+bool aboveBase(const Vec3& t, const GuidanceOptions& o) {
+  return !o.min_base_z_mm || t.z() > *o.min_base_z_mm;
+}
+
+// The robot's last teach pose before (robot, point): the point's last sample, else the last sample
+// of the robot's point nearest in number (points are taught in order: the one before it, mostly).
+std::optional<Vec3> lastPose(const RobotData& rd, const PointData& pd) {
+  if (!pd.samples.empty()) return pd.samples.back().tcp_mm;
+  const PointData* best = nullptr;
+  for (const auto& q : rd.points)
+    if (!q.samples.empty() && (!best || std::abs(q.point - pd.point) < std::abs(best->point - pd.point)))
+      best = &q;
+  if (best) return best->samples.back().tcp_mm;
+  return std::nullopt;
+}
+
+struct Pose {
+  Vec3 t, d;  // position, unit direction from the exit
+};
+
+// Teach poses of the reach shell above the base plane, the radii nearest mid-shell first (so that of
+// equally good poses the one at mid distance wins).
+std::vector<Pose> shellPoses(const Vec3& p, const GuidanceOptions& o, bool base_limit) {
+  const auto dirs = reachableDirections(p, o);
+  constexpr int kRadii = 7;
+  std::vector<double> radii;
+  for (int i = 0; i < kRadii; ++i)
+    radii.push_back(o.shell_min_mm + (o.shell_max_mm - o.shell_min_mm) * i / (kRadii - 1));
+  const double mid = 0.5 * (o.shell_min_mm + o.shell_max_mm);
+  std::stable_sort(radii.begin(), radii.end(),
+                   [mid](double a, double b) { return std::abs(a - mid) < std::abs(b - mid); });
+  std::vector<Pose> out;
+  for (double r : radii)
+    for (const auto& d : dirs) {
+      const Vec3 t = p + r * d;
+      if (!base_limit || aboveBase(t, o)) out.push_back({t, d});
+    }
+  return out;
+}
+
+struct Suggestion {
+  Pose pose;
+  bool waypoint = false;
+};
+
+// The A-optimal pose among those within a step of the last pose; with none that near, a waypoint a
+// step toward the nearest pose of the shell.
+Suggestion suggest(const Vec3& p, const Mat3& N, const std::optional<Vec3>& last, const GuidanceOptions& o) {
+  auto poses = shellPoses(p, o, true);
+  // An exit so far below the base plane that no pose of the shell is above it: the plane is dropped
+  // (the options ask the impossible; the shell is the harder limit).
+  if (poses.empty()) poses = shellPoses(p, o, false);
+  std::vector<Pose> near;
+  if (last) {
+    for (const auto& c : poses)
+      if ((c.t - *last).norm() <= o.max_step_mm) near.push_back(c);
+  } else {
+    near = poses;
+  }
+  if (!near.empty()) {
+    std::vector<Vec3> dirs;
+    dirs.reserve(near.size());
+    for (const auto& c : near)
+      dirs.push_back(c.d);
+    return {near[bestDirection(N, dirs)], false};
+  }
+  const Pose* nearest = &poses.front();
+  for (const auto& c : poses)
+    if ((c.t - *last).norm() < (nearest->t - *last).norm()) nearest = &c;
+  const Vec3 w = *last + o.max_step_mm * (nearest->t - *last).normalized();
+  return {{w, (w - p).norm() > 0 ? Vec3((w - p).normalized()) : nearest->d}, true};
+}
+
+Vertical verticalOf(const Vec3& d) {
+  const double s = std::sin(geometry::deg2rad(25));
+  return d.z() > s ? Vertical::Above : d.z() < -s ? Vertical::Below : Vertical::Level;
+}
+
+Lateral lateralOf(const ReachFrame& f, const Vec3& d) {
+  const double s = std::sin(geometry::deg2rad(20));
+  const double l = d.dot(f.left);
+  return l > s ? Lateral::Left : l < -s ? Lateral::Right : Lateral::Ahead;
+}
+
+// How far the estimate can be trusted; reference_sigma is the noise a good fit shows.
+EstimateState estimateOf(const PointGuidance& pg, double reference_sigma, const GuidanceOptions& o) {
+  if (!pg.fitted) return EstimateState::NotFitted;
+  if (pg.sigma_mm > std::max(o.suspect_sigma_min_mm, o.suspect_sigma_factor * reference_sigma))
+    return EstimateState::RejectionPending;
+  if (pg.samples < o.min_reliable_samples) return EstimateState::TooFewSamples;
+  return EstimateState::Reliable;
+}
+
+// The rule's count: samples in use to reach min_usable_samples; reliable, also the guided poses the
+// target sd takes (`guided`); not reliable, enough to become so (and one more at least).
+int moreNeeded(const PointGuidance& pg, int guided, const GuidanceOptions& o) {
+  const int gap = std::max(0, o.min_usable_samples - pg.samples);
+  switch (pg.estimate) {
+    case EstimateState::NotFitted:
+      return std::max({gap, 4 - pg.samples, 1});
+    case EstimateState::TooFewSamples:
+      return std::max(gap, o.min_reliable_samples - pg.samples);
+    case EstimateState::RejectionPending:
+      return std::max(gap, 1);
+    case EstimateState::Reliable:
+      return std::max(gap, guided);
+  }
+  return gap;
+}
+
+double qualityOf(const PointGuidance& pg, const GuidanceOptions& o) {
+  if (pg.target_reached) return 1.0;
+  const double count = std::min(1.0, static_cast<double>(pg.samples) / o.min_usable_samples);
+  const double precision = pg.estimate == EstimateState::Reliable && pg.predicted_sd_mm > 0
+                               ? std::min(1.0, o.target_point_sd_mm / pg.predicted_sd_mm)
+                               : 0.5;
+  return std::min({count, precision, 0.99});
+}
+
+std::string plural(int n, const char* one, const char* many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+std::string adviceFor(const PointGuidance& pg, const GuidanceOptions& g) {
+  const std::string head = pg.robot + " point " + std::to_string(pg.point) + ": " +
+                           plural(pg.samples, "sample", "samples") + " in use";
+  const std::string need = " (" + std::to_string(g.min_usable_samples) + " in use are needed)";
+  const std::string more = plural(pg.more_samples_needed, "more sample", "more samples");
+  switch (pg.estimate) {
+    case EstimateState::NotFitted:
+      if (!pg.fit_error.empty()) return pg.robot + " " + pg.fit_error;
+      return head + "; teach at least " + std::to_string(pg.more_samples_needed) + " more" + need +
+             ", spread over the reach shell";
+    case EstimateState::TooFewSamples:
+      return head + ": the estimate is not reliable yet (fewer than " + std::to_string(g.min_reliable_samples) +
+             " in use); teach at least " + more + need;
+    case EstimateState::RejectionPending:
+      return head + ": the estimate is not reliable yet: residuals of " + text::fixed(pg.sigma_mm) +
+             " mm per sample, far above the noise, mean that a sample does not fit; more samples will "
+             "single it out and reject it; teach at least " +
+             more + need;
+    case EstimateState::Reliable:
+      break;
+  }
+  if (!pg.target_reachable)
+    return head + ", sd " + text::fixed(pg.predicted_sd_mm) + " mm with residuals of " +
+           text::fixed(pg.sigma_mm) + " mm per sample: even " + std::to_string(g.max_extra_samples) +
+           " more poses would not reach " + text::fixed(g.target_point_sd_mm) +
+           " mm; find why the residuals are large (loose tool, TCP error, robot accuracy)";
+  if (pg.more_samples_needed == 0) return std::string();
+  const std::string sd = head + ", sd " + text::fixed(pg.predicted_sd_mm) + " mm; ";
+  if (pg.predicted_sd_mm > g.target_point_sd_mm)
+    return sd + "about " + plural(pg.more_samples_needed, "more guided sample", "more guided samples") +
+           " needed to reach " + text::fixed(g.target_point_sd_mm) + " mm";
+  return sd + more + " needed to have " + std::to_string(g.min_usable_samples) + " in use";
+}
+
 }  // namespace
+
+std::vector<Vec3> reachableDirections(const Vec3& p, const GuidanceOptions& o, int count) {
+  const ReachFrame f = reachFrame(p);
+  std::vector<Vec3> out;
+  for (const auto& d : shellDirections(f.axis, o.cone_half_angle_deg, count))
+    if (directionAllowed(f, d, o)) out.push_back(d);
+  if (out.empty()) {
+    // A narrow cone that the elevation limit cuts off: its direction at the lowest elevation allowed.
+    const double e = geometry::deg2rad(o.min_elevation_deg);
+    const Vec3 h = Vec3(f.axis.x(), f.axis.y(), 0);
+    out.push_back(h.norm() > 0 ? Vec3(std::cos(e) * h.normalized() + std::sin(e) * Vec3::UnitZ())
+                               : Vec3::UnitZ());
+  }
+  return out;
+}
+
+bool inReachShell(const Vec3& p, const Vec3& t, const GuidanceOptions& o) {
+  const double r = (t - p).norm();
+  if (r < o.shell_min_mm - 1e-6 || r > o.shell_max_mm + 1e-6) return false;
+  return directionAllowed(reachFrame(p), (t - p) / r, o) && aboveBase(t, o);
+}
 
 Plan plan(const Problem& pb, const CalibrationOptions& options, const GuidanceOptions& g) {
   Plan out;
+  out.options = g;
+  if (!g.isValid(&out.error)) return out;
   if (pb.robots.empty() || pb.reference < 0 || pb.reference >= static_cast<int>(pb.robots.size())) {
     out.error = "no robots, or the reference robot is not in the input";
     return out;
   }
-  const double mid = 0.5 * (g.shell_min_mm + g.shell_max_mm);
-  for (const auto& rd : pb.robots) {
-    // First every point's fit: a point not fitted yet borrows its robot's fitted points' place and
-    // residual scale.
-    std::vector<PointFitCandidates> fits(rd.points.size());
-    std::vector<Vec3> fitted_at;
-    std::vector<double> fitted_sigma;
+  // First every point's fit: a point not fitted yet borrows its robot's fitted points' place and
+  // residual scale, and every point's noise is judged against the session's reliable fits.
+  std::vector<std::vector<PointFitCandidates>> fits(pb.robots.size());
+  struct Reliable {
+    size_t robot, point;
+    double sigma;
+  };
+  std::vector<Reliable> reliable;
+  for (size_t r = 0; r < pb.robots.size(); ++r) {
+    const auto& rd = pb.robots[r];
+    fits[r].resize(rd.points.size());
     for (size_t k = 0; k < rd.points.size(); ++k) {
       int usable = 0;
       for (const auto& s : rd.points[k].samples)
         usable += s.enabled && !s.validation;
       if (usable < 4) continue;
-      fits[k] = fitPoint(rd.points[k], options.point);
-      if (fits[k].candidates[0].ok) {
-        fitted_at.push_back(fits[k].candidates[0].position_mm);
-        fitted_sigma.push_back(fits[k].candidates[0].sigma_mm);
-      }
+      fits[r][k] = fitPoint(rd.points[k], options.point);
+      const auto& f = fits[r][k].candidates[0];
+      if (f.ok && f.used >= g.min_reliable_samples) reliable.push_back({r, k, f.sigma_mm});
     }
+  }
+  for (size_t r = 0; r < pb.robots.size(); ++r) {
+    const auto& rd = pb.robots[r];
+    std::vector<Vec3> fitted_at;
+    std::vector<double> fitted_sigma;
+    for (const auto& fc : fits[r])
+      if (!fc.candidates.empty() && fc.candidates[0].ok) {
+        fitted_at.push_back(fc.candidates[0].position_mm);
+        fitted_sigma.push_back(fc.candidates[0].sigma_mm);
+      }
     Vec3 others = Vec3::Zero();
     for (const auto& q : fitted_at)
       others += q;
@@ -93,8 +360,9 @@ Plan plan(const Problem& pb, const CalibrationOptions& options, const GuidanceOp
       PointGuidance pg;
       pg.robot = rd.name;
       pg.point = pd.point;
-      const bool tried = !fits[k].candidates.empty();
-      const PointFit* f = tried ? &fits[k].candidates[0] : nullptr;
+      pg.taught = static_cast<int>(pd.samples.size());
+      const bool tried = !fits[r][k].candidates.empty();
+      const PointFit* f = tried ? &fits[r][k].candidates[0] : nullptr;
       // The samples a fit uses: after the stale and outlier tests when it ran.
       std::vector<Vec3> tcp;
       for (size_t j = 0; j < pd.samples.size(); ++j) {
@@ -126,9 +394,12 @@ Plan plan(const Problem& pb, const CalibrationOptions& options, const GuidanceOp
         }
       }
       pg.position_mm = p;
-      // Reachable directions: around the direction from the point toward the robot base.
-      const Vec3 axis = (Vec3(0, 0, 0) - p).norm() > 1 ? Vec3(-p.normalized()) : Vec3::UnitZ();
-      const auto dirs = shellDirections(axis, g.cone_half_angle_deg);
+      std::vector<double> reference;
+      for (const auto& q : reliable)
+        if (q.robot != r || q.point != k) reference.push_back(q.sigma);
+      pg.estimate = estimateOf(
+          pg, reference.empty() ? options.point.sensor_noise_mm : stats::median(reference), g);
+
       Mat3 N = information(p, tcp);
       Eigen::SelfAdjointEigenSolver<Mat3> es(N);
       const double lmin = std::max(es.eigenvalues()(0), 0.0);
@@ -139,22 +410,37 @@ Plan plan(const Problem& pb, const CalibrationOptions& options, const GuidanceOp
                               : std::numeric_limits<double>::infinity();
       };
       pg.predicted_sd_mm = pg.fitted ? sd(N) : std::numeric_limits<double>::infinity();
-      const size_t first = bestDirection(N, dirs);
-      pg.next_direction = dirs[first];
-      pg.next_pose_mm = p + mid * dirs[first];
-      pg.sd_after_next_mm = sd(N + dirs[first] * dirs[first].transpose());
-      // Greedy guided additions until the target is met.
+
+      // The next pose, within reach of the last one.
+      const ReachFrame frame = reachFrame(p);
+      const auto last = lastPose(rd, pd);
+      const Suggestion next = suggest(p, N, last, g);
+      pg.next_pose_mm = next.pose.t;
+      pg.next_direction = next.pose.d;
+      pg.next_is_waypoint = next.waypoint;
+      pg.next_vertical = verticalOf(next.pose.d);
+      pg.next_lateral = lateralOf(frame, next.pose.d);
+      pg.has_last_pose = last.has_value();
+      if (last) {
+        pg.last_pose_mm = *last;
+        pg.next_step_mm = (next.pose.t - *last).norm();
+      }
+      pg.sd_after_next_mm = sd(N + next.pose.d * next.pose.d.transpose());
+
+      // Greedy guided additions until the target sd is met (the step limit moves with every pose).
+      const auto dirs = reachableDirections(p, g);
       Mat3 M = N;
-      int extra = 0;
-      while (sd(M) > g.target_point_sd_mm && extra < g.max_extra_samples) {
+      int guided = 0;
+      while (sd(M) > g.target_point_sd_mm && guided < g.max_extra_samples) {
         const size_t d = bestDirection(M, dirs);
         M += dirs[d] * dirs[d].transpose();
-        ++extra;
+        ++guided;
       }
-      // A point not fitted needs at least four usable samples, and one more when those it has do not fit.
-      if (!pg.fitted) extra = std::max({extra, 4 - pg.samples, 1});
-      pg.more_samples_needed = extra;
-      pg.target_reachable = sd(M) <= g.target_point_sd_mm;
+      pg.more_samples_needed = moreNeeded(pg, guided, g);
+      pg.target_reachable = pg.estimate != EstimateState::Reliable || sd(M) <= g.target_point_sd_mm;
+      pg.target_reached = pg.estimate == EstimateState::Reliable && pg.samples >= g.min_usable_samples &&
+                          pg.predicted_sd_mm <= g.target_point_sd_mm;
+      pg.quality = qualityOf(pg, g);
       out.points.push_back(pg);
     }
   }
@@ -182,26 +468,8 @@ Plan plan(const Problem& pb, const CalibrationOptions& options, const GuidanceOp
     out.advice.push_back("no pose yet: " + res.message);
   }
   for (const auto& pg : out.points) {
-    if (!pg.fitted && !pg.fit_error.empty())
-      out.advice.push_back(pg.robot + " " + pg.fit_error);
-    else if (!pg.fitted)
-      out.advice.push_back(pg.robot + " point " + std::to_string(pg.point) + ": " +
-                           std::to_string(pg.samples) + " samples; teach at least " +
-                           std::to_string(std::max(0, 4 - pg.samples)) +
-                           " more, spread over the reachable shell");
-    else if (!pg.target_reachable)
-      out.advice.push_back(pg.robot + " point " + std::to_string(pg.point) + ": sd " +
-                           text::fixed(pg.predicted_sd_mm) + " mm with residuals of " +
-                           text::fixed(pg.sigma_mm) + " mm per sample: even " +
-                           std::to_string(g.max_extra_samples) + " more poses would not reach " +
-                           text::fixed(g.target_point_sd_mm) +
-                           " mm; find why the residuals are large (loose tool, TCP error, robot accuracy)");
-    else if (pg.more_samples_needed > 0)
-      out.advice.push_back(pg.robot + " point " + std::to_string(pg.point) + ": sd " +
-                           text::fixed(pg.predicted_sd_mm) + " mm; about " +
-                           std::to_string(pg.more_samples_needed) + " more guided sample" +
-                           (pg.more_samples_needed == 1 ? "" : "s") + " to reach " +
-                           text::fixed(g.target_point_sd_mm) + " mm");
+    auto a = adviceFor(pg, g);
+    if (!a.empty()) out.advice.push_back(std::move(a));
   }
   out.ok = true;
   return out;
