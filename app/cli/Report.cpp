@@ -159,17 +159,35 @@ std::string solveReport(const calib::CalibrationResult& res, const calib::Proble
 
 std::string planReport(const calib::Plan& p, const calib::GuidanceOptions& g) {
   std::ostringstream o;
-  o << "Teaching plan (target: every point to " << f(g.target_point_sd_mm, 2) << " mm, teach poses "
-    << f(g.shell_min_mm, 0) << "-" << f(g.shell_max_mm, 0) << " mm from the cable exit)\n";
+  o << "Teaching plan (a point is done with at least " << g.min_usable_samples << " samples in use and sd <= "
+    << f(g.target_point_sd_mm, 2) << " mm; teach poses " << f(g.shell_min_mm, 0) << "-" << f(g.shell_max_mm, 0)
+    << " mm from the cable exit, toward the robot";
+  if (g.min_base_z_mm) o << ", above z = " << f(*g.min_base_z_mm, 0) << " mm of the robot base";
+  o << ", at most " << f(g.max_step_mm, 0) << " mm from the last pose)\n";
   for (const auto& q : p.points) {
-    o << "  " << q.robot << " point " << q.point << ": " << q.samples << " samples";
-    if (q.fitted)
-      o << ", sd " << f(q.predicted_sd_mm, 2) << " mm, layout thickness/extent " << f(q.thickness_ratio, 2)
-        << ", " << q.more_samples_needed << " more needed";
+    o << "  " << q.robot << " point " << q.point << ": " << q.samples << " in use of " << q.taught << " taught";
+    if (q.fitted) o << ", sd " << f(q.predicted_sd_mm, 2) << " mm, layout thickness/extent " << f(q.thickness_ratio, 2);
+    switch (q.estimate) {
+      case calib::EstimateState::NotFitted:
+        o << ", not yet solvable";
+        break;
+      case calib::EstimateState::TooFewSamples:
+        o << ", not reliable yet (too few samples)";
+        break;
+      case calib::EstimateState::RejectionPending:
+        o << ", not reliable yet (a rejection is pending)";
+        break;
+      case calib::EstimateState::Reliable:
+        break;
+    }
+    if (q.target_reached)
+      o << ", target reached";
     else
-      o << ", not yet solvable";
+      o << ", " << q.more_samples_needed << " more needed";
     o << "; next pose near " << f(q.next_pose_mm.x(), 0) << ", " << f(q.next_pose_mm.y(), 0) << ", "
-      << f(q.next_pose_mm.z(), 0) << " mm";
+      << f(q.next_pose_mm.z(), 0) << " mm, " << calib::bearingText(q.next_vertical, q.next_lateral);
+    if (q.has_last_pose) o << ", " << f(q.next_step_mm, 0) << " mm from the last pose";
+    if (q.next_is_waypoint) o << " (a waypoint: the reach shell is farther)";
     if (std::isfinite(q.sd_after_next_mm)) o << " (sd then " << f(q.sd_after_next_mm, 2) << " mm)";
     o << "\n";
   }

@@ -195,10 +195,27 @@ std::string planToJson(const calib::Plan& plan, const calib::GuidanceOptions& g)
   root[QStringLiteral("schema")] = QStringLiteral("wirecal.plan/1");
   root[QStringLiteral("target_point_sd_mm")] = g.target_point_sd_mm;
   root[QStringLiteral("shell_mm")] = QJsonArray{g.shell_min_mm, g.shell_max_mm};
+  // Added within wirecal.plan/1 (readers ignore what they do not know): the rule and the reach limits.
+  root[QStringLiteral("min_usable_samples")] = g.min_usable_samples;
+  root[QStringLiteral("min_reliable_samples")] = g.min_reliable_samples;
+  root[QStringLiteral("cone_half_angle_deg")] = g.cone_half_angle_deg;
+  root[QStringLiteral("min_elevation_deg")] = g.min_elevation_deg;
+  root[QStringLiteral("min_base_z_mm")] = g.min_base_z_mm ? QJsonValue(*g.min_base_z_mm) : QJsonValue();
+  root[QStringLiteral("max_step_mm")] = g.max_step_mm;
   auto num = [](double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(); };
+  auto vertical = [](calib::Vertical v) {
+    return QString::fromLatin1(v == calib::Vertical::Above   ? "above"
+                               : v == calib::Vertical::Below ? "below"
+                                                             : "level");
+  };
+  auto lateral = [](calib::Lateral l) {
+    return QString::fromLatin1(l == calib::Lateral::Left    ? "left"
+                               : l == calib::Lateral::Right ? "right"
+                                                            : "ahead");
+  };
   QJsonArray points;
-  for (const auto& p : plan.points)
-    points.append(QJsonObject{{QStringLiteral("robot"), qs(p.robot)},
+  for (const auto& p : plan.points) {
+    QJsonObject point{{QStringLiteral("robot"), qs(p.robot)},
                               {QStringLiteral("point"), p.point},
                               {QStringLiteral("samples"), p.samples},
                               {QStringLiteral("fitted"), p.fitted},
@@ -212,7 +229,19 @@ std::string planToJson(const calib::Plan& plan, const calib::GuidanceOptions& g)
                               {QStringLiteral("target_reachable"), p.target_reachable},
                               {QStringLiteral("next_direction"), vec(p.next_direction)},
                               {QStringLiteral("next_pose_mm"), vec(p.next_pose_mm)},
-                              {QStringLiteral("sd_after_next_mm"), num(p.sd_after_next_mm)}});
+                              {QStringLiteral("sd_after_next_mm"), num(p.sd_after_next_mm)}};
+    point[QStringLiteral("taught")] = p.taught;
+    point[QStringLiteral("estimate")] = QString::fromLatin1(calib::estimateStateName(p.estimate));
+    point[QStringLiteral("target_reached")] = p.target_reached;
+    point[QStringLiteral("quality")] = p.quality;
+    point[QStringLiteral("next_vertical")] = vertical(p.next_vertical);
+    point[QStringLiteral("next_lateral")] = lateral(p.next_lateral);
+    point[QStringLiteral("next_bearing")] = qs(calib::bearingText(p.next_vertical, p.next_lateral));
+    point[QStringLiteral("last_pose_mm")] = p.has_last_pose ? QJsonValue(vec(p.last_pose_mm)) : QJsonValue();
+    point[QStringLiteral("next_step_mm")] = p.has_last_pose ? QJsonValue(p.next_step_mm) : QJsonValue();
+    point[QStringLiteral("next_is_waypoint")] = p.next_is_waypoint;
+    points.append(point);
+  }
   root[QStringLiteral("points")] = points;
   QJsonArray robots;
   for (const auto& r : plan.robots) {
