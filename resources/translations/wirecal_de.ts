@@ -1780,10 +1780,6 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
         <translation>vom Bediener verworfen</translation>
     </message>
     <message>
-        <source>&lt;b&gt;%1&lt;/b&gt; &amp;mdash; then teach %2 to ten or more poses 300-950 mm from the cable exit, spread in all directions, and capture each while the value is steady.</source>
-        <translation>&lt;b&gt;%1&lt;/b&gt; &amp;mdash; teachen Sie dann %2 auf zehn oder mehr Posen in 300-950 mm Abstand vom Seilaustritt, in alle Richtungen verteilt, und erfassen Sie jede, sobald der Wert stabil ist.</translation>
-    </message>
-    <message>
         <source>Capture the median of the last readings (Enter)</source>
         <translation>Median der letzten Messwerte erfassen (Enter)</translation>
     </message>
@@ -1808,20 +1804,8 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
         <translation>verwendet</translation>
     </message>
     <message>
-        <source>%1 samples. At least 4 are needed for a first estimate, 10 or more for a good one.</source>
-        <translation>%1 Messungen. Mindestens 4 sind für eine erste Schätzung nötig, 10 oder mehr für eine gute.</translation>
-    </message>
-    <message>
         <source>Point sd now %1 mm (target %2 mm).</source>
         <translation>Std.-Abw. des Punkts jetzt %1 mm (Ziel %2 mm).</translation>
-    </message>
-    <message>
-        <source>About %1 more samples needed.</source>
-        <translation>Noch etwa %1 Messungen nötig.</translation>
-    </message>
-    <message>
-        <source>Target reached; teach %1 more to have ten.</source>
-        <translation>Ziel erreicht; teachen Sie noch %1, um zehn zu haben.</translation>
     </message>
     <message>
         <source>Target reached.</source>
@@ -1838,14 +1822,6 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
     <message>
         <source>Accepts &apos;X 1295.78 Y -46.49 Z 1042.74&apos; (also with decimal commas: &apos;X 1295,78 Y -46,49 Z 1042,74&apos;), &apos;[1295.78, -46.49, 1042.74]&apos; and spreadsheet cells</source>
         <translation>Akzeptiert &apos;X 1295,78 Y -46,49 Z 1042,74&apos; (auch mit Dezimalpunkt: &apos;X 1295.78 Y -46.49 Z 1042.74&apos;), &apos;[1295.78, -46.49, 1042.74]&apos; und Tabellenzellen</translation>
-    </message>
-    <message>
-        <source>Next pose: about X %1, Y %2, Z %3 mm (robot base frame), estimated from this robot&apos;s other points.</source>
-        <translation>Nächste Pose: etwa X %1, Y %2, Z %3 mm (Roboterfuß-KS), geschätzt aus den anderen Punkten dieses Roboters.</translation>
-    </message>
-    <message>
-        <source>Next pose: about X %1, Y %2, Z %3 mm (robot base frame), direction from the exit (%4, %5, %6).</source>
-        <translation>Nächste Pose: etwa X %1, Y %2, Z %3 mm (Roboterfuß-KS), Richtung vom Seilaustritt (%4, %5, %6).</translation>
     </message>
     <message>
         <source>%1 in mm, as the pendant shows it</source>
@@ -1874,6 +1850,132 @@ Pfeiltasten: drehen. + und -: zoomen. Pos1 oder R: Ansicht zurücksetzen.</trans
     <message>
         <source>This TCP is the same as sample %1&apos;s: move the robot to a new pose and type its TCP, or press Enter again to capture this pose once more.</source>
         <translation>Dieser TCP ist derselbe wie der von Messung %1: Fahren Sie den Roboter in eine neue Pose und tippen Sie deren TCP ein, oder drücken Sie erneut Enter, um diese Pose noch einmal aufzunehmen.</translation>
+    </message>
+    <message>
+        <source>above and to the left of the exit (seen from the robot)</source>
+        <translation>oberhalb und links vom Seilaustritt (vom Roboter aus gesehen)</translation>
+    </message>
+    <message>
+        <source>above and to the right of the exit (seen from the robot)</source>
+        <translation>oberhalb und rechts vom Seilaustritt (vom Roboter aus gesehen)</translation>
+    </message>
+    <message>
+        <source>above the exit, toward the robot</source>
+        <translation>oberhalb des Seilaustritts, zum Roboter hin</translation>
+    </message>
+    <message>
+        <source>below and to the left of the exit (seen from the robot)</source>
+        <translation>unterhalb und links vom Seilaustritt (vom Roboter aus gesehen)</translation>
+    </message>
+    <message>
+        <source>below and to the right of the exit (seen from the robot)</source>
+        <translation>unterhalb und rechts vom Seilaustritt (vom Roboter aus gesehen)</translation>
+    </message>
+    <message>
+        <source>below the exit, toward the robot</source>
+        <translation>unterhalb des Seilaustritts, zum Roboter hin</translation>
+    </message>
+    <message>
+        <source>to the left of the exit, at its height (seen from the robot)</source>
+        <translation>links vom Seilaustritt, auf seiner Höhe (vom Roboter aus gesehen)</translation>
+    </message>
+    <message>
+        <source>to the right of the exit, at its height (seen from the robot)</source>
+        <translation>rechts vom Seilaustritt, auf seiner Höhe (vom Roboter aus gesehen)</translation>
+    </message>
+    <message>
+        <source>in front of the exit, at its height, toward the robot</source>
+        <translation>vor dem Seilaustritt, auf seiner Höhe, zum Roboter hin</translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;b&gt;%1&lt;/b&gt; &amp;mdash; then teach %2 to %n or more poses %3-%4 mm from the cable exit, toward the robot and above the table, spread in all directions, and capture each while the value is steady. The point is done with %n samples in use and an sd of at most %5 mm.</source>
+        <translation>
+            <numerusform>&lt;b&gt;%1&lt;/b&gt; &amp;mdash; teachen Sie dann %2 auf %n oder mehr Pose in %3-%4 mm Abstand vom Seilaustritt, zum Roboter hin und oberhalb des Tischs, in alle Richtungen verteilt, und erfassen Sie jede, sobald der Wert stabil ist. Der Punkt ist fertig mit %n verwendeten Messung und einer Standardabweichung von höchstens %5 mm.</numerusform>
+            <numerusform>&lt;b&gt;%1&lt;/b&gt; &amp;mdash; teachen Sie dann %2 auf %n oder mehr Posen in %3-%4 mm Abstand vom Seilaustritt, zum Roboter hin und oberhalb des Tischs, in alle Richtungen verteilt, und erfassen Sie jede, sobald der Wert stabil ist. Der Punkt ist fertig mit %n verwendeten Messungen und einer Standardabweichung von höchstens %5 mm.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>No samples yet: teach at least %n, spread over the reach shell.</source>
+        <translation>
+            <numerusform>Noch keine Messungen: teachen Sie mindestens %n, verteilt über die erreichbare Schale.</numerusform>
+            <numerusform>Noch keine Messungen: teachen Sie mindestens %n, verteilt über die erreichbare Schale.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sample(s) taught; the guidance follows when they are evaluated.</source>
+        <translation>
+            <numerusform>%n Messung geteacht; die Anleitung folgt, sobald sie ausgewertet ist.</numerusform>
+            <numerusform>%n Messungen geteacht; die Anleitung folgt, sobald sie ausgewertet sind.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sample(s) in use of %1 taught.</source>
+        <translation>
+            <numerusform>%n Messung von %1 geteachten verwendet.</numerusform>
+            <numerusform>%n Messungen von %1 geteachten verwendet.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sample(s) in use.</source>
+        <translation>
+            <numerusform>%n Messung verwendet.</numerusform>
+            <numerusform>%n Messungen verwendet.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>No estimate yet: teach at least %n more sample(s); %1 in use are needed.</source>
+        <translation>
+            <numerusform>Noch keine Schätzung: teachen Sie mindestens %n weitere Messung; %1 verwendete sind nötig.</numerusform>
+            <numerusform>Noch keine Schätzung: teachen Sie mindestens %n weitere Messungen; %1 verwendete sind nötig.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The estimate is not reliable yet (fewer than %1 in use): teach at least %n more sample(s); %2 in use are needed.</source>
+        <translation>
+            <numerusform>Die Schätzung ist noch nicht verlässlich (weniger als %1 verwendet): teachen Sie mindestens %n weitere Messung; %2 verwendete sind nötig.</numerusform>
+            <numerusform>Die Schätzung ist noch nicht verlässlich (weniger als %1 verwendet): teachen Sie mindestens %n weitere Messungen; %2 verwendete sind nötig.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The estimate is not reliable yet: residuals of %1 mm per sample, far above the noise, mean that a sample does not fit; more samples will single it out. Teach at least %n more sample(s).</source>
+        <translation>
+            <numerusform>Die Schätzung ist noch nicht verlässlich: Residuen von %1 mm je Messung, weit über dem Rauschen, bedeuten, dass eine Messung nicht zur Ausgleichsrechnung passt; weitere Messungen zeigen, welche. Teachen Sie mindestens %n weitere Messung.</numerusform>
+            <numerusform>Die Schätzung ist noch nicht verlässlich: Residuen von %1 mm je Messung, weit über dem Rauschen, bedeuten, dass eine Messung nicht zur Ausgleichsrechnung passt; weitere Messungen zeigen, welche. Teachen Sie mindestens %n weitere Messungen.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Even %1 more samples would not reach the target: find why the residuals (%2 mm per sample) are large (loose tool, TCP error, robot accuracy).</source>
+        <translation>Auch %1 weitere Messungen würden das Ziel nicht erreichen: Finden Sie heraus, warum die Residuen (%2 mm je Messung) so groß sind (lockeres Kalibrierwerkzeug, TCP-Fehler, Genauigkeit des Roboters).</translation>
+    </message>
+    <message numerus="yes">
+        <source>About %n more guided sample(s) needed to reach it.</source>
+        <translation>
+            <numerusform>Noch etwa %n geführte Messung nötig, um es zu erreichen.</numerusform>
+            <numerusform>Noch etwa %n geführte Messungen nötig, um es zu erreichen.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Teach %n more sample(s) to have %1 in use.</source>
+        <translation>
+            <numerusform>Teachen Sie noch %n Messung, um %1 verwendete zu haben.</numerusform>
+            <numerusform>Teachen Sie noch %n Messungen, um %1 verwendete zu haben.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The reach shell is more than %1 mm from the last pose: move first to about X %2, Y %3, Z %4 mm (robot base frame), then on toward the exit.</source>
+        <translation>Die erreichbare Schale ist mehr als %1 mm von der letzten Pose entfernt: Fahren Sie zuerst nach etwa X %2, Y %3, Z %4 mm (Roboterfuß-KS), dann weiter zum Seilaustritt hin.</translation>
+    </message>
+    <message>
+        <source>Samples are missing %1: next pose about X %2, Y %3, Z %4 mm (robot base frame), %5 mm from the last pose.</source>
+        <translation>Es fehlen Messungen %1: nächste Pose etwa X %2, Y %3, Z %4 mm (Roboterfuß-KS), %5 mm von der letzten Pose.</translation>
+    </message>
+    <message>
+        <source>Samples are missing %1: next pose about X %2, Y %3, Z %4 mm (robot base frame).</source>
+        <translation>Es fehlen Messungen %1: nächste Pose etwa X %2, Y %3, Z %4 mm (Roboterfuß-KS).</translation>
+    </message>
+    <message>
+        <source>The exit&apos;s place is estimated from this robot&apos;s other points.</source>
+        <translation>Die Lage des Seilaustritts ist aus den anderen Punkten dieses Roboters geschätzt.</translation>
     </message>
 </context>
 <context>

@@ -1779,10 +1779,6 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
         <translation>已被操作员剔除</translation>
     </message>
     <message>
-        <source>&lt;b&gt;%1&lt;/b&gt; &amp;mdash; then teach %2 to ten or more poses 300-950 mm from the cable exit, spread in all directions, and capture each while the value is steady.</source>
-        <translation>&lt;b&gt;%1&lt;/b&gt; &amp;mdash; 然后将 %2 示教到距出线口 300-950 mm 的十个或更多位姿，向各个方向分散分布，并在数值稳定时逐个采集。</translation>
-    </message>
-    <message>
         <source>Capture the median of the last readings (Enter)</source>
         <translation>采集最近读数的中位数 (Enter)</translation>
     </message>
@@ -1807,20 +1803,8 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
         <translation>已使用</translation>
     </message>
     <message>
-        <source>%1 samples. At least 4 are needed for a first estimate, 10 or more for a good one.</source>
-        <translation>%1 个样本。初步估计至少需要 4 个，良好估计需要 10 个或更多。</translation>
-    </message>
-    <message>
         <source>Point sd now %1 mm (target %2 mm).</source>
         <translation>当前标定点标准差为 %1 mm（目标 %2 mm）。</translation>
-    </message>
-    <message>
-        <source>About %1 more samples needed.</source>
-        <translation>大约还需要 %1 个样本。</translation>
-    </message>
-    <message>
-        <source>Target reached; teach %1 more to have ten.</source>
-        <translation>已达到目标；再示教 %1 个即可达到十个。</translation>
     </message>
     <message>
         <source>Target reached.</source>
@@ -1837,14 +1821,6 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
     <message>
         <source>Accepts &apos;X 1295.78 Y -46.49 Z 1042.74&apos; (also with decimal commas: &apos;X 1295,78 Y -46,49 Z 1042,74&apos;), &apos;[1295.78, -46.49, 1042.74]&apos; and spreadsheet cells</source>
         <translation>可接受 &apos;X 1295.78 Y -46.49 Z 1042.74&apos;（也可使用小数逗号：&apos;X 1295,78 Y -46,49 Z 1042,74&apos;）、&apos;[1295.78, -46.49, 1042.74]&apos; 及电子表格单元格</translation>
-    </message>
-    <message>
-        <source>Next pose: about X %1, Y %2, Z %3 mm (robot base frame), estimated from this robot&apos;s other points.</source>
-        <translation>下一个位姿：约 X %1，Y %2，Z %3 mm（机器人基座坐标系），根据该机器人的其他标定点估计。</translation>
-    </message>
-    <message>
-        <source>Next pose: about X %1, Y %2, Z %3 mm (robot base frame), direction from the exit (%4, %5, %6).</source>
-        <translation>下一个位姿：约 X %1，Y %2，Z %3 mm（机器人基座坐标系），相对出线口的方向 (%4, %5, %6)。</translation>
     </message>
     <message>
         <source>%1 in mm, as the pendant shows it</source>
@@ -1873,6 +1849,122 @@ Arrow keys: rotate. + and -: zoom. Home or R: reset the view.</source>
     <message>
         <source>This TCP is the same as sample %1&apos;s: move the robot to a new pose and type its TCP, or press Enter again to capture this pose once more.</source>
         <translation>此 TCP 与样本 %1 的相同：请将机器人移到新位姿并输入其 TCP，或再次按 Enter 再采集一次此位姿。</translation>
+    </message>
+    <message>
+        <source>above and to the left of the exit (seen from the robot)</source>
+        <translation>出线口的左上方（从机器人看）</translation>
+    </message>
+    <message>
+        <source>above and to the right of the exit (seen from the robot)</source>
+        <translation>出线口的右上方（从机器人看）</translation>
+    </message>
+    <message>
+        <source>above the exit, toward the robot</source>
+        <translation>出线口上方，朝向机器人</translation>
+    </message>
+    <message>
+        <source>below and to the left of the exit (seen from the robot)</source>
+        <translation>出线口的左下方（从机器人看）</translation>
+    </message>
+    <message>
+        <source>below and to the right of the exit (seen from the robot)</source>
+        <translation>出线口的右下方（从机器人看）</translation>
+    </message>
+    <message>
+        <source>below the exit, toward the robot</source>
+        <translation>出线口下方，朝向机器人</translation>
+    </message>
+    <message>
+        <source>to the left of the exit, at its height (seen from the robot)</source>
+        <translation>出线口左侧，与其同高（从机器人看）</translation>
+    </message>
+    <message>
+        <source>to the right of the exit, at its height (seen from the robot)</source>
+        <translation>出线口右侧，与其同高（从机器人看）</translation>
+    </message>
+    <message>
+        <source>in front of the exit, at its height, toward the robot</source>
+        <translation>出线口前方，与其同高，朝向机器人</translation>
+    </message>
+    <message numerus="yes">
+        <source>&lt;b&gt;%1&lt;/b&gt; &amp;mdash; then teach %2 to %n or more poses %3-%4 mm from the cable exit, toward the robot and above the table, spread in all directions, and capture each while the value is steady. The point is done with %n samples in use and an sd of at most %5 mm.</source>
+        <translation>
+            <numerusform>&lt;b&gt;%1&lt;/b&gt; &amp;mdash; 然后将 %2 示教到距出线口 %3-%4 mm 的 %n 个或更多位姿，朝向机器人、高于工作台，向各个方向分散分布，并在数值稳定时逐个采集。使用中的样本达到 %n 个且标准差不超过 %5 mm 时，该点即完成。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>No samples yet: teach at least %n, spread over the reach shell.</source>
+        <translation>
+            <numerusform>尚无样本：请至少示教 %n 个，分布在可达壳层内。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sample(s) taught; the guidance follows when they are evaluated.</source>
+        <translation>
+            <numerusform>已示教 %n 个样本；评估完成后显示指导。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sample(s) in use of %1 taught.</source>
+        <translation>
+            <numerusform>已示教 %1 个样本，其中 %n 个在使用中。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sample(s) in use.</source>
+        <translation>
+            <numerusform>%n 个样本在使用中。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>No estimate yet: teach at least %n more sample(s); %1 in use are needed.</source>
+        <translation>
+            <numerusform>尚无估计：请至少再示教 %n 个样本；需要 %1 个在使用中的样本。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The estimate is not reliable yet (fewer than %1 in use): teach at least %n more sample(s); %2 in use are needed.</source>
+        <translation>
+            <numerusform>估计尚不可靠（使用中的样本少于 %1 个）：请至少再示教 %n 个样本；需要 %2 个在使用中的样本。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The estimate is not reliable yet: residuals of %1 mm per sample, far above the noise, mean that a sample does not fit; more samples will single it out. Teach at least %n more sample(s).</source>
+        <translation>
+            <numerusform>估计尚不可靠：每个样本的残差为 %1 mm，远高于噪声，说明有一个样本与拟合不符；更多样本将找出是哪一个。请至少再示教 %n 个样本。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Even %1 more samples would not reach the target: find why the residuals (%2 mm per sample) are large (loose tool, TCP error, robot accuracy).</source>
+        <translation>即使再增加 %1 个样本也无法达到目标：请查明残差（每个样本 %2 mm）过大的原因（标定工具松动、TCP 误差、机器人精度）。</translation>
+    </message>
+    <message numerus="yes">
+        <source>About %n more guided sample(s) needed to reach it.</source>
+        <translation>
+            <numerusform>大约还需要 %n 个引导样本才能达到。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Teach %n more sample(s) to have %1 in use.</source>
+        <translation>
+            <numerusform>再示教 %n 个样本，使在使用中的样本达到 %1 个。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The reach shell is more than %1 mm from the last pose: move first to about X %2, Y %3, Z %4 mm (robot base frame), then on toward the exit.</source>
+        <translation>可达壳层距上一个位姿超过 %1 mm：请先移动到约 X %2，Y %3，Z %4 mm（机器人基座坐标系），再继续向出线口移动。</translation>
+    </message>
+    <message>
+        <source>Samples are missing %1: next pose about X %2, Y %3, Z %4 mm (robot base frame), %5 mm from the last pose.</source>
+        <translation>%1缺少样本：下一个位姿约 X %2，Y %3，Z %4 mm（机器人基座坐标系），距上一个位姿 %5 mm。</translation>
+    </message>
+    <message>
+        <source>Samples are missing %1: next pose about X %2, Y %3, Z %4 mm (robot base frame).</source>
+        <translation>%1缺少样本：下一个位姿约 X %2，Y %3，Z %4 mm（机器人基座坐标系）。</translation>
+    </message>
+    <message>
+        <source>The exit&apos;s place is estimated from this robot&apos;s other points.</source>
+        <translation>出线口的位置根据该机器人的其他标定点估计。</translation>
     </message>
 </context>
 <context>

@@ -38,7 +38,20 @@ list(TRANSFORM WIRECAL_SCENE_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/../scen
 qt_add_lupdate(wirecal_ui_wizard TS_FILES ${WIRECAL_TS_FILES}
   SOURCES ${WIRECAL_WIZARD_SOURCES} ${WIRECAL_SCENE_SOURCES} ${PROJECT_SOURCE_DIR}/app/gui/main.cpp
   OPTIONS -no-obsolete -locations none)
-qt_add_lrelease(wirecal_ui_wizard TS_FILES ${WIRECAL_TS_FILES} QM_FILES_OUTPUT_VARIABLE WIRECAL_QM_FILES)
+# English needs a catalogue only for its plurals ("1 sample", "2 samples" from tr("%n sample(s)", 0, n)):
+# lupdate -pluralonly keeps just the texts with %n. Qt 6.4's qt_add_lupdate has no PLURALS_TS_FILE yet.
+set(WIRECAL_TS_PLURALS ${PROJECT_SOURCE_DIR}/resources/translations/wirecal_en.ts)
+set_source_files_properties(${WIRECAL_TS_PLURALS} PROPERTIES OUTPUT_LOCATION ${CMAKE_BINARY_DIR}/translations)
+# It reads the project file qt_add_lupdate writes (its include paths resolve the classes' namespaces).
+add_custom_target(wirecal_ui_wizard_lupdate_plurals
+  COMMAND Qt6::lupdate -project ${CMAKE_CURRENT_BINARY_DIR}/.lupdate/wirecal_ui_wizard_project.json
+          -pluralonly -no-obsolete -locations none -target-language en -ts ${WIRECAL_TS_PLURALS}
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  VERBATIM)
+add_dependencies(wirecal_ui_wizard_lupdate_plurals wirecal_ui_wizard_lupdate)
+add_dependencies(update_translations wirecal_ui_wizard_lupdate_plurals)
+qt_add_lrelease(wirecal_ui_wizard TS_FILES ${WIRECAL_TS_FILES} ${WIRECAL_TS_PLURALS}
+  QM_FILES_OUTPUT_VARIABLE WIRECAL_QM_FILES)
 install(FILES ${WIRECAL_QM_FILES} DESTINATION share/wirecal/translations)
 target_compile_definitions(wirecal_ui_wizard PRIVATE
   WIRECAL_BUILD_TRANSLATIONS_DIR="${CMAKE_BINARY_DIR}/translations")

@@ -64,7 +64,6 @@ QString installLanguage(QCoreApplication* app, const QString& requested, QString
     locale = QLocale(QLocale::English);
   locale.setNumberOptions(QLocale::OmitGroupSeparator);  // coordinates read badly with separators
   QLocale::setDefault(locale);
-  if (code == QStringLiteral("en")) return code;
   auto* wizard = new QTranslator(app);
   bool found = false;
   for (const QString& dir : translationDirs())
@@ -76,6 +75,12 @@ QString installLanguage(QCoreApplication* app, const QString& requested, QString
   if (!found) {
     delete wizard;
     return QStringLiteral("en");
+  }
+  // English: the catalogue holds only the plurals of the texts with %n.
+  if (code == QStringLiteral("en")) {
+    QCoreApplication::installTranslator(wizard);
+    installed.push_back(wizard);
+    return code;
   }
   QCoreApplication::installTranslator(wizard);
   installed.push_back(wizard);

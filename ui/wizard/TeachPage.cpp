@@ -42,6 +42,29 @@ std::optional<double> parseNumber(const QString& text) {
   }
   return std::nullopt;
 }
+
+// Where the next pose lies from the exit, seen from the robot (calib::bearingText in English).
+QString bearingWords(calib::Vertical v, calib::Lateral l) {
+  using V = calib::Vertical;
+  using L = calib::Lateral;
+  if (v == V::Above)
+    return l == L::Left    ? TeachPage::tr("above and to the left of the exit (seen from the robot)")
+           : l == L::Right ? TeachPage::tr("above and to the right of the exit (seen from the robot)")
+                           : TeachPage::tr("above the exit, toward the robot");
+  if (v == V::Below)
+    return l == L::Left    ? TeachPage::tr("below and to the left of the exit (seen from the robot)")
+           : l == L::Right ? TeachPage::tr("below and to the right of the exit (seen from the robot)")
+                           : TeachPage::tr("below the exit, toward the robot");
+  return l == L::Left    ? TeachPage::tr("to the left of the exit, at its height (seen from the robot)")
+         : l == L::Right ? TeachPage::tr("to the right of the exit, at its height (seen from the robot)")
+                         : TeachPage::tr("in front of the exit, at its height, toward the robot");
+}
+
+// The rule the guidance applies: the plan's, else the defaults the controller plans with.
+calib::GuidanceOptions guidanceRule(const SessionController* c) {
+  const auto plan = c->plan();
+  return plan ? plan->options : calib::GuidanceOptions{};
+}
 }  // namespace
 
 TeachPage::TeachPage(SessionController* c, QWidget* parent) : QWidget(parent), c_(c) {
@@ -278,11 +301,16 @@ void TeachPage::enter() {
   if (robot() != shown_.first || point() != shown_.second) clearTcp();
   shown_ = {robot(), point()};
   for (const auto& p : s.points)
-    if (p.number == point())
+    if (p.number == point()) {
+      const auto rule = guidanceRule(c_);
       instruction_->setText(
-          tr("<b>%1</b> &mdash; then teach %2 to ten or more poses 300-950 mm from the cable exit, "
-             "spread in all directions, and capture each while the value is steady.")
-              .arg(qs(p.instruction).toHtmlEscaped(), robot_->currentText().toHtmlEscaped()));
+          tr("<b>%1</b> &mdash; then teach %2 to %n or more poses %3-%4 mm from the cable exit, toward "
+             "the robot and above the table, spread in all directions, and capture each while the value "
+             "is steady. The point is done with %n samples in use and an sd of at most %5 mm.",
+             nullptr, rule.min_usable_samples)
+              .arg(qs(p.instruction).toHtmlEscaped(), robot_->currentText().toHtmlEscaped(),
+                   mm(rule.shell_min_mm, 0), mm(rule.shell_max_mm, 0), mm(rule.target_point_sd_mm, 1)));
+    }
   const bool manual = c_->sensorMode() == SensorMode::Manual;
   manual_->setVisible(manual);
   manual_label_->setVisible(manual);
@@ -435,45 +463,87 @@ void TeachPage::refreshSamples() {
 
 void TeachPage::refreshGuidance() {
   const auto plan = c_->plan();
-  const int n = static_cast<int>(c_->samples(robot(), point()).size());
+  const calib::GuidanceOptions rule = guidanceRule(c_);
+  const int taught = static_cast<int>(c_->samples(robot(), point()).size());
   const calib::PointGuidance* g = nullptr;
   if (plan)
     for (const auto& pg : plan->points)
       if (pg.robot == robot() && pg.point == point()) g = &pg;
-  if (!g || !g->fitted) {
+  if (!g) {
     quality_->setValue(0);
-    QString text =
-        tr("%1 samples. At least 4 are needed for a first estimate, 10 or more for a good one.").arg(n);
-    // Why the samples taught do not fit (stale readings: the sensor, not the poses).
-    if (g && !g->fit_error.empty()) text += QLatin1Char('\n') + messageText(g->fit_message);
-    // Placed by this robot's fitted points, the next pose can be suggested already.
-    if (g && g->position_source == "robot's other points")
-      text += QLatin1Char('\n') +
-              tr("Next pose: about X %1, Y %2, Z %3 mm (robot base frame), estimated from this robot's other "
-                 "points.")
-                  .arg(mm(g->next_pose_mm.x(), 0), mm(g->next_pose_mm.y(), 0), mm(g->next_pose_mm.z(), 0));
-    guidance_->setText(text);
+    guidance_->setText(
+        taught == 0
+            ? tr("No samples yet: teach at least %n, spread over the reach shell.", nullptr, rule.min_usable_samples)
+            : tr("%n sample(s) taught; the guidance follows when they are evaluated.", nullptr, taught));
     return;
   }
-  const calib::GuidanceOptions go;
-  const double q = std::isfinite(g->predicted_sd_mm) && g->predicted_sd_mm > 0
-                       ? std::min(1.0, go.target_point_sd_mm / g->predicted_sd_mm)
-                       : 0.0;
-  quality_->setValue(static_cast<int>(std::lround(100 * q)));
-  QString text =
-      tr("Point sd now %1 mm (target %2 mm).").arg(mm(g->predicted_sd_mm, 3), mm(go.target_point_sd_mm, 1));
-  if (g->more_samples_needed > 0)
-    text += QLatin1Char(' ') + tr("About %1 more samples needed.").arg(g->more_samples_needed);
-  else if (n < 10)
-    text += QLatin1Char(' ') + tr("Target reached; teach %1 more to have ten.").arg(10 - n);
-  else
-    text += QLatin1Char(' ') + tr("Target reached.");
-  text += QLatin1Char('\n') +
-          tr("Next pose: about X %1, Y %2, Z %3 mm (robot base frame), direction from the exit "
-             "(%4, %5, %6).")
-              .arg(mm(g->next_pose_mm.x(), 0), mm(g->next_pose_mm.y(), 0), mm(g->next_pose_mm.z(), 0),
-                   mm(g->next_direction.x()), mm(g->next_direction.y()), mm(g->next_direction.z()));
-  if (g->thickness_ratio < 0.15)
+  using calib::EstimateState;
+  quality_->setValue(static_cast<int>(std::floor(100 * g->quality)));
+  // The count: samples in use (rejected, stale, outlier and validation samples are not).
+  QString text = g->taught > g->samples
+                     ? tr("%n sample(s) in use of %1 taught.", nullptr, g->samples).arg(g->taught)
+                     : tr("%n sample(s) in use.", nullptr, g->samples);
+  const int more = g->more_samples_needed;
+  text += QLatin1Char(' ');
+  switch (g->estimate) {
+    case EstimateState::NotFitted:
+      text += tr("No estimate yet: teach at least %n more sample(s); %1 in use are needed.", nullptr, more)
+                  .arg(rule.min_usable_samples);
+      break;
+    case EstimateState::TooFewSamples:
+      text += tr("The estimate is not reliable yet (fewer than %1 in use): teach at least %n more "
+                 "sample(s); %2 in use are needed.",
+                 nullptr, more)
+                  .arg(rule.min_reliable_samples)
+                  .arg(rule.min_usable_samples);
+      break;
+    case EstimateState::RejectionPending:
+      text += tr("The estimate is not reliable yet: residuals of %1 mm per sample, far above the noise, mean "
+                 "that a sample does not fit; more samples will single it out. Teach at least %n more "
+                 "sample(s).",
+                 nullptr, more)
+                  .arg(mm(g->sigma_mm, 1));
+      break;
+    case EstimateState::Reliable:
+      text += tr("Point sd now %1 mm (target %2 mm).")
+                  .arg(mm(g->predicted_sd_mm, 3), mm(rule.target_point_sd_mm, 1));
+      text += QLatin1Char(' ');
+      if (g->target_reached)
+        text += tr("Target reached.");
+      else if (!g->target_reachable)
+        text += tr("Even %1 more samples would not reach the target: find why the residuals (%2 mm per "
+                   "sample) are large (loose tool, TCP error, robot accuracy).")
+                    .arg(rule.max_extra_samples)
+                    .arg(mm(g->sigma_mm, 2));
+      else if (g->predicted_sd_mm > rule.target_point_sd_mm)
+        text += tr("About %n more guided sample(s) needed to reach it.", nullptr, more);
+      else
+        text += tr("Teach %n more sample(s) to have %1 in use.", nullptr, more).arg(rule.min_usable_samples);
+      break;
+  }
+  // Why the samples taught do not fit (stale readings: the sensor, not the poses).
+  if (!g->fit_error.empty()) text += QLatin1Char('\n') + messageText(g->fit_message);
+  // A next pose needs the exit's place: fitted, or estimated from this robot's other points.
+  const bool placed = g->fitted || g->position_source == "robot's other points";
+  if (placed && !g->target_reached) {
+    const auto& t = g->next_pose_mm;
+    text += QLatin1Char('\n');
+    if (g->next_is_waypoint)
+      text += tr("The reach shell is more than %1 mm from the last pose: move first to about X %2, Y %3, "
+                 "Z %4 mm (robot base frame), then on toward the exit.")
+                  .arg(mm(rule.max_step_mm, 0), mm(t.x(), 0), mm(t.y(), 0), mm(t.z(), 0));
+    else if (g->has_last_pose)
+      text += tr("Samples are missing %1: next pose about X %2, Y %3, Z %4 mm (robot base frame), %5 mm "
+                 "from the last pose.")
+                  .arg(bearingWords(g->next_vertical, g->next_lateral), mm(t.x(), 0), mm(t.y(), 0),
+                       mm(t.z(), 0), mm(g->next_step_mm, 0));
+    else
+      text += tr("Samples are missing %1: next pose about X %2, Y %3, Z %4 mm (robot base frame).")
+                  .arg(bearingWords(g->next_vertical, g->next_lateral), mm(t.x(), 0), mm(t.y(), 0),
+                       mm(t.z(), 0));
+    if (!g->fitted) text += QLatin1Char(' ') + tr("The exit's place is estimated from this robot's other points.");
+  }
+  if (g->fitted && g->thickness_ratio < 0.15)
     text += QLatin1Char('\n') + tr("The teach points lie close to one plane: vary the height.");
   guidance_->setText(text);
 }

@@ -16,7 +16,9 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
+#include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSignalSpy>
 #include <QTabBar>
 #include <QTableWidget>
@@ -24,6 +26,7 @@
 #include <QTest>
 #include <QTextBrowser>
 #include <cmath>
+#include <sstream>
 
 #include <csignal>
 
@@ -35,6 +38,7 @@
 #include "support/Process.h"
 #include "support/SyntheticScene.h"
 #include "ui/scene/SceneView.h"
+#include "ui/wizard/Language.h"
 #include "ui/wizard/WizardWindow.h"
 
 using namespace wirecal;
@@ -105,10 +109,34 @@ bool teachOne(QWidget* w, bool with_enter) {
   return false;
 }
 
+// The guidance once the solve after the last capture is done, with the plan it shows.
+std::string guidanceNow(QWidget* w, const SessionController& c) {
+  REQUIRE(waitUntil([&] { return !c.solving(); }, 5000));
+  QTest::qWait(100);
+  REQUIRE(waitUntil([&] { return !c.solving(); }, 5000));
+  QApplication::processEvents();
+  return find<QLabel>(w, "guidance")->text().toStdString();
+}
+
+const calib::PointGuidance* planned(const SessionController& c, const std::string& robot, int point) {
+  if (!c.plan()) return nullptr;
+  for (const auto& g : c.plan()->points)
+    if (g.robot == robot && g.point == point) return &g;
+  return nullptr;
+}
+
+// "1 samples", "1 more samples": the plural where it is one.
+bool wrongPlural(const std::string& text) {
+  static const QRegularExpression one(QStringLiteral("(^|[^0-9.,])1 (more )?(guided )?samples"));
+  return one.match(QString::fromStdString(text)).hasMatch();
+}
+
 }  // namespace
 
 TEST_CASE("The demo flow end to end: teach 3 points x 2 robots over Modbus TCP, solve, review, export",
           "[gui]") {
+  // As the application starts: English, with its plurals ("1 sample", "2 samples").
+  REQUIRE(installLanguage(qApp, QStringLiteral("en")) == QStringLiteral("en"));
   QTemporaryDir data;
   SessionController c(data.path());
   WizardWindow w(&c);
@@ -128,20 +156,71 @@ TEST_CASE("The demo flow end to end: teach 3 points x 2 robots over Modbus TCP, 
   QTest::mouseClick(find<QPushButton>(&w, "nextButton"), Qt::LeftButton);
   REQUIRE(w.step() == WizardWindow::Teach);
   int captures = 0;
+  double demo_z_min = 1e9, demo_z_max = -1e9;
+  std::ostringstream guidance_log;
   for (int point = 1; point <= 3; ++point) {
     for (int robot = 0; robot < 2; ++robot) {
       select(&w, point, robot);
-      for (int j = 0; j < 10; ++j) {
-        INFO("point " << point << " robot " << robot << " sample " << j + 1 << ": "
+      const std::string name = robot == 0 ? "ABB" : "KUKA";
+      if (point == 1 && robot == 0) {
+        // The instruction states the rule the meter applies.
+        const std::string instruction = find<QLabel>(&w, "instruction")->text().toStdString();
+        CHECK_THAT(instruction, Catch::Contains("to 10 or more poses 300-950 mm from the cable exit") &&
+                                    Catch::Contains("done with 10 samples in use and an sd of at most 0.3 mm"));
+      }
+      for (int j = 0; j <= 10; ++j) {
+        INFO("point " << point << " robot " << robot << " after " << j << " samples: "
                       << find<QLabel>(&w, "captureFeedback")->text().toStdString());
-        if (point == 2 && robot == 0 && j == 2) {
-          // Two samples of point 2: not fitted yet, but point 1 places it: a first next pose is offered.
-          REQUIRE(waitUntil([&] { return !c.solving(); }, 5000));
-          QTest::qWait(100);
-          const std::string g = find<QLabel>(&w, "guidance")->text().toStdString();
-          CHECK_THAT(g, Catch::Contains("2 samples. At least 4 are needed") &&
-                            Catch::Contains("estimated from this robot's other points"));
+        if (j > 0 || point > 1) {
+          const std::string g = guidanceNow(&w, c);
+          INFO(g);
+          const auto* pg = planned(c, name, point);
+          REQUIRE((j == 0 || pg));
+          CHECK_FALSE(wrongPlural(g));
+          if (pg) {
+            // The meter and the words follow one rule: 100 % exactly when the target is reached.
+            CHECK(pg->taught == j);
+            CHECK((find<QProgressBar>(&w, "qualityMeter")->value() == 100) == pg->target_reached);
+            CHECK((g.find("Target reached") != std::string::npos) == pg->target_reached);
+            if (pg->samples < 10) CHECK_FALSE(pg->target_reached);
+            // Every suggested pose: above the robot's base plane, within a step of the last pose.
+            for (const auto& q : c.plan()->points) {
+              CHECK(q.next_pose_mm.z() > 0);
+              CHECK(q.next_step_mm <= c.plan()->options.max_step_mm + 1e-6);
+              if (q.fitted || q.position_source == "robot's other points") {
+                demo_z_min = std::min(demo_z_min, q.next_pose_mm.z());
+                demo_z_max = std::max(demo_z_max, q.next_pose_mm.z());
+              }
+            }
+          }
+          if (point == 1 && robot == 0 && (j == 3 || j == 5 || j == 10)) {
+            guidance_log << "after " << j << " samples (ABB, point 1):\n" << g << "\n\n";
+            screenshot(&w, QStringLiteral("3-teach-after-%1").arg(j));
+          }
+          if (point == 1 && robot == 0 && j == 3)
+            CHECK_THAT(g, Catch::Contains("3 samples in use.") &&
+                              Catch::Contains("No estimate yet: teach at least 7 more samples; 10 in use are needed."));
+          if (point == 1 && robot == 0 && j == 5) {
+            CHECK_THAT(g, Catch::Contains("5 samples in use") && Catch::Contains("not reliable yet") &&
+                              Catch::Contains("Samples are missing") && Catch::Contains("from the last pose"));
+            CHECK(find<QProgressBar>(&w, "qualityMeter")->value() <= 50);
+          }
+          if (point == 1 && robot == 0 && j == 10) {
+            REQUIRE(pg);
+            const std::string count =
+                pg->samples == 10 ? std::string("10 samples in use.")
+                                  : std::to_string(pg->samples) + " samples in use of 10 taught.";
+            CHECK_THAT(g, Catch::Contains(count));
+            if (!pg->target_reached) CHECK_THAT(g, Catch::Contains("more"));
+          }
+          if (point == 2 && robot == 0 && j == 2)
+            // Two samples of point 2: not fitted yet, but point 1 places it: a first next pose is offered.
+            CHECK_THAT(g, Catch::Contains("2 samples in use.") &&
+                              Catch::Contains("No estimate yet: teach at least 8 more samples") &&
+                              Catch::Contains("Samples are missing") &&
+                              Catch::Contains("estimated from this robot's other points"));
         }
+        if (j == 10) break;
         REQUIRE(teachOne(&w, j % 2 == 0));
         ++captures;
       }
@@ -153,6 +232,13 @@ TEST_CASE("The demo flow end to end: teach 3 points x 2 robots over Modbus TCP, 
     }
   }
   CHECK(captures == 60);
+  guidance_log << "suggested poses' Z (robot base frames): " << demo_z_min << " to " << demo_z_max << " mm\n";
+  {
+    QFile log(QDir(QStringLiteral(WIRECAL_ARTIFACT_DIR)).filePath(QStringLiteral("teach-guidance.txt")));
+    REQUIRE(log.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    log.write(guidance_log.str().c_str());
+  }
+  CHECK(demo_z_min > 0);
   CHECK(c.session().samples.size() == 60);
   for (const auto& s : c.session().samples)
     CHECK_FALSE(s.raw.empty());  // the raw register words are kept with every capture
