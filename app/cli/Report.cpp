@@ -159,14 +159,16 @@ std::string solveReport(const calib::CalibrationResult& res, const calib::Proble
 
 std::string planReport(const calib::Plan& p, const calib::GuidanceOptions& g) {
   std::ostringstream o;
-  o << "Teaching plan (a point is done with at least " << g.min_usable_samples << " samples in use and sd <= "
-    << f(g.target_point_sd_mm, 2) << " mm; teach poses " << f(g.shell_min_mm, 0) << "-" << f(g.shell_max_mm, 0)
-    << " mm from the cable exit, toward the robot";
+  o << "Teaching plan (a point is done with at least " << g.min_usable_samples
+    << " samples in use and sd <= " << f(g.target_point_sd_mm, 2) << " mm; teach poses "
+    << f(g.shell_min_mm, 0) << "-" << f(g.shell_max_mm, 0) << " mm from the cable exit, toward the robot";
   if (g.min_base_z_mm) o << ", above z = " << f(*g.min_base_z_mm, 0) << " mm of the robot base";
   o << ", at most " << f(g.max_step_mm, 0) << " mm from the last pose)\n";
   for (const auto& q : p.points) {
-    o << "  " << q.robot << " point " << q.point << ": " << q.samples << " in use of " << q.taught << " taught";
-    if (q.fitted) o << ", sd " << f(q.predicted_sd_mm, 2) << " mm, layout thickness/extent " << f(q.thickness_ratio, 2);
+    o << "  " << q.robot << " point " << q.point << ": " << q.samples << " in use of " << q.taught
+      << " taught";
+    if (q.fitted)
+      o << ", sd " << f(q.predicted_sd_mm, 2) << " mm, layout thickness/extent " << f(q.thickness_ratio, 2);
     switch (q.estimate) {
       case calib::EstimateState::NotFitted:
         o << ", not yet solvable";

@@ -265,8 +265,8 @@ std::string adviceFor(const PointGuidance& pg, const GuidanceOptions& g) {
       return head + "; teach at least " + std::to_string(pg.more_samples_needed) + " more" + need +
              ", spread over the reach shell";
     case EstimateState::TooFewSamples:
-      return head + ": the estimate is not reliable yet (fewer than " + std::to_string(g.min_reliable_samples) +
-             " in use); teach at least " + more + need;
+      return head + ": the estimate is not reliable yet (fewer than " +
+             std::to_string(g.min_reliable_samples) + " in use); teach at least " + more + need;
     case EstimateState::RejectionPending:
       return head + ": the estimate is not reliable yet: residuals of " + text::fixed(pg.sigma_mm) +
              " mm per sample, far above the noise, mean that a sample does not fit; more samples will "
@@ -397,8 +397,8 @@ Plan plan(const Problem& pb, const CalibrationOptions& options, const GuidanceOp
       std::vector<double> reference;
       for (const auto& q : reliable)
         if (q.robot != r || q.point != k) reference.push_back(q.sigma);
-      pg.estimate = estimateOf(
-          pg, reference.empty() ? options.point.sensor_noise_mm : stats::median(reference), g);
+      pg.estimate =
+          estimateOf(pg, reference.empty() ? options.point.sensor_noise_mm : stats::median(reference), g);
 
       Mat3 N = information(p, tcp);
       Eigen::SelfAdjointEigenSolver<Mat3> es(N);

@@ -216,20 +216,20 @@ std::string planToJson(const calib::Plan& plan, const calib::GuidanceOptions& g)
   QJsonArray points;
   for (const auto& p : plan.points) {
     QJsonObject point{{QStringLiteral("robot"), qs(p.robot)},
-                              {QStringLiteral("point"), p.point},
-                              {QStringLiteral("samples"), p.samples},
-                              {QStringLiteral("fitted"), p.fitted},
-                              {QStringLiteral("position_mm"), vec(p.position_mm)},
-                              {QStringLiteral("position_source"), qs(p.position_source)},
-                              {QStringLiteral("thickness_ratio"), p.thickness_ratio},
-                              {QStringLiteral("condition"), num(p.condition)},
-                              {QStringLiteral("sigma_mm"), p.sigma_mm},
-                              {QStringLiteral("predicted_sd_mm"), num(p.predicted_sd_mm)},
-                              {QStringLiteral("more_samples_needed"), p.more_samples_needed},
-                              {QStringLiteral("target_reachable"), p.target_reachable},
-                              {QStringLiteral("next_direction"), vec(p.next_direction)},
-                              {QStringLiteral("next_pose_mm"), vec(p.next_pose_mm)},
-                              {QStringLiteral("sd_after_next_mm"), num(p.sd_after_next_mm)}};
+                      {QStringLiteral("point"), p.point},
+                      {QStringLiteral("samples"), p.samples},
+                      {QStringLiteral("fitted"), p.fitted},
+                      {QStringLiteral("position_mm"), vec(p.position_mm)},
+                      {QStringLiteral("position_source"), qs(p.position_source)},
+                      {QStringLiteral("thickness_ratio"), p.thickness_ratio},
+                      {QStringLiteral("condition"), num(p.condition)},
+                      {QStringLiteral("sigma_mm"), p.sigma_mm},
+                      {QStringLiteral("predicted_sd_mm"), num(p.predicted_sd_mm)},
+                      {QStringLiteral("more_samples_needed"), p.more_samples_needed},
+                      {QStringLiteral("target_reachable"), p.target_reachable},
+                      {QStringLiteral("next_direction"), vec(p.next_direction)},
+                      {QStringLiteral("next_pose_mm"), vec(p.next_pose_mm)},
+                      {QStringLiteral("sd_after_next_mm"), num(p.sd_after_next_mm)}};
     point[QStringLiteral("taught")] = p.taught;
     point[QStringLiteral("estimate")] = QString::fromLatin1(calib::estimateStateName(p.estimate));
     point[QStringLiteral("target_reached")] = p.target_reached;

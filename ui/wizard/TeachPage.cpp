@@ -471,10 +471,10 @@ void TeachPage::refreshGuidance() {
       if (pg.robot == robot() && pg.point == point()) g = &pg;
   if (!g) {
     quality_->setValue(0);
-    guidance_->setText(
-        taught == 0
-            ? tr("No samples yet: teach at least %n, spread over the reach shell.", nullptr, rule.min_usable_samples)
-            : tr("%n sample(s) taught; the guidance follows when they are evaluated.", nullptr, taught));
+    guidance_->setText(taught == 0 ? tr("No samples yet: teach at least %n, spread over the reach shell.",
+                                        nullptr, rule.min_usable_samples)
+                                   : tr("%n sample(s) taught; the guidance follows when they are evaluated.",
+                                        nullptr, taught));
     return;
   }
   using calib::EstimateState;
@@ -538,10 +538,11 @@ void TeachPage::refreshGuidance() {
                   .arg(bearingWords(g->next_vertical, g->next_lateral), mm(t.x(), 0), mm(t.y(), 0),
                        mm(t.z(), 0), mm(g->next_step_mm, 0));
     else
-      text += tr("Samples are missing %1: next pose about X %2, Y %3, Z %4 mm (robot base frame).")
-                  .arg(bearingWords(g->next_vertical, g->next_lateral), mm(t.x(), 0), mm(t.y(), 0),
-                       mm(t.z(), 0));
-    if (!g->fitted) text += QLatin1Char(' ') + tr("The exit's place is estimated from this robot's other points.");
+      text +=
+          tr("Samples are missing %1: next pose about X %2, Y %3, Z %4 mm (robot base frame).")
+              .arg(bearingWords(g->next_vertical, g->next_lateral), mm(t.x(), 0), mm(t.y(), 0), mm(t.z(), 0));
+    if (!g->fitted)
+      text += QLatin1Char(' ') + tr("The exit's place is estimated from this robot's other points.");
   }
   if (g->fitted && g->thickness_ratio < 0.15)
     text += QLatin1Char('\n') + tr("The teach points lie close to one plane: vary the height.");

@@ -208,7 +208,8 @@ TEST_CASE("Samples in use: rejected, outlier, stale and validation samples do no
   CHECK(advised);  // and in the singular
 }
 
-TEST_CASE("One bad sample among the first few: the estimate is unreliable, no hundreds of samples", "[guidance]") {
+TEST_CASE("One bad sample among the first few: the estimate is unreliable, no hundreds of samples",
+          "[guidance]") {
   testing::CellSpec spec;
   spec.seed = 5;
   spec.samples_per_point = 10;
@@ -321,7 +322,8 @@ TEST_CASE("A last pose far from the shell gives a waypoint a step toward it", "[
 }
 
 TEST_CASE("The direction that lacks samples, in words", "[guidance]") {
-  CHECK(bearingText(Vertical::Above, Lateral::Left) == "above and to the left of the exit (seen from the robot)");
+  CHECK(bearingText(Vertical::Above, Lateral::Left) ==
+        "above and to the left of the exit (seen from the robot)");
   CHECK(bearingText(Vertical::Level, Lateral::Right) ==
         "to the right of the exit, at its height (seen from the robot)");
   CHECK(bearingText(Vertical::Above, Lateral::Ahead) == "above the exit, toward the robot");

@@ -165,12 +165,13 @@ TEST_CASE("The demo flow end to end: teach 3 points x 2 robots over Modbus TCP, 
       if (point == 1 && robot == 0) {
         // The instruction states the rule the meter applies.
         const std::string instruction = find<QLabel>(&w, "instruction")->text().toStdString();
-        CHECK_THAT(instruction, Catch::Contains("to 10 or more poses 300-950 mm from the cable exit") &&
-                                    Catch::Contains("done with 10 samples in use and an sd of at most 0.3 mm"));
+        CHECK_THAT(instruction,
+                   Catch::Contains("to 10 or more poses 300-950 mm from the cable exit") &&
+                       Catch::Contains("done with 10 samples in use and an sd of at most 0.3 mm"));
       }
       for (int j = 0; j <= 10; ++j) {
-        INFO("point " << point << " robot " << robot << " after " << j << " samples: "
-                      << find<QLabel>(&w, "captureFeedback")->text().toStdString());
+        INFO("point " << point << " robot " << robot << " after " << j
+                      << " samples: " << find<QLabel>(&w, "captureFeedback")->text().toStdString());
         if (j > 0 || point > 1) {
           const std::string g = guidanceNow(&w, c);
           INFO(g);
@@ -199,17 +200,19 @@ TEST_CASE("The demo flow end to end: teach 3 points x 2 robots over Modbus TCP, 
           }
           if (point == 1 && robot == 0 && j == 3)
             CHECK_THAT(g, Catch::Contains("3 samples in use.") &&
-                              Catch::Contains("No estimate yet: teach at least 7 more samples; 10 in use are needed."));
+                              Catch::Contains(
+                                  "No estimate yet: teach at least 7 more samples; 10 in use are needed."));
           if (point == 1 && robot == 0 && j == 5) {
             CHECK_THAT(g, Catch::Contains("5 samples in use") && Catch::Contains("not reliable yet") &&
-                              Catch::Contains("Samples are missing") && Catch::Contains("from the last pose"));
+                              Catch::Contains("Samples are missing") &&
+                              Catch::Contains("from the last pose"));
             CHECK(find<QProgressBar>(&w, "qualityMeter")->value() <= 50);
           }
           if (point == 1 && robot == 0 && j == 10) {
             REQUIRE(pg);
-            const std::string count =
-                pg->samples == 10 ? std::string("10 samples in use.")
-                                  : std::to_string(pg->samples) + " samples in use of 10 taught.";
+            const std::string count = pg->samples == 10
+                                          ? std::string("10 samples in use.")
+                                          : std::to_string(pg->samples) + " samples in use of 10 taught.";
             CHECK_THAT(g, Catch::Contains(count));
             if (!pg->target_reached) CHECK_THAT(g, Catch::Contains("more"));
           }
