@@ -6,6 +6,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -312,4 +314,44 @@ TEST_CASE("solve reports uncertainty, a point of use, validation and a Monte Car
   CHECK_THAT(text.out, Catch::Contains("twice as far apart"));
   CHECK(run("solve --input " + shared("mao2023/dual_robot.csv") + " --point-of-use 1,2").code == 2);
   CHECK(run("solve --input " + shared("mao2023/dual_robot.csv") + " --monte-carlo abc").code == 2);
+}
+
+TEST_CASE("plan --json: next poses a robot can reach, and the rule counted over samples in use", "[cli]") {
+  const auto r = run("plan --input " + shared("mao2023/dual_robot.csv") + " --reference KUKA --json");
+  REQUIRE(r.code == 0);
+  const QJsonObject plan = QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object();
+  const int min_usable = plan[QStringLiteral("min_usable_samples")].toInt();
+  const double max_step = plan[QStringLiteral("max_step_mm")].toDouble();
+  const QJsonArray shell = plan[QStringLiteral("shell_mm")].toArray();
+  REQUIRE(min_usable >= 10);  // the instruction says ten or more
+  REQUIRE(max_step > 0);
+  const auto vec = [](const QJsonValue& v) {
+    const QJsonArray a = v.toArray();
+    return std::array<double, 3>{a[0].toDouble(), a[1].toDouble(), a[2].toDouble()};
+  };
+  int fitted = 0;
+  for (const QJsonValue& pv : plan[QStringLiteral("points")].toArray()) {
+    const QJsonObject p = pv.toObject();
+    INFO(p[QStringLiteral("robot")].toString().toStdString()
+         << " point " << p[QStringLiteral("point")].toInt());
+    const int in_use = p[QStringLiteral("samples")].toInt();
+    CHECK(in_use <= p[QStringLiteral("taught")].toInt());
+    if (in_use < min_usable) CHECK_FALSE(p[QStringLiteral("target_reached")].toBool());
+    if (!p[QStringLiteral("fitted")].toBool()) continue;
+    ++fitted;
+    const auto next = vec(p[QStringLiteral("next_pose_mm")]), exit = vec(p[QStringLiteral("position_mm")]);
+    const auto last = vec(p[QStringLiteral("last_pose_mm")]);
+    CHECK(next[2] > 0);  // above the robot's base plane, not in the floor
+    double from_exit = 0, step = 0;
+    for (int k = 0; k < 3; ++k) {
+      from_exit += (next[k] - exit[k]) * (next[k] - exit[k]);
+      step += (next[k] - last[k]) * (next[k] - last[k]);
+    }
+    CHECK(std::sqrt(step) <= max_step + 1e-6);
+    if (!p[QStringLiteral("next_is_waypoint")].toBool()) {
+      CHECK(std::sqrt(from_exit) >= shell[0].toDouble() - 1e-6);
+      CHECK(std::sqrt(from_exit) <= shell[1].toDouble() + 1e-6);
+    }
+  }
+  CHECK(fitted == 6);
 }
