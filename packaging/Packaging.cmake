@@ -24,6 +24,9 @@ if(WIRECAL_GZIP)
 else()
   install(FILES ${CMAKE_BINARY_DIR}/man/wirecal-cli.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 endif()
+# Sample data: the paper's measurements (CC BY 4.0), which `wirecal-cli solve` can be tried on and
+# wirecal-bench finds next to an installed program.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/data/mao2023 DESTINATION ${CMAKE_INSTALL_DATADIR}/wirecal/data)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/wirecal)
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/linux/copyright DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/wirecal)
 
