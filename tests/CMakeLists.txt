@@ -1,9 +1,10 @@
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
-set(WIRECAL_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
-    "The shared reference folder (data sets of the paper and of RobotCali)")
-get_filename_component(WIRECAL_SHARED_DIR "${WIRECAL_SHARED_DIR}" ABSOLUTE)
+# The real data sets, in the project's tree with their provenance notes (support/DataSets.h): the
+# paper's measurements are sample data installed with WireCal, RobotCali is a test fixture only.
+set(WIRECAL_PAPER_DATA_DIR "${PROJECT_SOURCE_DIR}/resources/data/mao2023")
+set(WIRECAL_ROBOTCALI_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data/robotcali")
 
 # One Catch2 main for all test executables.
 add_library(wirecal_catch_main STATIC catch_main.cpp)
@@ -23,7 +24,8 @@ function(wirecal_add_test name label)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE wirecal_catch_main ${ARG_LIBS} WireCal::flags)
   target_compile_definitions(${name} PRIVATE
-    WIRECAL_SHARED_DIR="${WIRECAL_SHARED_DIR}"
+    WIRECAL_PAPER_DATA_DIR="${WIRECAL_PAPER_DATA_DIR}"
+    WIRECAL_ROBOTCALI_DATA_DIR="${WIRECAL_ROBOTCALI_DATA_DIR}"
     WIRECAL_CLI_PATH="$<TARGET_FILE:wirecal-cli>")
   catch_discover_tests(${name} TEST_PREFIX "${label}: " PROPERTIES LABELS ${label})
 endfunction()
@@ -44,6 +46,6 @@ endif()
 # The Debian package: built from this tree with CPack, unpacked and run (packaging/Packaging.cmake).
 if(WIRECAL_BUILD_GUI AND NOT WIN32)
   add_test(NAME packaging.deb COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/packaging/deb_test.sh ${CMAKE_BINARY_DIR}
-                                      ${WIRECAL_SHARED_DIR})
+                                      ${WIRECAL_PAPER_DATA_DIR})
   set_tests_properties(packaging.deb PROPERTIES LABELS packaging TIMEOUT 600 RUN_SERIAL ON)
 endif()

@@ -17,19 +17,18 @@
 #include <string>
 
 #include "geometry/Conventions.h"
+#include "support/DataSets.h"
 #include "support/Process.h"
 #include "support/SyntheticCell.h"
 #include "support/TempDir.h"
 
 namespace {
 using Run = wirecal::testing::CommandResult;
+using wirecal::testing::paperData;
+using wirecal::testing::robotCaliData;
 
 Run run(const std::string& args) {
   return wirecal::testing::runCommand(std::string(WIRECAL_CLI_PATH) + " " + args);
-}
-
-std::string shared(const std::string& rel) {
-  return std::string(WIRECAL_SHARED_DIR) + "/data/" + rel;
 }
 
 std::string writeTemp(const std::string& name, const std::string& text) {
@@ -55,8 +54,8 @@ TEST_CASE("Output that cannot be written is a failure with a message, never a si
   }
   // Every write to /dev/full fails with ENOSPC, as on a full disk.
   for (const std::string& args :
-       {"solve --input " + shared("mao2023/dual_robot.csv"),
-        "solve --json --input " + shared("mao2023/dual_robot.csv"), std::string("--help")}) {
+       {"solve --input " + paperData("dual_robot.csv"), "solve --json --input " + paperData("dual_robot.csv"),
+        std::string("--help")}) {
     INFO(args);
     const auto r =
         wirecal::testing::runCommand("(" + std::string(WIRECAL_CLI_PATH) + " " + args + " > /dev/full)");
@@ -73,14 +72,14 @@ TEST_CASE("--help after a command prints the usage", "[cli]") {
     CHECK_THAT(r.out, Catch::Contains("usage:") && Catch::Contains("wirecal-cli solve --input FILE"));
   }
   // As an option's value it is a value: judged by the command, not taken for help.
-  const auto name = run("export --input " + shared("mao2023/dual_robot.csv") +
+  const auto name = run("export --input " + paperData("dual_robot.csv") +
                         " --robot ABB --what pose --format kuka --name -h");
   CHECK(name.code == 2);
   CHECK_THAT(name.out, Catch::Contains("--name may hold letters, digits and underscores only"));
 }
 
 TEST_CASE("solve prints the ABB pose in the KUKA frame with rejected samples and warnings", "[cli]") {
-  const auto r = run("solve --input " + shared("mao2023/dual_robot.csv") + " --reference KUKA");
+  const auto r = run("solve --input " + paperData("dual_robot.csv") + " --reference KUKA");
   CHECK(r.code == 0);
   CHECK_THAT(r.out, Catch::Contains("T_KUKA_ABB"));
   CHECK_THAT(r.out, Catch::Contains("rejected: 6 (stale"));
@@ -88,7 +87,7 @@ TEST_CASE("solve prints the ABB pose in the KUKA frame with rejected samples and
 }
 
 TEST_CASE("solve --json prints the wirecal.result/1 schema", "[cli]") {
-  const auto r = run("solve --input " + shared("mao2023/dual_robot.csv") + " --reference KUKA --json");
+  const auto r = run("solve --input " + paperData("dual_robot.csv") + " --reference KUKA --json");
   REQUIRE(r.code == 0);
   for (const char* key : {"\"schema\": \"wirecal.result/1\"",
                           "\"reference\": \"KUKA\"",
@@ -155,11 +154,11 @@ TEST_CASE("Too few samples, an unknown reference and bad flags exit 2", "[cli]")
   auto r = run("solve --input " + writeTemp("few.csv", few));
   CHECK(r.code == 2);
   CHECK_THAT(r.out, Catch::Contains("at least 4"));
-  r = run("solve --input " + shared("mao2023/dual_robot.csv") + " --reference FANUC");
+  r = run("solve --input " + paperData("dual_robot.csv") + " --reference FANUC");
   CHECK(r.code == 2);
   CHECK_THAT(r.out, Catch::Contains("FANUC"));
   CHECK_THAT(r.out, Catch::Contains("ABB, KUKA"));
-  r = run("solve --input " + shared("mao2023/dual_robot.csv") + " --frame-method magic");
+  r = run("solve --input " + paperData("dual_robot.csv") + " --frame-method magic");
   CHECK(r.code == 2);
   r = run("solve");
   CHECK(r.code == 2);
@@ -182,7 +181,7 @@ TEST_CASE("Collinear calibration points exit 1: the computation ran but failed",
 
 TEST_CASE("A solve that fails on stale readings says so, and its JSON still names every robot", "[cli]") {
   // The paper's dual file with one raw sensor word on every sample: a sensor stuck on one value.
-  std::ifstream in(shared("mao2023/dual_robot.csv"));
+  std::ifstream in(paperData("dual_robot.csv"));
   std::string line, text;
   while (std::getline(in, line))
     text += line + (line.empty() || line[0] == '#' ? "" : line[0] == 'r' ? ",raw" : ",0x4416 0x1234") + "\n";
@@ -208,7 +207,7 @@ TEST_CASE("A solve that fails on stale readings says so, and its JSON still name
 }
 
 TEST_CASE("A one-point file solves and says why there is no tool frame", "[cli]") {
-  const auto r = run("solve --input " + shared("robotcali/irb120_single_point.csv"));
+  const auto r = run("solve --input " + robotCaliData("irb120_single_point.csv"));
   CHECK(r.code == 0);
   CHECK_THAT(r.out, Catch::Contains("no tool frame"));
   CHECK_THAT(r.out, Catch::Contains("951"));
@@ -302,22 +301,22 @@ TEST_CASE("tcp finds the tool offset in every brand's convention", "[cli][tcp]")
 }
 
 TEST_CASE("solve reports uncertainty, a point of use, validation and a Monte Carlo spread", "[cli]") {
-  const auto r = run("solve --input " + shared("mao2023/dual_robot.csv") +
+  const auto r = run("solve --input " + paperData("dual_robot.csv") +
                      " --reference KUKA --point-of-use 1500,0,300 --monte-carlo 12 --json");
   REQUIRE(r.code == 0);
   for (const char* key : {"\"uncertainty\"", "\"tool\"", "\"robot_origin\"", "\"point_of_use\"", "\"r95_mm\"",
                           "\"validation\"", "\"monte_carlo\"", "\"uncertainty_advice\""})
     CHECK_THAT(r.out, Catch::Contains(key));
   CHECK_THAT(r.out, Catch::Contains("monte carlo: 12/12"));  // progress on stderr
-  const auto text = run("solve --input " + shared("mao2023/dual_robot.csv") + " --reference KUKA");
+  const auto text = run("solve --input " + paperData("dual_robot.csv") + " --reference KUKA");
   CHECK_THAT(text.out, Catch::Contains("lever arm"));
   CHECK_THAT(text.out, Catch::Contains("twice as far apart"));
-  CHECK(run("solve --input " + shared("mao2023/dual_robot.csv") + " --point-of-use 1,2").code == 2);
-  CHECK(run("solve --input " + shared("mao2023/dual_robot.csv") + " --monte-carlo abc").code == 2);
+  CHECK(run("solve --input " + paperData("dual_robot.csv") + " --point-of-use 1,2").code == 2);
+  CHECK(run("solve --input " + paperData("dual_robot.csv") + " --monte-carlo abc").code == 2);
 }
 
 TEST_CASE("plan --json: next poses a robot can reach, and the rule counted over samples in use", "[cli]") {
-  const auto r = run("plan --input " + shared("mao2023/dual_robot.csv") + " --reference KUKA --json");
+  const auto r = run("plan --input " + paperData("dual_robot.csv") + " --reference KUKA --json");
   REQUIRE(r.code == 0);
   const QJsonObject plan = QJsonDocument::fromJson(QByteArray::fromStdString(r.out)).object();
   const int min_usable = plan[QStringLiteral("min_usable_samples")].toInt();

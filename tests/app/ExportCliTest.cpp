@@ -14,6 +14,7 @@
 #include <random>
 #include <sstream>
 
+#include "support/DataSets.h"
 #include "support/Process.h"
 #include "support/TempDir.h"
 
@@ -25,7 +26,7 @@ namespace {
 
 const std::string kCli = WIRECAL_CLI_PATH;
 const std::string kDecoder = std::string(WIRECAL_TEST_SOURCE_DIR) + "/../tools/decode_export.py";
-const std::string kDual = std::string(WIRECAL_SHARED_DIR) + "/data/mao2023/dual_robot.csv";
+const std::string kDual = wirecal::testing::paperData("dual_robot.csv");
 
 fs::path tempDir() {
   return wirecal::testing::freshTempDir("wirecal-export-test");

@@ -11,6 +11,7 @@
 
 #include "exporters/Exporters.h"
 #include "store/Store.h"
+#include "support/DataSets.h"
 #include "support/Process.h"
 #include "support/TempDir.h"
 
@@ -20,7 +21,7 @@ namespace fs = std::filesystem;
 
 namespace {
 const std::string kCli = WIRECAL_CLI_PATH;
-const std::string kDual = std::string(WIRECAL_SHARED_DIR) + "/data/mao2023/dual_robot.csv";
+const std::string kDual = wirecal::testing::paperData("dual_robot.csv");
 
 fs::path freshDir(const std::string& name) {
   return wirecal::testing::freshTempDir("wirecal-session-cli-" + name);

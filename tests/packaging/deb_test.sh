@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The Debian package as a user gets it: built with CPack from this build tree, unpacked with
 # dpkg-deb -x (no root, no install), its programs run from there, its metadata read back.
-# usage: deb_test.sh BUILD_DIR SHARED_DIR
+# usage: deb_test.sh BUILD_DIR PAPER_DATA_DIR (the source tree's resources/data/mao2023)
 set -euo pipefail
 build=$1
-shared=$2
+paper_data=$2
 work=$(mktemp -d "${TMPDIR:-/tmp}/wirecal-deb-test.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -21,9 +21,17 @@ for f in usr/bin/wirecal usr/bin/wirecal-cli usr/bin/wirecal-sensor-sim \
          usr/share/icons/hicolor/scalable/apps/wirecal.svg usr/share/icons/hicolor/256x256/apps/wirecal.png \
          usr/share/icons/hicolor/48x48/apps/wirecal.png \
          usr/share/wirecal/translations/wirecal_de.qm usr/share/wirecal/translations/wirecal_zh_CN.qm \
-         usr/share/man/man1/wirecal-cli.1.gz usr/share/doc/wirecal/copyright; do
+         usr/share/man/man1/wirecal-cli.1.gz usr/share/doc/wirecal/copyright \
+         usr/share/wirecal/data/mao2023/README.md; do
   [ -s "$root/$f" ] || fail "$f is missing from the package"
 done
+# The sample data (the paper's measurements) is installed as it is in the source tree; RobotCali,
+# which states no licence, is not shipped.
+for f in "$paper_data"/*.csv; do
+  cmp -s "$f" "$root/usr/share/wirecal/data/mao2023/$(basename "$f")" ||
+    fail "usr/share/wirecal/data/mao2023/$(basename "$f") is missing from the package or differs from $f"
+done
+[ ! -e "$root/usr/share/wirecal/data/robotcali" ] || fail "the package ships the RobotCali test data"
 grep -q '^Exec=wirecal$' "$root/usr/share/applications/wirecal.desktop" || fail "desktop entry: no Exec=wirecal"
 grep -q '^Icon=wirecal$' "$root/usr/share/applications/wirecal.desktop" || fail "desktop entry: no Icon=wirecal"
 if command -v desktop-file-validate > /dev/null; then desktop-file-validate "$root/usr/share/applications/wirecal.desktop"; fi
@@ -38,7 +46,7 @@ done
 version=$("$root/usr/bin/wirecal-cli" --version)
 echo "wirecal-cli --version: $version"
 [[ $version == *"$(dpkg-deb -f "$deb" Version)"* ]] || fail "--version does not match the package version"
-"$root/usr/bin/wirecal-cli" solve --input "$shared/data/mao2023/dual_robot.csv" --reference KUKA --json \
+"$root/usr/bin/wirecal-cli" solve --input "$root/usr/share/wirecal/data/mao2023/dual_robot.csv" --reference KUKA --json \
   > "$work/solve.json" 2> "$work/solve.err" || { cat "$work/solve.err"; fail "the packaged solve failed"; }
 grep -q '"T_reference_robot"' "$work/solve.json" || fail "the packaged solve printed no pose"
 python3 - "$work/solve.json" <<'PY'

@@ -17,15 +17,18 @@
 #include "calib/Text.h"
 #include "session/CsvImport.h"
 #include "session/History.h"
+#include "support/DataSets.h"
 #include "support/SyntheticCell.h"
 
 using namespace wirecal;
 using namespace wirecal::calib;
+using wirecal::testing::paperData;
+using wirecal::testing::robotCaliData;
 
 namespace {
 
-Problem load(const std::string& rel) {
-  auto r = session::importMeasurementCsvFile(std::string(WIRECAL_SHARED_DIR) + "/data/" + rel);
+Problem load(const std::string& path) {
+  auto r = session::importMeasurementCsvFile(path);
   REQUIRE(std::holds_alternative<session::Session>(r));
   auto p = std::get<session::Session>(r).toProblem("");
   REQUIRE(p.has_value());
@@ -141,7 +144,7 @@ TEST_CASE("Every message code has a name and an English text", "[message]") {
 }
 
 TEST_CASE("The paper's two robots: the messages and their numbers", "[message][paper]") {
-  const auto res = solveCalibration(load("mao2023/dual_robot.csv"), CalibrationOptions{});
+  const auto res = solveCalibration(load(paperData("dual_robot.csv")), CalibrationOptions{});
   REQUIRE(res.ok());
   const auto codes = checkResult(res);
   CHECK(res.status_message.code == MessageCode::Solved);
@@ -216,7 +219,7 @@ TEST_CASE("The paper's two robots: the messages and their numbers", "[message][p
 
 TEST_CASE("The paper's data with a point of use, in paper mode, single robot and RobotCali",
           "[message][paper]") {
-  const Problem dual = load("mao2023/dual_robot.csv");
+  const Problem dual = load(paperData("dual_robot.csv"));
   CalibrationOptions o;
   o.point_of_use_mm = Vec3(1200, 0, 300);
   auto codes = checkResult(solveCalibration(dual, o));
@@ -231,7 +234,7 @@ TEST_CASE("The paper's data with a point of use, in paper mode, single robot and
   CHECK(codes.count(MessageCode::PaperNotRigid) == 1);
   CHECK(codes.count(MessageCode::PointCoplanarMirror) == 1);
 
-  const auto single = solveCalibration(load("mao2023/single_robot.csv"), CalibrationOptions{});
+  const auto single = solveCalibration(load(paperData("single_robot.csv")), CalibrationOptions{});
   REQUIRE(single.ok());
   codes = checkResult(single);
   CHECK(codes.count(MessageCode::RejectedSamples) == 1);
@@ -245,7 +248,7 @@ TEST_CASE("The paper's data with a point of use, in paper mode, single robot and
       (w.cause[0].code == MessageCode::PointCoplanar || w.cause[0].code == MessageCode::PointCoplanarMirror));
   CHECK(w.cause[0].point == 1);
 
-  const auto one = solveCalibration(load("robotcali/irb120_single_point.csv"), CalibrationOptions{});
+  const auto one = solveCalibration(load(robotCaliData("irb120_single_point.csv")), CalibrationOptions{});
   REQUIRE(one.ok());
   codes = checkResult(one);
   CHECK(codes.count(MessageCode::RobotNoToolFrame) == 1);

@@ -7,13 +7,16 @@
 
 #include "calib/Calibration.h"
 #include "session/CsvImport.h"
+#include "support/DataSets.h"
 
 using namespace wirecal;
 using namespace wirecal::calib;
+using wirecal::testing::paperData;
+using wirecal::testing::robotCaliData;
 
 namespace {
-Problem load(const std::string& rel, const std::string& reference = "") {
-  auto r = session::importMeasurementCsvFile(std::string(WIRECAL_SHARED_DIR) + "/data/" + rel);
+Problem load(const std::string& path, const std::string& reference = "") {
+  auto r = session::importMeasurementCsvFile(path);
   REQUIRE(std::holds_alternative<session::Session>(r));
   auto p = std::get<session::Session>(r).toProblem(reference);
   REQUIRE(p.has_value());
@@ -41,7 +44,7 @@ const Vec3 kPublished[3] = {Vec3(1557.915, -172.479, 293.644), Vec3(1549.650, -1
 }  // namespace
 
 TEST_CASE("Paper single robot, samples 1-7: the published points, nothing rejected", "[paper]") {
-  const Problem pb = keepSamples(load("mao2023/single_robot.csv"), 1, 7);
+  const Problem pb = keepSamples(load(paperData("single_robot.csv")), 1, 7);
   for (FrameMethod m : {FrameMethod::Joint, FrameMethod::Paper}) {
     INFO("frame method " << frameMethodName(m));
     const auto res = solveWith(pb, m);
@@ -56,7 +59,7 @@ TEST_CASE("Paper single robot, samples 1-7: the published points, nothing reject
 }
 
 TEST_CASE("Paper single robot, samples 1-7: paper mode gives the published H_B1^G", "[paper]") {
-  const auto res = solveWith(keepSamples(load("mao2023/single_robot.csv"), 1, 7), FrameMethod::Paper);
+  const auto res = solveWith(keepSamples(load(paperData("single_robot.csv")), 1, 7), FrameMethod::Paper);
   REQUIRE(res.ok());
   REQUIRE(res.robots[0].has_tool_frame);
   const double published[3][4] = {
@@ -75,7 +78,7 @@ TEST_CASE("Paper single robot, samples 1-7: paper mode gives the published H_B1^
 }
 
 TEST_CASE("Paper single robot, samples 8-14: point 1 is warned about", "[paper]") {
-  const auto res = solveWith(keepSamples(load("mao2023/single_robot.csv"), 8, 14), FrameMethod::Joint);
+  const auto res = solveWith(keepSamples(load(paperData("single_robot.csv")), 8, 14), FrameMethod::Joint);
   REQUIRE(res.ok());
   const auto& p1 = res.robots[0].points[0];
   CHECK_FALSE(p1.fit.warnings.empty());
@@ -89,7 +92,7 @@ TEST_CASE("Paper single robot, samples 8-14: point 1 is warned about", "[paper]"
 }
 
 TEST_CASE("Paper dual robot: solves with reference KUKA and reports its faulty samples", "[paper]") {
-  const Problem pb = load("mao2023/dual_robot.csv", "KUKA");
+  const Problem pb = load(paperData("dual_robot.csv"), "KUKA");
   const auto res = solveWith(pb, FrameMethod::Joint);
   REQUIRE(res.ok());
   const auto* abb = res.findRobot("ABB");
@@ -126,7 +129,7 @@ TEST_CASE("Paper dual robot: solves with reference KUKA and reports its faulty s
 
 TEST_CASE("RobotCali IRB 120: one point, its gross fault found, no tool frame and why",
           "[paper][robotcali]") {
-  const Problem pb = load("robotcali/irb120_single_point.csv");
+  const Problem pb = load(robotCaliData("irb120_single_point.csv"));
   const auto res = solveWith(pb, FrameMethod::Joint);
   REQUIRE(res.ok());
   REQUIRE(res.robots.size() == 1);

@@ -16,6 +16,7 @@
 #include "calib/TaskGroup.h"
 #include "session/CsvImport.h"
 #include "session/ResultJson.h"
+#include "support/DataSets.h"
 #include "support/SyntheticCell.h"
 
 using namespace wirecal;
@@ -174,8 +175,7 @@ TEST_CASE("task group: a waiting caller runs the queued tasks of a nested group"
 }
 
 TEST_CASE("task group: a solve on several threads equals the solve on one, to the last bit", "[taskgroup]") {
-  auto imported =
-      session::importMeasurementCsvFile(std::string(WIRECAL_SHARED_DIR) + "/data/mao2023/dual_robot.csv");
+  auto imported = session::importMeasurementCsvFile(testing::paperData("dual_robot.csv"));
   REQUIRE(std::holds_alternative<session::Session>(imported));
   const Problem paper = std::get<session::Session>(imported).toProblem("KUKA").value();
   testing::CellSpec spec = testing::CellSpec::threeRobots();

@@ -13,6 +13,7 @@
 
 #include "session/CsvExport.h"
 #include "session/CsvImport.h"
+#include "support/DataSets.h"
 #include "support/TempDir.h"
 
 using wirecal::session::ImportError;
@@ -22,15 +23,13 @@ using wirecal::session::ImportResult;
 using wirecal::session::Session;
 using wirecal::session::sessionToCsv;
 using wirecal::session::Vec3;
+using wirecal::testing::paperData;
+using wirecal::testing::robotCaliData;
 using wirecal::testing::TempFile;
 
 namespace {
 
 const std::string kHeader = "robot,point,sample,wire_length_mm,x_mm,y_mm,z_mm\n";
-
-std::string sharedFile(const std::string& relative) {
-  return std::string(WIRECAL_SHARED_DIR) + "/" + relative;
-}
 
 ImportResult parse(const std::string& text, const std::string& source = "test.csv") {
   std::istringstream in(text);
@@ -128,10 +127,10 @@ void checkSameSession(const Session& a, const Session& b) {
 
 }  // namespace
 
-// ---- the shared data sets ---------------------------------------------------------------------------
+// ---- the real data sets ------------------------------------------------------------------------------
 
 TEST_CASE("the paper's dual-robot file imports with all its samples", "[csv][data]") {
-  const Session s = expectSession(importMeasurementCsvFile(sharedFile("data/mao2023/dual_robot.csv")));
+  const Session s = expectSession(importMeasurementCsvFile(paperData("dual_robot.csv")));
   CHECK(s.name == "dual_robot");
   REQUIRE(s.robots.size() == 2);
   CHECK(s.robots[0].name == "ABB");
@@ -178,7 +177,7 @@ TEST_CASE("the paper's dual-robot file imports with all its samples", "[csv][dat
 }
 
 TEST_CASE("the paper's single-robot file imports", "[csv][data]") {
-  const Session s = expectSession(importMeasurementCsvFile(sharedFile("data/mao2023/single_robot.csv")));
+  const Session s = expectSession(importMeasurementCsvFile(paperData("single_robot.csv")));
   CHECK(s.name == "single_robot");
   REQUIRE(s.robots.size() == 1);
   CHECK(s.robots[0].name == "ABB");
@@ -190,8 +189,7 @@ TEST_CASE("the paper's single-robot file imports", "[csv][data]") {
 }
 
 TEST_CASE("the RobotCali file imports with its joint angles as notes", "[csv][data]") {
-  const Session s =
-      expectSession(importMeasurementCsvFile(sharedFile("data/robotcali/irb120_single_point.csv")));
+  const Session s = expectSession(importMeasurementCsvFile(robotCaliData("irb120_single_point.csv")));
   CHECK(s.name == "irb120_single_point");
   REQUIRE(s.robots.size() == 1);
   CHECK(s.robots[0].name == "IRB120");
@@ -221,7 +219,7 @@ TEST_CASE("the RobotCali file imports with its joint angles as notes", "[csv][da
 // ---- format tolerance ---------------------------------------------------------------------------------
 
 TEST_CASE("column order does not matter", "[csv]") {
-  const std::string text = readFile(sharedFile("data/mao2023/dual_robot.csv"));
+  const std::string text = readFile(paperData("dual_robot.csv"));
   const Session original = expectSession(text);
   const std::vector<std::vector<std::size_t>> perms = {
       {6, 5, 4, 3, 2, 1, 0}, {3, 0, 4, 1, 5, 2, 6}, {4, 5, 6, 0, 1, 2, 3}, {2, 1, 0, 3, 6, 5, 4}};
@@ -683,7 +681,7 @@ TEST_CASE("error: text that is not UTF-8", "[csv][error]") {
 }
 
 TEST_CASE("an error anywhere means no session", "[csv][error]") {
-  std::string text = readFile(sharedFile("data/mao2023/dual_robot.csv"));
+  std::string text = readFile(paperData("dual_robot.csv"));
   text += "KUKA,3,11,467.7814,1625.95,461.11,abc\n";
   const ImportResult r = parse(text);
   REQUIRE(std::holds_alternative<ImportError>(r));

@@ -5,6 +5,7 @@
 
 #include "session/CsvImport.h"
 #include "session/Session.h"
+#include "support/DataSets.h"
 
 using wirecal::session::CalibrationPoint;
 using wirecal::session::Robot;
@@ -173,8 +174,8 @@ TEST_CASE("toProblem keeps the input order of equal sample numbers", "[session]"
 }
 
 TEST_CASE("toProblem of the paper's dual-robot measurements", "[session][data]") {
-  const auto result = wirecal::session::importMeasurementCsvFile(std::string(WIRECAL_SHARED_DIR) +
-                                                                 "/data/mao2023/dual_robot.csv");
+  const auto result =
+      wirecal::session::importMeasurementCsvFile(wirecal::testing::paperData("dual_robot.csv"));
   REQUIRE(std::holds_alternative<Session>(result));
   const Session& s = std::get<Session>(result);
   const auto p = s.toProblem("KUKA");
