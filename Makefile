@@ -1,6 +1,5 @@
 # Thin wrapper: the README's two commands. CMake presets do the real work.
 JOBS ?= $(shell nproc)
-SHARED ?= $(abspath ../shared)
 
 .PHONY: all deps build-release build-dev run test asan tsan clean format package
 
@@ -18,11 +17,11 @@ build-dev: deps
 	cmake --build --preset dev -j $(JOBS)
 
 # The wizard on the demo: a simulated sensor and cell, no hardware needed. Without a display, the
-# command line solves the paper's dual-robot data instead.
+# command line solves the paper's dual-robot data (the sample data in resources/data) instead.
 run: build-release
 	@if [ -n "$$DISPLAY$$WAYLAND_DISPLAY" ]; then ./build/release/app/wirecal --demo; \
 	else echo "make run: no display; solving the paper's data with wirecal-cli instead"; \
-	./build/release/app/wirecal-cli solve --input $(SHARED)/data/mao2023/dual_robot.csv --reference KUKA; fi
+	./build/release/app/wirecal-cli solve --input resources/data/mao2023/dual_robot.csv --reference KUKA; fi
 
 test: build-dev fuzz
 	ctest --preset dev -j $(JOBS)
