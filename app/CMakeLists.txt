@@ -9,7 +9,8 @@ install(TARGETS wirecal-cli RUNTIME DESTINATION bin)
 
 add_executable(wirecal-bench bench/main.cpp bench/RobustBench.cpp bench/SensorBench.cpp)
 target_link_libraries(wirecal-bench PRIVATE WireCal::session WireCal::calib WireCal::sensor WireCal::test_support WireCal::flags)
-target_compile_definitions(wirecal-bench PRIVATE WIRECAL_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+# The sample data: next to the installed program (share/wirecal/data) or in this source tree.
+target_compile_definitions(wirecal-bench PRIVATE WIRECAL_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/resources/data")
 
 add_executable(wirecal-sensor-sim sim/main.cpp)
 target_link_libraries(wirecal-sensor-sim PRIVATE WireCal::sensor WireCal::flags)

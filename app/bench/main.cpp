@@ -5,12 +5,15 @@
 // (a synthetic two-robot cell with N samples per point), accuracy/METHOD (RMS error at the tool of each frame
 // method over seeded synthetic cells, as a ratio to the Cramer-Rao bound), robust/layout_* (fault detection
 // of the point fit, see RobustBench.h), tcp/6_poses.
+// The paper's data is read from $WIRECAL_DATA_DIR when set, else from share/wirecal/data next to the
+// installed program (bin/../share/wirecal/data), else from the source tree's resources/data.
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <random>
@@ -84,9 +87,33 @@ std::vector<Entry> timeInTurn(const std::vector<std::string>& names, int runs,
   return out;
 }
 
-std::string sharedDir() {
-  if (const char* env = std::getenv("WIRECAL_SHARED_DIR")) return env;
-  return WIRECAL_SHARED_DIR;
+// The folders that may hold the sample data (mao2023/...), in the order they are tried.
+std::vector<std::filesystem::path> dataDirs(const char* argv0) {
+  namespace fs = std::filesystem;
+  if (const char* env = std::getenv("WIRECAL_DATA_DIR"); env && *env) return {fs::path(env)};
+  std::error_code ec;
+  fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) exe = fs::absolute(argv0, ec);
+  std::vector<fs::path> dirs;
+  if (!ec && !exe.empty()) dirs.push_back((exe.parent_path() / "../share/wirecal/data").lexically_normal());
+  dirs.emplace_back(WIRECAL_SOURCE_DATA_DIR);
+  return dirs;
+}
+
+// `file` (relative to a data folder) in the first of dataDirs() that has it; "" after a message that
+// names every place looked in.
+std::string findData(const char* argv0, const std::string& file) {
+  const auto dirs = dataDirs(argv0);
+  std::string looked;
+  for (const auto& d : dirs) {
+    const auto path = d / file;
+    if (std::filesystem::is_regular_file(path)) return path.string();
+    looked += (looked.empty() ? "" : ", ") + path.string();
+  }
+  std::cerr << "wirecal-bench: " << file << " not found; looked for " << looked
+            << " (set WIRECAL_DATA_DIR to the folder that has "
+            << std::filesystem::path(file).parent_path().string() << "/ in it)\n";
+  return {};
 }
 
 // Predicted 1-sigma at the tool of robot 1's pose from the Fisher information of the given samples
@@ -220,10 +247,12 @@ int main(int argc, char** argv) {
 
   // The paper's dual-robot data, the complete default solve.
   if (wanted("solve/paper_dual")) {
-    const std::string path = sharedDir() + "/data/mao2023/dual_robot.csv";
+    const std::string path = findData(argv[0], "mao2023/dual_robot.csv");
+    if (path.empty()) return 2;
+    std::cerr << "wirecal-bench: the paper's data from " << path << "\n";
     auto imported = session::importMeasurementCsvFile(path);
     if (auto* e = std::get_if<session::ImportError>(&imported)) {
-      std::cerr << "wirecal-bench: " << e->toString() << " (set WIRECAL_SHARED_DIR)\n";
+      std::cerr << "wirecal-bench: " << e->toString() << "\n";
       return 2;
     }
     const auto pb = std::get<session::Session>(imported).toProblem("KUKA").value();

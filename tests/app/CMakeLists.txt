@@ -26,3 +26,9 @@ wirecal_add_test(test_files_cli app.files
   SOURCES FilesCliTest.cpp
   LIBS WireCal::test_support Qt6::Core)
 add_dependencies(test_files_cli wirecal-cli)
+
+wirecal_add_test(test_bench app.bench
+  SOURCES BenchTest.cpp
+  LIBS WireCal::test_support)
+add_dependencies(test_bench wirecal-bench)
+target_compile_definitions(test_bench PRIVATE WIRECAL_BENCH_PATH="$<TARGET_FILE:wirecal-bench>")
