@@ -6,7 +6,7 @@ least-squares fit (soft L1 loss), rejection beyond 3.5 robust scales and a refit
 maximum-likelihood solve over every accepted wire length (points in the reference frame, the other
 robot's pose) and its covariance. Needs Debian's python3-scipy (not installed by install-deps.sh).
 
-    /usr/bin/python3 app/bench/scipy_reference.py ../shared/data/mao2023/dual_robot.csv KUKA
+    /usr/bin/python3 app/bench/scipy_reference.py resources/data/mao2023/dual_robot.csv KUKA
 """
 import csv
 import statistics
