@@ -13,6 +13,7 @@
 #include "calib/Checks.h"
 #include "calib/JointSolver.h"
 #include "calib/Registration.h"
+#include "calib/Statistics.h"
 #include "calib/TaskGroup.h"
 #include "calib/ToolFrame.h"
 
@@ -298,6 +299,45 @@ void setMessage(CalibrationResult& res, Message m) {
   res.message = res.status_message.text;
 }
 
+double rmsOf(const std::vector<double>& residuals) {
+  double ss = 0;
+  for (double v : residuals)
+    ss += v * v;
+  return residuals.empty() ? 0.0 : std::sqrt(ss / static_cast<double>(residuals.size()));
+}
+
+// The F test of one more parameter (the offset) between two joint solutions of the same samples and
+// weights: chi2 drops by chi2(1) * s^2 when c is truly zero.
+OffsetTest offsetTest(const JointSolution& without, const JointSolution& with, double alpha,
+                      double min_explained) {
+  OffsetTest t;
+  t.tested = true;
+  t.offset_mm = with.state.offset_mm;
+  const int ic = with.layout.covarianceRow(with.layout.offsetIndex());
+  t.offset_sd_mm = std::sqrt(std::max(0.0, with.covariance(ic, ic)));
+  t.rms_without_mm = rmsOf(without.residuals_mm);
+  t.rms_with_mm = rmsOf(with.residuals_mm);
+  t.dof = with.dof;
+  const double drop = std::max(0.0, without.chi2 - with.chi2);
+  t.F = with.chi2 > 0 ? drop / (with.chi2 / with.dof) : (drop > 0 ? HUGE_VAL : 0.0);
+  t.p_value = std::isfinite(t.F) ? 1.0 - stats::fCdf(t.F, 1.0, with.dof) : 0.0;
+  // Significant, and explaining a material part of the residuals: with a thousand samples and
+  // systematic errors far above the sensor's noise (a robot's absolute accuracy), the F test alone
+  // finds an "offset" that improves the RMS by a percent.
+  t.explained = without.chi2 > 0 ? drop / without.chi2 : 0.0;
+  t.significant = t.p_value < alpha && t.explained >= min_explained;
+  return t;
+}
+
+// Per robot and point, the samples a result's fits rejected (outliers and stale).
+std::vector<std::vector<std::vector<int>>> rejections(const CalibrationResult& res) {
+  std::vector<std::vector<std::vector<int>>> out(res.robots.size());
+  for (size_t r = 0; r < res.robots.size(); ++r)
+    for (const auto& p : res.robots[r].points)
+      out[r].push_back(p.fit.rejected());
+  return out;
+}
+
 }  // namespace
 
 std::optional<FrameMethod> frameMethodFromString(std::string_view name) {
@@ -324,6 +364,10 @@ const char* frameMethodName(FrameMethod m) {
 
 bool CalibrationOptions::isValid(std::string* error) const {
   if (!point.isValid(error)) return false;
+  if (!(offset_alpha > 0 && offset_alpha < 0.5) || !(offset_min_explained >= 0 && offset_min_explained <= 1)) {
+    if (error) *error = "the offset test's level must be in (0, 0.5) and its share of chi2 in [0, 1]";
+    return false;
+  }
   if (estimate_offset && frame_method != FrameMethod::Joint) {
     if (error) *error = "the wire offset can only be estimated with the joint frame method";
     return false;
@@ -385,7 +429,11 @@ std::string validateProblem(const Problem& pb) {
   return problemMessage(pb).text;
 }
 
-CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& options) {
+namespace {
+
+// Every stage once, with the point fits' wire offset options.point.wire_offset_mm (the joint solve
+// estimates c from there when asked).
+CalibrationResult solveOnce(const Problem& pb, const CalibrationOptions& options) {
   CalibrationResult res;
   res.frame_method = options.frame_method;
   res.reference = pb.reference;
@@ -615,10 +663,17 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
     res.iterations = js.iterations;
     res.chi2 = js.chi2;
     res.dof = js.dof;
-    double ss = 0;
-    for (double v : js.residuals_mm)
-      ss += v * v;
-    res.rms_mm = std::sqrt(ss / static_cast<double>(js.residuals_mm.size()));
+    res.rms_mm = rmsOf(js.residuals_mm);
+    if (!options.estimate_offset && !paper) {
+      // Would an offset explain the residuals? The same samples and weights with c free, from this
+      // solution (a few iterations); the test needs no more than its chi2.
+      jp.estimate_offset = true;
+      JointState from = js.state;
+      from.offset_mm = jp.fixed_offset_mm;
+      const JointSolution jc = solveJoint(jp, from);
+      if (jc.ok && jc.dof > 0)
+        res.offset_test = offsetTest(js, jc, options.offset_alpha, options.offset_min_explained);
+    }
     if (options.estimate_offset) {
       res.wire_offset_mm = js.state.offset_mm;
       res.wire_offset_sd_mm =
@@ -757,12 +812,53 @@ CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& 
   }
   for (auto& w : spread_warnings)
     appendComposed(res.warnings, res.warning_messages, std::move(w));
+  // Last, so that the other warnings keep their places.
+  if (res.offset_test.significant) {
+    Message w;
+    w.code = MessageCode::OffsetExplainsResiduals;
+    w.values = {res.offset_test.offset_mm, res.offset_test.rms_without_mm, res.offset_test.rms_with_mm};
+    append(res.warnings, res.warning_messages, std::move(w));
+  }
   res.status = Status::Success;
   Message solved;
   solved.code = MessageCode::Solved;
   solved.ints = {static_cast<int>(N)};
   solved.other = frameMethodName(options.frame_method);
   setMessage(res, composed(std::move(solved)));
+  return res;
+}
+
+}  // namespace
+
+CalibrationResult solveCalibration(const Problem& pb, const CalibrationOptions& options) {
+  if (!options.estimate_offset || options.frame_method != FrameMethod::Joint) return solveOnce(pb, options);
+  // The offset in every stage (method.md section 3): robust fits with the current c, a joint estimate
+  // of c on their inliers, again with that c fixed in the fits, until the rejected samples stop
+  // changing and c settles. Fits made without c reject good samples and weigh each robot by residuals
+  // the offset inflates; from the second round on they are judged under the offset model. The
+  // split-half check is made once, on the final fits.
+  CalibrationOptions o = options;
+  o.split_half = false;
+  CalibrationResult res = solveOnce(pb, o);
+  res.offset_rounds = 1;
+  constexpr int kMaxRounds = 6;  // two or three rounds settle; a cycle ends here with the last round
+  std::vector<std::vector<std::vector<int>>> before;  // the rejections of the round before
+  while (res.ok() && res.offset_rounds < kMaxRounds) {
+    auto rejected = rejections(res);
+    // Settled: the fits, made with c, rejected what the round before rejected, and the joint estimate
+    // is c to a small fraction of its uncertainty (the fits' offset is then the model's).
+    const double moved = std::abs(res.wire_offset_mm - o.point.wire_offset_mm);
+    const double sd = res.wire_offset_sd_mm.value_or(0.0);
+    if (res.offset_rounds > 1 && rejected == before && moved <= std::max(0.1 * sd, 1e-3)) break;
+    before = std::move(rejected);
+    o.point.wire_offset_mm = res.wire_offset_mm;
+    const int rounds = res.offset_rounds;
+    res = solveOnce(pb, o);
+    res.offset_rounds = rounds + 1;
+  }
+  if (res.ok() && options.split_half)
+    for (size_t r = 0; r < pb.robots.size(); ++r)
+      res.checks.split_half.push_back(splitHalf(pb.robots[r], res.robots[r], o.point, false));
   return res;
 }
 

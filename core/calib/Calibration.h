@@ -32,7 +32,14 @@ const char* frameMethodName(FrameMethod m);
 
 struct CalibrationOptions {
   FrameMethod frame_method = FrameMethod::Joint;
-  bool estimate_offset = false;         // one common wire zero offset c (joint only)
+  // One common wire zero offset c (joint only), used in every stage: the robust point fits are made
+  // again with L + c for the joint estimate of c until their rejections stop changing, so that outlier
+  // decisions, robot weights, checks and the covariance are those of the offset model.
+  bool estimate_offset = false;
+  // Without estimate_offset (joint method): the joint solve is repeated with c free, and an F test at
+  // this level on the drop of chi2 warns when an offset explains the residuals (OffsetExplainsResiduals).
+  double offset_alpha = 1e-3;
+  double offset_min_explained = 0.1;  // ... and only when c takes at least this share of chi2 away
   MultilaterationOptions point;         // per-point fit settings (paper mode forces plain least squares)
   bool split_half = true;               // run the split-half repeatability check
   std::optional<Vec3> point_of_use_mm;  // a point of use (the workpiece) in the reference frame
@@ -118,6 +125,21 @@ struct ValidationGate {
   bool passed = true;  // every held-out sample within its threshold (true when there are none)
 };
 
+// The test for a wire zero offset after a joint solve that did not estimate one: the same samples and
+// weights solved again with c free; F = (chi2_0 - chi2_c) / (chi2_c / dof_c) against F(1, dof_c).
+struct OffsetTest {
+  bool tested = false;     // the joint method ran without estimate_offset and both solves succeeded
+  double offset_mm = 0;    // c of the solve with the offset free
+  double offset_sd_mm = 0;
+  double rms_without_mm = 0, rms_with_mm = 0;  // unweighted RMS of the joint residuals
+  double F = 0;
+  int dof = 0;             // of the solve with the offset free
+  double p_value = 1;
+  double explained = 0;      // (chi2_0 - chi2_c) / chi2_0
+  // p_value < CalibrationOptions::offset_alpha and explained >= offset_min_explained: a warning says so.
+  bool significant = false;
+};
+
 struct Checks {
   ValidationGate validation;
   std::vector<InterPointDistance> inter_point_distances;
@@ -144,6 +166,8 @@ struct CalibrationResult {
   double chi2 = 0;
   int dof = 0;
   double rms_mm = 0;
+  OffsetTest offset_test;  // without estimate_offset (joint method)
+  int offset_rounds = 0;   // with estimate_offset: robust fits and joint solves until the rejections settled
 
   bool ok() const { return status == Status::Success; }
   const RobotResult* findRobot(const std::string& name) const;

@@ -172,6 +172,8 @@ const char* messageCodeName(MessageCode code) {
       return "RobotNoToolFrame";
     case MessageCode::DistanceSpread:
       return "DistanceSpread";
+    case MessageCode::OffsetExplainsResiduals:
+      return "OffsetExplainsResiduals";
     case MessageCode::AdviceAtBase:
       return "AdviceAtBase";
     case MessageCode::AdviceAtPointOfUse:
@@ -336,6 +338,17 @@ std::string englishText(const Message& m) {
           .append(" differs by ")
           .append(fixed(valueAt(m, 0)))
           .append(" mm between robots: a point is measured badly; check its residuals and re-teach it");
+    }
+    case MessageCode::OffsetExplainsResiduals: {
+      std::string s;
+      s.reserve(130);
+      return s.append("a wire zero offset of about ")
+          .append(fixed(valueAt(m, 0), 1))
+          .append(" mm explains the residuals: RMS ")
+          .append(fixed(valueAt(m, 1)))
+          .append(" -> ")
+          .append(fixed(valueAt(m, 2)))
+          .append(" mm; solve with the offset estimated");
     }
 
     case MessageCode::AdviceAtBase:

@@ -66,6 +66,7 @@ enum class MessageCode {
   RejectedSamples,     // robot, point; samples {rejected}; stale {those among them that are stale}
   RobotNoToolFrame,    // robot; cause {RobotResult::tool_frame_message}
   DistanceSpread,      // ints {point a, point b}; values {spread mm}
+  OffsetExplainsResiduals,  // values {estimated wire offset mm, joint RMS without, with it (mm)}
 
   // The uncertainty advice (RobotResult::advice_messages), at this robot's base origin or at the point
   // of use.

@@ -301,6 +301,11 @@ QString messageText(const calib::Message& m) {
                  "distance between points %1 and %2 differs by %3 mm between robots: a "
                  "point is measured badly; check its residuals and re-teach it")
           .arg(integer(0), integer(1), value(0));
+    case MessageCode::OffsetExplainsResiduals:
+      return QCoreApplication::translate("CoreMessage",
+                                         "a wire zero offset of about %1 mm explains the residuals: RMS %2 "
+                                         "-> %3 mm; solve with the offset estimated")
+          .arg(value(0, 1), value(1), value(2));
 
     case MessageCode::AdviceAtBase:
       return QCoreApplication::translate(

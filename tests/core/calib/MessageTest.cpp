@@ -50,6 +50,8 @@ int decimals(MessageCode code, size_t i) {
       return i == 0 ? 3 : 0;
     case MessageCode::AdviceSpread:
       return i == 0 ? 0 : 2;
+    case MessageCode::OffsetExplainsResiduals:
+      return i == 0 ? 1 : 2;
     default:
       return 2;
   }
