@@ -125,10 +125,10 @@ MlCheck independentMl(const Cell& cell, int robot) {
 }  // namespace
 
 // The issue's cell: two paper-like robots, c = 12 mm, 14 clean samples per point, 0.2 mm wire noise.
-TEST_CASE("A 12 mm wire offset is detected, then estimated in every stage", "[calibration][offset]") {
+// Seed 7: fits made without the offset reject three good samples of one point (robot 1, point 1) and
+// report 27.5 mm at the far base where the maximum likelihood gives 3.3 mm.
+TEST_CASE("A 12 mm wire offset that is not estimated is detected, with its size", "[calibration][offset]") {
   const Cell cell = testing::makeCell(offsetCell(7, 12.0));
-  const MlCheck ml = independentMl(cell, 1);
-
   const auto without = solve(cell, false);
   REQUIRE(without.ok());
   // Detected: the warning names the offset's size and the RMS with and without it.
@@ -140,7 +140,12 @@ TEST_CASE("A 12 mm wire offset is detected, then estimated in every stage", "[ca
   INFO(w->text);
   CHECK(w->text.find("a wire zero offset of about 1") == 0);
   CHECK(without.offset_test.rms_with_mm < 0.5 * without.offset_test.rms_without_mm);
+}
 
+TEST_CASE("A 12 mm wire offset is estimated in every stage: no good sample rejected, the ML uncertainty",
+          "[calibration][offset]") {
+  const Cell cell = testing::makeCell(offsetCell(7, 12.0));
+  const MlCheck ml = independentMl(cell, 1);
   const auto with = solve(cell, true);
   REQUIRE(with.ok());
   REQUIRE(with.wire_offset_sd_mm);
@@ -177,11 +182,11 @@ TEST_CASE("Clean cells with offsets of -10 to +15 mm: no false rejections beyond
   for (int s = 0; s < seeds; ++s) {
     const unsigned seed = 300 + static_cast<unsigned>(s);
     // The clean-data rate: c = 0, no offset estimated.
-    const auto clean = solve(testing::makeCell(offsetCell(seed, 0.0, 10)), false);
+    const auto clean = solve(testing::makeCell(offsetCell(seed, 0.0)), false);
     REQUIRE(clean.ok());
     for (double c : offsets) {
       INFO("seed " << seed << ", c = " << c);
-      const Cell cell = testing::makeCell(offsetCell(seed, c, 10));
+      const Cell cell = testing::makeCell(offsetCell(seed, c));
       const auto res = solve(cell, true);
       REQUIRE(res.ok());
       REQUIRE(res.wire_offset_sd_mm);
