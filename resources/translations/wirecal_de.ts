@@ -276,6 +276,10 @@
         <comment>a robot&apos;s name, then what is said of one of its points (point 3: ...)</comment>
         <translation>%1, %2</translation>
     </message>
+    <message>
+        <source>a wire zero offset of about %1 mm explains the residuals: RMS %2 -&gt; %3 mm; solve with the offset estimated</source>
+        <translation>Ein Versatz des Seils von etwa %1 mm erklärt die Residuen: RMS %2 -&gt; %3 mm; berechnen Sie mit geschätztem Versatz</translation>
+    </message>
 </context>
 <context>
     <name>ExportFormat</name>
@@ -1121,6 +1125,18 @@
     <message>
         <source>Point of use: %1</source>
         <translation>Einsatzpunkt: %1</translation>
+    </message>
+    <message>
+        <source>Estimate the wire &amp;offset</source>
+        <translation>&amp;Versatz des Seils schätzen</translation>
+    </message>
+    <message>
+        <source>Estimate one common zero offset of the draw-wire sensor with the calibration: the sensor&apos;s zero is rarely exactly at the cable exit. Recorded with the result.</source>
+        <translation>Einen gemeinsamen Versatz des Seilzugsensors mit der Kalibrierung schätzen: Der Nullpunkt des Sensors liegt selten genau am Seilaustritt. Wird mit dem Ergebnis gespeichert.</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Wire offset (estimated): %1 mm, 1 sd %2 mm&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Versatz des Seils (geschätzt): %1 mm, 1 Std.-Abw. %2 mm&lt;/p&gt;</translation>
     </message>
 </context>
 <context>

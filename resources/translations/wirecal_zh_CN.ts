@@ -276,6 +276,10 @@
         <comment>a robot&apos;s name, then what is said of one of its points (point 3: ...)</comment>
         <translation>%1 %2</translation>
     </message>
+    <message>
+        <source>a wire zero offset of about %1 mm explains the residuals: RMS %2 -&gt; %3 mm; solve with the offset estimated</source>
+        <translation>约 %1 mm 的拉线偏移量可以解释残差：RMS %2 -&gt; %3 mm；请估计偏移量后再求解</translation>
+    </message>
 </context>
 <context>
     <name>ExportFormat</name>
@@ -1120,6 +1124,18 @@
     <message>
         <source>Point of use: %1</source>
         <translation>作业点：%1</translation>
+    </message>
+    <message>
+        <source>Estimate the wire &amp;offset</source>
+        <translation>估计拉线偏移量(&amp;O)</translation>
+    </message>
+    <message>
+        <source>Estimate one common zero offset of the draw-wire sensor with the calibration: the sensor&apos;s zero is rarely exactly at the cable exit. Recorded with the result.</source>
+        <translation>在标定时一并估计拉线传感器的一个公共偏移量：传感器的零点很少恰好位于出线口。该选项随结果一起记录。</translation>
+    </message>
+    <message>
+        <source>&lt;p&gt;Wire offset (estimated): %1 mm, 1 sd %2 mm&lt;/p&gt;</source>
+        <translation>&lt;p&gt;拉线偏移量（估计值）：%1 mm，1 倍标准差 %2 mm&lt;/p&gt;</translation>
     </message>
 </context>
 <context>

@@ -1,6 +1,7 @@
 #include <QBuffer>
 #include <QChart>
 #include <QChartView>
+#include <QCheckBox>
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -62,6 +63,14 @@ ReviewPage::ReviewPage(SessionController* c, QWidget* parent) : QWidget(parent),
   auto* apply = new QPushButton(tr("&Apply"), this);
   top->addWidget(point_of_use_);
   top->addWidget(apply);
+  auto* offset = new QCheckBox(tr("Estimate the wire &offset"), this);
+  offset->setObjectName(QStringLiteral("estimateOffset"));
+  offset->setToolTip(
+      tr("Estimate one common zero offset of the draw-wire sensor with the calibration: the sensor's zero "
+         "is rarely exactly at the cable exit. Recorded with the result."));
+  offset->setChecked(c_->estimateOffset());
+  connect(offset, &QCheckBox::toggled, this, [this](bool on) { c_->setEstimateOffset(on); });
+  top->addWidget(offset);
   top->addStretch();
   report_ = new QPushButton(tr("&Report (PDF)..."), this);
   report_->setObjectName(QStringLiteral("reportButton"));
@@ -153,6 +162,9 @@ void ReviewPage::refresh() {
     h += tr("<h3 style='color:#b91c1c'>The calibration failed</h3><p>%1</p>").arg(html(res->status_message));
   } else {
     h += tr("<h3>Robot bases in the frame of %1</h3>").arg(c_->reference().toHtmlEscaped());
+    if (res->wire_offset_sd_mm)
+      h += tr("<p>Wire offset (estimated): %1 mm, 1 sd %2 mm</p>")
+               .arg(num(res->wire_offset_mm, 3), num(*res->wire_offset_sd_mm, 3));
     for (const auto& r : res->robots) {
       if (r.is_reference) continue;
       if (!r.has_pose) {

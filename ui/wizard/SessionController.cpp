@@ -664,9 +664,16 @@ void SessionController::setPointOfUse(const std::optional<geometry::Vec3>& p) {
   solveAsync();
 }
 
+void SessionController::setEstimateOffset(bool on) {
+  if (estimate_offset_ == on) return;
+  estimate_offset_ = on;
+  solveAsync();
+}
+
 calib::CalibrationOptions SessionController::options() const {
   calib::CalibrationOptions o;
   o.point_of_use_mm = point_of_use_;
+  o.estimate_offset = estimate_offset_;
   return o;
 }
 
@@ -696,11 +703,14 @@ void SessionController::solveAsync() {
     // Every complete result is committed with what produced it (once per distinct input).
     if (store_ && !out.partial && out.result && out.result->ok() && !readOnly() && editor_.stored()) {
       const auto last = store_->latestResult(session().id);
-      if (!last || last->input_hash != out.input_hash) {
+      std::string options_json = session::optionsToJson(out.options);
+      // Once per distinct input and options (the same samples solved with the offset estimated are a
+      // result of their own).
+      if (!last || last->input_hash != out.input_hash || last->options_json != options_json) {
         std::string error;
         store::ResultRecord record;
         record.method = calib::frameMethodName(out.result->frame_method);
-        record.options_json = session::optionsToJson(out.options);
+        record.options_json = std::move(options_json);
         record.software = std::string("WireCal ") + WIRECAL_VERSION;
         record.input_hash = out.input_hash;
         record.json = out.json;

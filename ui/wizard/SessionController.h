@@ -115,6 +115,9 @@ class SessionController : public QObject {
   // ---- results ----
   void setPointOfUse(const std::optional<geometry::Vec3>& p);
   std::optional<geometry::Vec3> pointOfUse() const { return point_of_use_; }
+  // Estimate one common wire zero offset c with the calibration (method.md section 3); solves again.
+  void setEstimateOffset(bool on);
+  bool estimateOffset() const { return estimate_offset_; }
   void solveAsync();
   bool solving() const { return solving_; }
   std::shared_ptr<const calib::CalibrationResult> result() const { return result_; }
@@ -179,6 +182,7 @@ class SessionController : public QObject {
   std::unique_ptr<sensor::SensorPoller> poller_;
   sensor::SensorStatus status_;
   std::optional<geometry::Vec3> point_of_use_;
+  bool estimate_offset_ = false;
   std::shared_ptr<const calib::CalibrationResult> result_;
   std::shared_ptr<const calib::Plan> plan_;
   bool solving_ = false, solve_again_ = false, partial_ = false;
