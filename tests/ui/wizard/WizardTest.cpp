@@ -276,6 +276,26 @@ TEST_CASE("The demo flow end to end: teach 3 points x 2 robots over Modbus TCP, 
   QTest::qWait(300);
   CHECK(find<QTextBrowser>(&w, "reviewSummary")->toPlainText().contains(QStringLiteral("KUKA")));
   screenshot(&w, QStringLiteral("4-review"));
+  // The wire offset estimated when asked on Review, recorded with the result's options; then off again.
+  {
+    auto* offset = find<QCheckBox>(&w, "estimateOffset");
+    CHECK_FALSE(offset->isChecked());
+    offset->setChecked(true);
+    REQUIRE(waitUntil([&] { return c.result() && !c.solving() && c.result()->wire_offset_sd_mm; }, 10000));
+    CHECK(c.result()->ok());
+    CHECK(c.estimateOffset());
+    QTest::qWait(100);
+    CHECK(find<QTextBrowser>(&w, "reviewSummary")->toPlainText().contains(QStringLiteral("Wire offset")));
+    std::string e;
+    auto db =
+        store::Store::open(QDir(data.path()).filePath(QStringLiteral("wirecal.sqlite")).toStdString(), &e);
+    REQUIRE(db);
+    const auto r = db->latestResult(c.session().id);
+    REQUIRE(r);
+    CHECK_THAT(r->options_json, Catch::Contains("\"estimate_offset\":true"));
+    offset->setChecked(false);
+    REQUIRE(waitUntil([&] { return c.result() && !c.solving() && !c.result()->wire_offset_sd_mm; }, 10000));
+  }
   CHECK(w.width() <= 1366);
   CHECK(w.height() <= 768);
   // The review's 3D view shows the cell: pixels other than the background.
