@@ -280,7 +280,8 @@ TEST_CASE("The demo flow end to end: teach 3 points x 2 robots over Modbus TCP, 
   {
     auto* offset = find<QCheckBox>(&w, "estimateOffset");
     CHECK_FALSE(offset->isChecked());
-    offset->setChecked(true);
+    QTest::mouseClick(offset, Qt::LeftButton, {}, QPoint(8, offset->height() / 2));
+    CHECK(offset->isChecked());
     REQUIRE(waitUntil([&] { return c.result() && !c.solving() && c.result()->wire_offset_sd_mm; }, 10000));
     CHECK(c.result()->ok());
     CHECK(c.estimateOffset());
@@ -293,7 +294,7 @@ TEST_CASE("The demo flow end to end: teach 3 points x 2 robots over Modbus TCP, 
     const auto r = db->latestResult(c.session().id);
     REQUIRE(r);
     CHECK_THAT(r->options_json, Catch::Contains("\"estimate_offset\":true"));
-    offset->setChecked(false);
+    QTest::mouseClick(offset, Qt::LeftButton, {}, QPoint(8, offset->height() / 2));
     REQUIRE(waitUntil([&] { return c.result() && !c.solving() && !c.result()->wire_offset_sd_mm; }, 10000));
   }
   CHECK(w.width() <= 1366);
