@@ -364,7 +364,8 @@ const char* frameMethodName(FrameMethod m) {
 
 bool CalibrationOptions::isValid(std::string* error) const {
   if (!point.isValid(error)) return false;
-  if (!(offset_alpha > 0 && offset_alpha < 0.5) || !(offset_min_explained >= 0 && offset_min_explained <= 1)) {
+  if (!(offset_alpha > 0 && offset_alpha < 0.5) ||
+      !(offset_min_explained >= 0 && offset_min_explained <= 1)) {
     if (error) *error = "the offset test's level must be in (0, 0.5) and its share of chi2 in [0, 1]";
     return false;
   }

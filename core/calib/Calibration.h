@@ -39,7 +39,7 @@ struct CalibrationOptions {
   // Without estimate_offset (joint method): the joint solve is repeated with c free, and an F test at
   // this level on the drop of chi2 warns when an offset explains the residuals (OffsetExplainsResiduals).
   double offset_alpha = 1e-3;
-  double offset_min_explained = 0.1;  // ... and only when c takes at least this share of chi2 away
+  double offset_min_explained = 0.1;    // ... and only when c takes at least this share of chi2 away
   MultilaterationOptions point;         // per-point fit settings (paper mode forces plain least squares)
   bool split_half = true;               // run the split-half repeatability check
   std::optional<Vec3> point_of_use_mm;  // a point of use (the workpiece) in the reference frame
@@ -128,14 +128,14 @@ struct ValidationGate {
 // The test for a wire zero offset after a joint solve that did not estimate one: the same samples and
 // weights solved again with c free; F = (chi2_0 - chi2_c) / (chi2_c / dof_c) against F(1, dof_c).
 struct OffsetTest {
-  bool tested = false;     // the joint method ran without estimate_offset and both solves succeeded
-  double offset_mm = 0;    // c of the solve with the offset free
+  bool tested = false;   // the joint method ran without estimate_offset and both solves succeeded
+  double offset_mm = 0;  // c of the solve with the offset free
   double offset_sd_mm = 0;
   double rms_without_mm = 0, rms_with_mm = 0;  // unweighted RMS of the joint residuals
   double F = 0;
-  int dof = 0;             // of the solve with the offset free
+  int dof = 0;  // of the solve with the offset free
   double p_value = 1;
-  double explained = 0;      // (chi2_0 - chi2_c) / chi2_0
+  double explained = 0;  // (chi2_0 - chi2_c) / chi2_0
   // p_value < CalibrationOptions::offset_alpha and explained >= offset_min_explained: a warning says so.
   bool significant = false;
 };

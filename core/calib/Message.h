@@ -57,15 +57,15 @@ enum class MessageCode {
   ProblemTooFewSamples,   // robot, point; ints {enabled samples}
 
   // The calibration (CalibrationResult::message and ::warnings).
-  Solved,              // ints {robots}; other = the frame method's name
-  CannotRelate,        // robot, other = the reference robot; cause {why}
-  MirrorWeakEvidence,  // robot, point
-  MirrorLayoutPrior,   // robot, point
-  PaperNotRigid,       // frame method 'paper': not rigid transforms
-  AcceptanceFailed,    // robot, point; ints {sample}; values {measured mm, predicted mm, allowed mm}
-  RejectedSamples,     // robot, point; samples {rejected}; stale {those among them that are stale}
-  RobotNoToolFrame,    // robot; cause {RobotResult::tool_frame_message}
-  DistanceSpread,      // ints {point a, point b}; values {spread mm}
+  Solved,                   // ints {robots}; other = the frame method's name
+  CannotRelate,             // robot, other = the reference robot; cause {why}
+  MirrorWeakEvidence,       // robot, point
+  MirrorLayoutPrior,        // robot, point
+  PaperNotRigid,            // frame method 'paper': not rigid transforms
+  AcceptanceFailed,         // robot, point; ints {sample}; values {measured mm, predicted mm, allowed mm}
+  RejectedSamples,          // robot, point; samples {rejected}; stale {those among them that are stale}
+  RobotNoToolFrame,         // robot; cause {RobotResult::tool_frame_message}
+  DistanceSpread,           // ints {point a, point b}; values {spread mm}
   OffsetExplainsResiduals,  // values {estimated wire offset mm, joint RMS without, with it (mm)}
 
   // The uncertainty advice (RobotResult::advice_messages), at this robot's base origin or at the point
