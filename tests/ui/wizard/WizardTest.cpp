@@ -79,6 +79,15 @@ geometry::Vec3 apply(const sensor::Matrix4& T, const geometry::Vec3& p) {
   return out;
 }
 
+// The wizard's database in its data folder, opened as a second process would.
+std::unique_ptr<store::Store> openDatabase(const QString& dir) {
+  std::string error;
+  auto db = store::Store::open(QDir(dir).filePath(QStringLiteral("wirecal.sqlite")).toStdString(), &error);
+  INFO(error);
+  REQUIRE(db);
+  return db;
+}
+
 // Sets the teach page to (point, robot) as an operator does, with the tab bar and the combo box.
 void select(QWidget* w, int point, int robot) {
   find<QTabBar>(w, "pointTabs")->setCurrentIndex(point - 1);
@@ -287,10 +296,7 @@ TEST_CASE("The demo flow end to end: teach 3 points x 2 robots over Modbus TCP, 
     CHECK(c.estimateOffset());
     QTest::qWait(100);
     CHECK(find<QTextBrowser>(&w, "reviewSummary")->toPlainText().contains(QStringLiteral("Wire offset")));
-    std::string e;
-    auto db =
-        store::Store::open(QDir(data.path()).filePath(QStringLiteral("wirecal.sqlite")).toStdString(), &e);
-    REQUIRE(db);
+    const auto db = openDatabase(data.path());
     const auto r = db->latestResult(c.session().id);
     REQUIRE(r);
     CHECK_THAT(r->options_json, Catch::Contains("\"estimate_offset\":true"));
@@ -349,10 +355,7 @@ TEST_CASE("The demo flow end to end: teach 3 points x 2 robots over Modbus TCP, 
   CHECK(c.session().status == "exported");
   // The result and the export were committed to the database with what produced them.
   {
-    std::string e;
-    auto db =
-        store::Store::open(QDir(data.path()).filePath(QStringLiteral("wirecal.sqlite")).toStdString(), &e);
-    REQUIRE(db);
+    const auto db = openDatabase(data.path());
     const auto r = db->latestResult(c.session().id);
     REQUIRE(r);
     CHECK(r->method == "joint");
@@ -695,9 +698,8 @@ struct Typed {
 // The database as a fresh process reads it.
 std::vector<session::Sample> storedSamples(const QString& dir, const std::string& id,
                                            std::vector<session::Sample>* deleted = nullptr) {
+  const auto db = openDatabase(dir);
   std::string error;
-  auto db = store::Store::open(QDir(dir).filePath(QStringLiteral("wirecal.sqlite")).toStdString(), &error);
-  REQUIRE(db);
   auto s = db->loadSession(id, &error);
   REQUIRE(s);
   if (deleted) *deleted = s->deleted_samples;
